@@ -1,0 +1,80 @@
+"""Exact numbers as people write them: short exact forms, else 4 significant digits.
+
+``5*sqrt(34)/34`` is short enough to show exactly (``5√34/34`` in a terminal,
+``\\frac{5 \\sqrt{34}}{34}`` in LaTeX); ``200*sqrt(34)/21 + 200`` is not, and
+becomes ``255.5``.  Pure functions of one value; table-driven tests pin them.
+"""
+from __future__ import annotations
+
+import math
+import re
+
+import sympy as sp
+
+from .pipeline import is_exact
+
+#: An exact form is shown when its plain text is at most this long.
+SHORT = 16
+SIGNIFICANT = 4
+
+
+def decimal(value, digits: int = SIGNIFICANT) -> str:
+    """``value`` to ``digits`` significant digits, plain notation, no trailing zeros.
+
+    ``decimal(255.4737) == '255.5'``, ``decimal(-0.0001234) == '-0.0001234'``,
+    ``decimal(2.0) == '2'``, ``decimal(123456.0) == '123456'``.
+    """
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"not a finite number: {value!r}")
+    if x == 0:
+        return "0"
+    exponent = math.floor(math.log10(abs(x)))
+    places = max(digits - 1 - exponent, 0)
+    text = f"{round(x, places):.{places}f}"
+    if "." in text:
+        text = text.rstrip("0").rstrip(".")
+    return "0" if text in ("-0", "") else text
+
+
+def plain(value) -> str:
+    """sympy's own text of an exact value (``5*sqrt(34)/34``)."""
+    return str(sp.sympify(value))
+
+
+def is_short(value) -> bool:
+    """True when the exact form is worth showing: short and not a long decimal."""
+    return is_exact(value) and len(plain(value)) <= SHORT
+
+
+def text(value) -> str:
+    """For a terminal: the exact form with √ and · when short, else :func:`decimal`."""
+    if is_short(value):
+        out = re.sub(r"\*?sqrt\((\d+)\)", "√\\1", plain(value))
+        return out.replace("*", "·")
+    return decimal(value)
+
+
+def text_with_decimal(value) -> str:
+    """``5√34/34 ≈ 0.8575``: the exact form and its value; a rational or decimal stands alone."""
+    shown = text(value)
+    if is_short(value) and not sp.sympify(value).is_Rational:
+        return f"{shown} ≈ {decimal(value)}"
+    if is_short(value) and not sp.sympify(value).is_Integer and decimal(value) != shown:
+        return f"{shown} = {decimal(value)}"
+    return shown
+
+
+def latex(value) -> str:
+    """For LaTeX maths mode: ``\\frac{5 \\sqrt{34}}{34}`` when short, else :func:`decimal`."""
+    if is_short(value):
+        return sp.latex(sp.sympify(value))
+    return decimal(value)
+
+
+def to_float(value) -> float:
+    """A finite float (JSON); raises for inf or NaN rather than emitting them."""
+    x = float(value)
+    if not math.isfinite(x):
+        raise ValueError(f"not a finite number: {value!r}")
+    return x

@@ -1,0 +1,101 @@
+"""The one place that makes an offscreen OpenGL context (Mesa's OSMesa, llvmpipe).
+
+PyOpenGL picks its platform at the first ``import OpenGL``: this module must be
+imported before anything else touches OpenGL, and an OSMesa context cannot share
+a process with a GLUT window.  Everything platform-specific lives here, so that
+a move to EGL (surfaceless, llvmpipe) once Mesa drops OSMesa (25.1) touches
+this file only.
+"""
+from __future__ import annotations
+
+import os
+import sys
+
+_PLATFORM = "osmesa"
+
+
+class ContextError(RuntimeError):
+    """No OpenGL context could be made; the message says what to install."""
+
+
+INSTALL_HINT = (
+    "installeer Mesa's OSMesa en GLU: apt-get install libosmesa6 libglu1-mesa "
+    "(install Mesa's OSMesa and GLU)"
+)
+
+
+def _claim_platform() -> None:
+    current = os.environ.get("PYOPENGL_PLATFORM")
+    if "OpenGL" in sys.modules and current != _PLATFORM:
+        raise ContextError(
+            "OpenGL was already imported with platform %r in this process; "
+            "an OSMesa context needs its own process" % (current or "default")
+        )
+    os.environ["PYOPENGL_PLATFORM"] = _PLATFORM
+
+
+class OffscreenContext:
+    """An RGBA8 colour buffer with a 24-bit depth buffer, current on this thread.
+
+    One context serves a whole run: :meth:`resize` points it at a buffer of a
+    new size without making a new context.  Row 0 of :attr:`pixels` is the
+    bottom row of the picture (GL's window convention).
+    """
+
+    def __init__(self, width: int, height: int):
+        _claim_platform()
+        try:
+            from OpenGL import GL, arrays, osmesa
+        except Exception as exc:  # the shared library is missing or broken
+            raise ContextError(f"{INSTALL_HINT}: {exc}") from exc
+        self._GL = GL
+        self._arrays = arrays
+        self._osmesa = osmesa
+        try:
+            self._ctx = osmesa.OSMesaCreateContextExt(osmesa.OSMESA_RGBA, 24, 8, 0, None)
+        except Exception as exc:
+            raise ContextError(f"{INSTALL_HINT}: {exc}") from exc
+        if not self._ctx:
+            raise ContextError(f"OSMesaCreateContextExt failed; {INSTALL_HINT}")
+        self.width = self.height = 0
+        self.resize(width, height)
+
+    def resize(self, width: int, height: int) -> None:
+        """Make a ``width × height`` buffer current (reusing the context)."""
+        if (width, height) == (self.width, self.height):
+            return
+        self.pixels = self._arrays.GLubyteArray.zeros((height, width, 4))
+        ok = self._osmesa.OSMesaMakeCurrent(
+            self._ctx, self.pixels, self._GL.GL_UNSIGNED_BYTE, width, height
+        )
+        if not ok:
+            raise ContextError(f"OSMesaMakeCurrent failed for {width}x{height}")
+        self.width, self.height = width, height
+
+    @property
+    def renderer(self) -> str:
+        """``GL_RENDERER``, e.g. ``llvmpipe (LLVM 15.0.6, 256 bits)``."""
+        return self._GL.glGetString(self._GL.GL_RENDERER).decode()
+
+    @property
+    def version(self) -> str:
+        """``GL_VERSION``, e.g. ``4.5 (Compatibility Profile) Mesa 22.3.6``."""
+        return self._GL.glGetString(self._GL.GL_VERSION).decode()
+
+    def read_rgba(self):
+        """The colour buffer as a ``height × width × 4`` uint8 array, top row first."""
+        import numpy as np
+
+        self._GL.glFinish()
+        return np.flipud(np.array(self.pixels, copy=True))
+
+    def close(self) -> None:
+        if self._ctx:
+            self._osmesa.OSMesaDestroyContext(self._ctx)
+            self._ctx = None
+
+    def __enter__(self) -> "OffscreenContext":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()

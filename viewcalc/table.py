@@ -1,0 +1,232 @@
+"""The class table: one row of parameters per student (the assignment's table, Deel 1).
+
+Reads the bundled ``students.csv`` or any table in the same shape, also as a
+Belgian spreadsheet exports it (``;`` separator, decimal commas, a UTF-8
+byte-order mark, accented names).  Every value becomes an exact rational
+(``"2.5"`` → ``5/2``), so the pipeline can work exactly.  Every problem is a
+:class:`TableError` that names the file, the row and the column.
+"""
+from __future__ import annotations
+
+import csv
+import io
+from dataclasses import dataclass
+from importlib import resources
+from pathlib import Path
+
+import sympy as sp
+
+COLUMNS = ("nr", "naam", "b", "h", "x", "y", "z",
+           "xwmin", "xwmax", "ywmin", "ywmax", "near", "far")
+OPTIONAL_COLUMNS = ("p1", "p2")
+
+#: P1 for every camera; P2 by the camera's plane (assignment, Deel 1).
+DEFAULT_P1 = (1, 1, 1, 1)
+DEFAULT_P2 = {"xy": (2, 1, -1, 1), "yz": (2, -1, 1, 1), "xz": (2, 2, -1, 1)}
+
+PLANE_OF_ZERO_AXIS = {2: "xy", 0: "yz", 1: "xz"}
+
+
+class TableError(ValueError):
+    """A problem in the table, located as precisely as it can be."""
+
+    def __init__(self, source: str, message: str, row: int | None = None,
+                 column: str | None = None):
+        self.source, self.row, self.column, self.message = source, row, column, message
+        where = source
+        if row is not None:
+            where += f", rij {row}"
+        if column is not None:
+            where += f", kolom '{column}'"
+        super().__init__(f"{where}: {message}")
+
+
+@dataclass(frozen=True)
+class Student:
+    """One student's parameters, exact.
+
+    ``camera`` is ``(x, y, z)`` in world coordinates (WC); the clipping window
+    ``xwmin … ywmax`` lies on the near plane; ``near`` and ``far`` are positive
+    distances; ``b × h`` is the viewport in pixels.  ``p1``/``p2`` are the WC
+    points, homogeneous ``(x, y, z, 1)``.  ``row`` is the line in the file.
+    """
+
+    nr: int
+    naam: str
+    b: int
+    h: int
+    camera: tuple
+    xwmin: sp.Rational
+    xwmax: sp.Rational
+    ywmin: sp.Rational
+    ywmax: sp.Rational
+    near: sp.Rational
+    far: sp.Rational
+    p1: tuple
+    p2: tuple
+    plane: str
+    row: int = 0
+
+    @property
+    def points(self) -> dict:
+        return {"P1": self.p1, "P2": self.p2}
+
+    @property
+    def label(self) -> str:
+        return f"{self.nr} {self.naam}"
+
+
+@dataclass(frozen=True)
+class Table:
+    source: str
+    students: tuple
+
+
+def camera_plane(camera) -> str | None:
+    """``'xy'``, ``'yz'`` or ``'xz'`` when exactly one coordinate is zero, else ``None``."""
+    zeros = [i for i, c in enumerate(camera) if c == 0]
+    return PLANE_OF_ZERO_AXIS[zeros[0]] if len(zeros) == 1 else None
+
+
+def _number(text: str, source: str, row: int, column: str) -> sp.Rational:
+    cleaned = text.strip().replace("\u2212", "-")
+    if "," in cleaned and "." not in cleaned:
+        cleaned = cleaned.replace(",", ".")  # Belgian decimal comma
+    try:
+        value = sp.Rational(cleaned)
+    except (TypeError, ValueError, SyntaxError):
+        value = None
+    if value is None or not cleaned or not value.is_finite:
+        raise TableError(source, f"'{text}' is geen getal (not a number)", row, column)
+    return value
+
+
+def _point(text: str, source: str, row: int, column: str) -> tuple:
+    parts = [p for p in text.replace(" ", ";").split(";") if p.strip()]
+    if len(parts) not in (3, 4):
+        raise TableError(source, f"'{text}' is geen punt: verwacht 3 of 4 getallen gescheiden "
+                                 "door ';' (expected 3 or 4 numbers separated by ';')", row, column)
+    values = [_number(p, source, row, column) for p in parts]
+    if len(values) == 4 and values[3] != 1:
+        raise TableError(source, f"'{text}': de homogene coördinaat moet 1 zijn "
+                                 "(the homogeneous coordinate must be 1)", row, column)
+    return tuple(values[:3]) + (sp.Integer(1),)
+
+
+def _positive_int(text: str, source: str, row: int, column: str) -> int:
+    value = _number(text, source, row, column)
+    if not value.is_integer or value <= 0:
+        raise TableError(source, f"'{text}' is geen positief geheel getal "
+                                 "(not a positive integer)", row, column)
+    return int(value)
+
+
+def _sniff_delimiter(text: str) -> str:
+    header = text.splitlines()[0] if text else ""
+    return ";" if header.count(";") > header.count(",") else ","
+
+
+def parse_student(record: dict, source: str, row: int) -> Student:
+    """One CSV record (column → text) to a validated :class:`Student`."""
+    num = {c: _number(record[c], source, row, c) for c in COLUMNS[4:]}
+    nr = _positive_int(record["nr"], source, row, "nr")
+    naam = record["naam"].strip()
+    if not naam:
+        raise TableError(source, "lege naam (empty name)", row, "naam")
+    b = _positive_int(record["b"], source, row, "b")
+    h = _positive_int(record["h"], source, row, "h")
+    camera = (num["x"], num["y"], num["z"])
+    plane = camera_plane(camera)
+    if plane is None:
+        zeros = sum(1 for c in camera if c == 0)
+        what = {3: "is de oorsprong (is the origin)",
+                2: "ligt op een as (lies on an axis)",
+                0: "ligt in geen enkel coördinaatvlak (lies in no coordinate plane)"}[zeros]
+        raise TableError(source, f"camera ({', '.join(str(c) for c in camera)}) {what}; "
+                                 "ze moet in precies één coördinaatvlak liggen "
+                                 "(it must lie in exactly one coordinate plane)", row, "x,y,z")
+    if num["near"] <= 0:
+        raise TableError(source, f"near = {num['near']} moet > 0 zijn (must be > 0)", row, "near")
+    if num["far"] <= num["near"]:
+        raise TableError(source, f"far = {num['far']} moet groter zijn dan near = {num['near']} "
+                                 "(must exceed near)", row, "far")
+    for lo, hi in (("xwmin", "xwmax"), ("ywmin", "ywmax")):
+        if num[lo] >= num[hi]:
+            raise TableError(source, f"{lo} = {num[lo]} moet kleiner zijn dan {hi} = {num[hi]} "
+                                     f"(must be less than {hi})", row, lo)
+    p1 = (_point(record["p1"], source, row, "p1") if (record.get("p1") or "").strip()
+          else tuple(sp.Integer(c) for c in DEFAULT_P1))
+    p2 = (_point(record["p2"], source, row, "p2") if (record.get("p2") or "").strip()
+          else tuple(sp.Integer(c) for c in DEFAULT_P2[plane]))
+    return Student(nr=nr, naam=naam, b=b, h=h, camera=camera,
+                   xwmin=num["xwmin"], xwmax=num["xwmax"], ywmin=num["ywmin"],
+                   ywmax=num["ywmax"], near=num["near"], far=num["far"],
+                   p1=p1, p2=p2, plane=plane, row=row)
+
+
+def parse_table(text: str, source: str = "<tabel>") -> Table:
+    """Parse the text of a table; raises :class:`TableError` on the first problem."""
+    text = text.lstrip("\ufeff")
+    if not text.strip():
+        raise TableError(source, "de tabel is leeg (the table is empty)")
+    reader = csv.DictReader(io.StringIO(text), delimiter=_sniff_delimiter(text))
+    header = [(h or "").strip().lower() for h in reader.fieldnames or []]
+    reader.fieldnames = header
+    missing = [c for c in COLUMNS if c not in header]
+    if missing:
+        unknown = [h for h in header if h not in COLUMNS + OPTIONAL_COLUMNS]
+        hint = f"; onbekend (unknown): {', '.join(unknown)}" if unknown else ""
+        raise TableError(source, f"ontbrekende kolom(men) (missing column(s)): "
+                                 f"{', '.join(missing)}{hint}", 1)
+    students, seen = [], {}
+    for index, record in enumerate(reader):
+        row = reader.line_num
+        if not any((v or "").strip() for k, v in record.items() if k is not None):
+            continue  # blank line
+        if None in record or any(record.get(c) is None for c in COLUMNS):
+            raise TableError(source, "verkeerd aantal velden (wrong number of fields)", row)
+        student = parse_student(record, source, row)
+        if student.nr in seen:
+            raise TableError(source, f"nr {student.nr} komt twee keer voor (duplicate), "
+                                     f"ook in rij {seen[student.nr]}", row, "nr")
+        seen[student.nr] = row
+        students.append(student)
+    if not students:
+        raise TableError(source, "de tabel bevat geen studenten (the table has no students)")
+    return Table(source=source, students=tuple(students))
+
+
+def bundled_table_path() -> Path:
+    """The class table shipped with viewcalc (the assignment's 24 rows)."""
+    return Path(str(resources.files("viewcalc") / "data" / "students.csv"))
+
+
+def read_table(path: str | Path | None = None) -> Table:
+    """Read and validate a table file (default: the bundled ``students.csv``)."""
+    path = Path(path) if path else bundled_table_path()
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise TableError(str(path), f"kan het bestand niet lezen (cannot read the file): "
+                                    f"{exc.strerror or exc}") from exc
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError:
+        text = raw.decode("cp1252")  # what Excel on a Belgian Windows machine writes
+    return parse_table(text, str(path))
+
+
+def select_students(table: Table, selectors: list[str]) -> list[Student]:
+    """The students named by ``selectors`` (nr or naam, case-insensitive); all when empty."""
+    if not selectors:
+        return list(table.students)
+    chosen = []
+    for sel in selectors:
+        key = sel.strip()
+        match = [s for s in table.students
+                 if (key.isdigit() and s.nr == int(key)) or s.naam.casefold() == key.casefold()]
+        if not match:
+            raise TableError(table.source, f"onbekende student (unknown student) '{sel}'",
+                             column="--student")
+        chosen.extend(m for m in match if m not in chosen)
+    return chosen
