@@ -24,9 +24,7 @@ def decimal(value, digits: int = SIGNIFICANT) -> str:
     ``decimal(255.4737) == '255.5'``, ``decimal(-0.0001234) == '-0.0001234'``,
     ``decimal(2.0) == '2'``, ``decimal(123456.0) == '123456'``.
     """
-    x = float(value)
-    if not math.isfinite(x):
-        raise ValueError(f"not a finite number: {value!r}")
+    x = to_float(value)
     if x == 0:
         return "0"
     exponent = math.floor(math.log10(abs(x)))
@@ -73,8 +71,11 @@ def latex(value) -> str:
 
 
 def to_float(value) -> float:
-    """A finite float (JSON); raises for inf or NaN rather than emitting them."""
-    x = float(value)
+    """A finite float (JSON); raises ValueError for inf, NaN or ``zoo`` rather than emitting them."""
+    try:
+        x = float(value)
+    except TypeError as exc:  # sympy's complex infinity
+        raise ValueError(f"not a finite number: {value!r}") from exc
     if not math.isfinite(x):
         raise ValueError(f"not a finite number: {value!r}")
     return x

@@ -179,3 +179,15 @@ def product(*matrices) -> np.ndarray:
     if out.dtype == object:
         out = np.array([[simplify(v) for v in row] for row in out], dtype=object)
     return out
+
+
+def clip_plane(p1, p2, p3) -> tuple:
+    """``(A, B, C, D)`` of the plane through three points, as ``glClipPlane`` takes it (§2.5).
+
+    Normal ``(A, B, C) = (P2 - P1) × (P3 - P1)``; ``D`` from P1 lying in the plane.
+    The kept half-space is ``Ax + By + Cz + D ≥ 0``.
+    """
+    a = tuple(q - p for p, q in zip(p1, p2))
+    b = tuple(q - p for p, q in zip(p1, p3))
+    normal = cross(a, b)
+    return (*normal, -sum(n * c for n, c in zip(normal, p1)))

@@ -1,0 +1,20 @@
+"""Test-wide rules.  With VIEWCALC_REQUIRE_ALL=1 (set by .ci/run) a skipped test fails:
+OSMesa, TeX Live and the GLUT window under Xvfb must really run in CI."""
+import os
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))  # tests/strategies.py and friends
+
+REQUIRE_ALL = os.environ.get("VIEWCALC_REQUIRE_ALL") == "1"
+
+
+@pytest.hookimpl(hookwrapper=True)
+def pytest_runtest_makereport(item, call):
+    outcome = yield
+    report = outcome.get_result()
+    if REQUIRE_ALL and report.skipped:
+        report.outcome = "failed"
+        report.longrepr = f"skipped under VIEWCALC_REQUIRE_ALL=1 (CI): {report.longrepr}"

@@ -1,0 +1,45 @@
+"""Number formatting: table-driven."""
+import math
+
+import pytest
+import sympy as sp
+
+from viewcalc import exact
+
+r34 = sp.sqrt(34)
+CASES = [
+    # value, text, text_with_decimal, latex
+    (sp.Integer(2), "2", "2", "2"),
+    (sp.Rational(-17, 13), "-17/13", "-17/13 = -1.308", r"- \frac{17}{13}"),
+    (sp.Rational(1, 2), "1/2", "1/2 = 0.5", r"\frac{1}{2}"),
+    (5 * r34 / 34, "5√34/34", "5√34/34 ≈ 0.8575", r"\frac{5 \sqrt{34}}{34}"),
+    (-r34, "-√34", "-√34 ≈ -5.831", r"- \sqrt{34}"),
+    (200 * r34 / 21 + 200, "255.5", "255.5", "255.5"),
+    (sp.Rational(-1, 5) - 2 * r34 / 65, "-0.3794", "-0.3794", "-0.3794"),
+    (255.4737, "255.5", "255.5", "255.5"),
+    (0.5, "0.5", "0.5", "0.5"),
+]
+
+
+@pytest.mark.parametrize("value,text,with_decimal,latex", CASES)
+def test_formats(value, text, with_decimal, latex):
+    assert exact.text(value) == text
+    assert exact.text_with_decimal(value) == with_decimal
+    assert exact.latex(value) == latex
+
+
+@pytest.mark.parametrize("value,digits,expected", [
+    (255.4737, 4, "255.5"), (-0.0001234, 4, "-0.0001234"), (2.0, 4, "2"), (123456.0, 4, "123456"),
+    (0.99996, 4, "1"), (-0.00004, 1, "-0.00004"), (1 / 3, 2, "0.33"), (-1e-20, 4, "-0.00000000000000000001"),
+    (0.0, 4, "0"), (-0.0, 4, "0"),
+])
+def test_decimal(value, digits, expected):
+    assert exact.decimal(value, digits) == expected
+
+
+@pytest.mark.parametrize("bad", [math.inf, -math.inf, math.nan, sp.zoo, sp.oo])
+def test_non_finite_values_are_refused(bad):
+    with pytest.raises(ValueError):
+        exact.to_float(bad)
+    with pytest.raises((ValueError, TypeError)):
+        exact.decimal(bad)
