@@ -32,11 +32,17 @@ class Note:
 
 @dataclass(frozen=True)
 class Theta:
-    """θ of §5.4's special cases: ``tan θ = ratio`` (``formula`` says which coordinates)."""
+    """θ of §5.4's special cases: ``tan θ = ratio`` (``formula`` says which coordinates).
+
+    ``cos = 1/√(1 + tan²θ)`` and ``sin = tan θ · cos θ`` belong to the principal
+    value θ = arctan(ratio) in (-90°, 90°), as a student computes them.
+    """
 
     formula: str  # "y/x", "x/z" or "y/z"
     ratio: object
     radians: float
+    sin: object
+    cos: object
 
     @property
     def degrees(self) -> float:
@@ -64,7 +70,9 @@ def theta_of(camera, plane: str) -> Theta:
     """θ as a student computes it: the principal value ``arctan(ratio)``, in (-90°, 90°)."""
     num, den = THETA_AXES[plane]
     ratio = pl.simplify(camera[num] / camera[den])
-    return Theta(f"{AXIS_NAMES[num]}/{AXIS_NAMES[den]}", ratio, math.atan(float(ratio)))
+    cos = pl.simplify(1 / pl.sqrt(1 + ratio ** 2))
+    return Theta(f"{AXIS_NAMES[num]}/{AXIS_NAMES[den]}", ratio, math.atan(float(ratio)),
+                 pl.simplify(ratio * cos), cos)
 
 
 def _flip_n(R):
@@ -92,7 +100,7 @@ def rotation_kijkrichting(camera, plane: str) -> ViewRotation:
 
 
 def rotation_cursus(camera, plane: str) -> ViewRotation:
-    """§5.4's special cases, literally, with ``cos θ = 1/√(1+tan²θ)`` and ``sin θ = tan θ·cos θ``::
+    """§5.4's special cases, literally, with θ's ``sin`` and ``cos`` from :func:`theta_of`::
 
         xy, tan θ = y/x:  [[0, 0, -1], [-sin θ, cos θ, 0], [-cos θ, -sin θ, 0]]
         xz, tan θ = x/z:  [[cos θ, 0, -sin θ], [0, 1, 0], [-sin θ, 0, -cos θ]]
@@ -104,8 +112,7 @@ def rotation_cursus(camera, plane: str) -> ViewRotation:
     and flagged with the note ``cursus_quadrant``.
     """
     theta = theta_of(camera, plane)
-    cos = pl.simplify(1 / pl.sqrt(1 + theta.ratio ** 2))
-    sin = pl.simplify(theta.ratio * cos)
+    sin, cos = theta.sin, theta.cos
     rows = {
         "xy": [[0, 0, -1], [-sin, cos, 0], [-cos, -sin, 0]],
         "xz": [[cos, 0, -sin], [0, 1, 0], [-sin, 0, -cos]],

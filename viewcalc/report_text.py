@@ -54,6 +54,7 @@ def _view_lines(sol, lang: str) -> list[str]:
              f"tan θ = {theta.formula} = {exact.text(theta.ratio)}, θ = {theta.degrees:.2f}°"]
     if sol.convention == "cursus":
         lines.append(f"R (§5.4, {label('plane', lang, plane=st.plane)}) = {CURSUS_R[st.plane]}")
+        lines.append(f"sin θ = {exact.text(theta.sin)}, cos θ = {exact.text(theta.cos)}")
     else:
         lines.append(f"n = {conv.formulas['n']} = {vector(view.n)}")
         lines.append(f"u = (up × n)/|up × n| = {vector(view.u)}   (up = (0, 1, 0))")
