@@ -31,7 +31,8 @@ def main() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         table = Path(tmp) / "random1000.csv"
         table.write_text(random_table_csv(1000, seed=1))
-        t_json, out = best_of(viewcalc + ["solve", "--all", "--format", "json", "--table", str(table)])
+        t_json, out = best_of(viewcalc + ["solve", "--all", "--format", "json",
+                                          "--table", str(table)])
         assert len(json.loads(out)) == 1000
     t_text, out = best_of(viewcalc + ["solve", "--all"])
     assert out.count("Student ") >= 24

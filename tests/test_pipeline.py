@@ -18,12 +18,14 @@ def reference(b, h, eye, window, near, far, points):
     """gluLookAt, glFrustum and glViewport written from the OpenGL/GLU man pages, in numpy."""
     eye = np.array(eye, float)
     f = -eye / np.linalg.norm(eye)                 # towards the centre (0, 0, 0)
-    s = np.cross(f, [0, 1, 0]); s /= np.linalg.norm(s)
+    s = np.cross(f, [0, 1, 0])
+    s /= np.linalg.norm(s)
     u = np.cross(s, f)
-    look = np.eye(4); look[0, :3], look[1, :3], look[2, :3] = s, u, -f
+    look = np.eye(4)
+    look[0, :3], look[1, :3], look[2, :3] = s, u, -f
     look[:3, 3] = -look[:3, :3] @ eye
-    l, r, bo, t = window
-    frus = np.array([[2 * near / (r - l), 0, (r + l) / (r - l), 0],
+    lf, r, bo, t = window
+    frus = np.array([[2 * near / (r - lf), 0, (r + lf) / (r - lf), 0],
                      [0, 2 * near / (t - bo), (t + bo) / (t - bo), 0],
                      [0, 0, -(far + near) / (far - near), -2 * far * near / (far - near)],
                      [0, 0, -1, 0]])
@@ -100,7 +102,8 @@ def det3(R):
 @SETTINGS
 @given(students)
 def test_rotation_is_orthonormal_with_the_right_handedness(st):
-    for conv, det in (("opengl", 1), ("cursus", 1 if st.plane == "yz" else -1), ("kijkrichting", -1)):
+    cursus_det = 1 if st.plane == "yz" else -1
+    for conv, det in (("opengl", 1), ("cursus", cursus_det), ("kijkrichting", -1)):
         R = np.asarray(solve(st, conv, exact=False).matrices["R"], float)[:3, :3]
         assert np.allclose(R @ R.T, np.eye(3), atol=1e-12)
         assert det3(R) == pytest.approx(det)
@@ -129,8 +132,8 @@ def test_camera_maps_to_the_vc_origin_and_the_origin_onto_the_negative_z_axis(st
 @given(students)
 def test_vc_nc_is_the_glfrustum_formula(st):
     sol = solve(st, exact=False)
-    l, r, b, t, n, fa = map(float, (st.xwmin, st.xwmax, st.ywmin, st.ywmax, st.near, st.far))
-    ref = reference(st.b, st.h, [1.0, 0, 0], [l, r, b, t], n, fa, {})["VC_NC"]
+    window = [float(v) for v in (st.xwmin, st.xwmax, st.ywmin, st.ywmax)]
+    ref = reference(st.b, st.h, [1.0, 0, 0], window, float(st.near), float(st.far), {})["VC_NC"]
     assert np.allclose(sol.matrices["VC_NC"], ref, rtol=1e-12, atol=1e-12)
 
 

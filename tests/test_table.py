@@ -60,7 +60,8 @@ def row_with(**changes):
 
 
 BAD = [
-    ("missing column", "nr,naam,b,h,x,y,z,xwmin,xwmax,ywmin,ywmax,near\n1,A,1,1,1,1,0,-1,1,-1,1,1\n",
+    ("missing column",
+     "nr,naam,b,h,x,y,z,xwmin,xwmax,ywmin,ywmax,near\n1,A,1,1,1,1,0,-1,1,-1,1,1\n",
      1, None, "ontbrekende kolom.*far"),
     ("misspelt column", HEADER.replace("near", "naer") + "\n" + GOOD + "\n", 1, None,
      "ontbrekende kolom.*near.*onbekend.*naer"),

@@ -87,7 +87,7 @@ def _rows(R) -> tuple:
 
 
 def rotation_opengl(camera, plane: str) -> ViewRotation:
-    """``R`` of ``gluLookAt(camera, 0, (0,1,0))``: rows ``u, v, n`` with ``n = C/|C|`` (§5.4, §5.6.2)."""
+    """``R`` of ``gluLookAt(camera, 0, (0,1,0))``: rows u, v, n with n = C/|C| (§5.4, §5.6.2)."""
     u, v, n = pl.look_at_basis(camera)
     return ViewRotation(pl.rotation_from_basis(u, v, n), u, v, n, theta_of(camera, plane))
 

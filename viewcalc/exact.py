@@ -71,7 +71,7 @@ def latex(value) -> str:
 
 
 def to_float(value) -> float:
-    """A finite float (JSON); raises ValueError for inf, NaN or ``zoo`` rather than emitting them."""
+    """A finite float (JSON); raises ValueError for inf, NaN or ``zoo``, never emits them."""
     try:
         x = float(value)
     except TypeError as exc:  # sympy's complex infinity

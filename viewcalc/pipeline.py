@@ -123,7 +123,8 @@ def perspective(d, s_z, t_z) -> np.ndarray:
 
 
 def normalisation_translation(xwmin, xwmax, ywmin, ywmax) -> np.ndarray:
-    """``T_n = translate(-(xwmax+xwmin)/2, -(ywmax+ywmin)/2, 0)`` (§5.5.2, "eerst een translatie")."""
+    """``T_n = translate(-(xwmax+xwmin)/2, -(ywmax+ywmin)/2, 0)`` (§5.5.2, "eerst een
+    translatie")."""
     return translation(-(xwmax + xwmin) / 2, -(ywmax + ywmin) / 2, 0)
 
 

@@ -60,7 +60,8 @@ def _view_lines(sol, lang: str) -> list[str]:
         lines.append(f"u = (up × n)/|up × n| = {vector(view.u)}   (up = (0, 1, 0))")
         lines.append(f"v = n × u = {vector(view.v)}")
     lines.append("")
-    lines += side_by_side(matrix_lines("T", sol.matrices["T"]), matrix_lines("R", sol.matrices["R"]))
+    lines += side_by_side(matrix_lines("T", sol.matrices["T"]),
+                          matrix_lines("R", sol.matrices["R"]))
     lines.append("")
     lines += matrix_lines("M_WC,VC = R·T", sol.matrices["WC_VC"])
     return lines
@@ -127,7 +128,8 @@ def render(sol, lang: str = "nl") -> str:
     sections = [("step_view", _view_lines(sol, lang)),
                 ("step_persp", _projection_lines(sol)),
                 ("step_norm", _normalisation_lines(sol)),
-                ("step_viewport", matrix_lines(f"M_NC,DC ({st.b} × {st.h})", sol.matrices["NC_DC"])),
+                ("step_viewport",
+                 matrix_lines(f"M_NC,DC ({st.b} × {st.h})", sol.matrices["NC_DC"])),
                 ("step_points", [line for p in sol.points.values()
                                  for line in _point_lines(p, lang) + [""]][:-1]),
                 ("step_closest", [closest_text(sol, lang)])]

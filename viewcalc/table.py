@@ -179,7 +179,7 @@ def parse_table(text: str, source: str = "<tabel>") -> Table:
         raise TableError(source, f"ontbrekende kolom(men) (missing column(s)): "
                                  f"{', '.join(missing)}{hint}", 1)
     students, seen = [], {}
-    for index, record in enumerate(reader):
+    for record in reader:
         row = reader.line_num
         if not any((v or "").strip() for k, v in record.items() if k is not None):
             continue  # blank line
