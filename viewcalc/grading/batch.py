@@ -1,0 +1,168 @@
+"""Grading files: read every submission, grade each on its own, write the feedback atomically.
+
+:func:`grade_files` never stops at a bad submission: a file that cannot be
+read, an unknown student or an unexpected failure becomes an :class:`Outcome`
+with an ``error`` (its class-CSV row says why) and the others go on.
+:func:`write_outputs` writes per graded submission ``<stem>.md``, ``<stem>.json``
+and (optionally) ``<stem>.pdf``, and ``klas.csv`` for the gradebook; every file
+is written to a temporary file beside it and moved into place, so a reader
+never sees half a file.  Submission files are only ever read.
+"""
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from ..sheets import latex as latex_runner
+from ..sheets.content import file_stem
+from ..table import TableError, select_students
+from . import report
+from .compare import Tolerance
+from .grade import Grade, grade
+from .score import Weights
+from .submission import Problem, SubmissionError, read_submissions
+from .texts import label
+
+CLASS_CSV = "klas.csv"
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """One submission's result: a :class:`Grade`, or the ``error`` that stopped it."""
+
+    source: str
+    grade: Grade | None = None
+    error: str | None = None
+    nr: str = ""
+    naam: str = ""
+
+
+def _resolve(sub, table, lang: str):
+    """The submission's student, and its problems plus a name mismatch if any."""
+    if not sub.student:
+        raise SubmissionError(f"{sub.source}: veld 'student' ontbreekt (field 'student' missing)")
+    try:
+        found = select_students(table, [sub.student])
+    except TableError as exc:
+        raise SubmissionError(f"{sub.source}: {exc.message} ({table.source})") from exc
+    if len(found) > 1:
+        raise SubmissionError(f"{sub.source}: '{sub.student}' is dubbelzinnig, geef het nr "
+                              f"(ambiguous, give the nr): {', '.join(s.label for s in found)}")
+    student = found[0]
+    problems = sub.problems
+    if sub.naam and sub.naam.casefold() != student.naam.casefold() and sub.student != sub.naam:
+        problems += (Problem("naam", label("naam_mismatch", lang, given=sub.naam,
+                                           nr=student.nr, naam=student.naam)),)
+    return student, problems
+
+
+def grade_files(paths, table, tol: Tolerance = Tolerance(), weights: Weights = Weights(),
+                lang: str = "nl") -> list[Outcome]:
+    """Every submission in ``paths`` (forms and class sheets) graded against ``table``."""
+    outcomes = []
+    for path in paths:
+        try:
+            subs = read_submissions(Path(path))
+        except SubmissionError as exc:
+            outcomes.append(Outcome(str(path), error=str(exc)))
+            continue
+        for sub in subs:
+            try:
+                student, problems = _resolve(sub, table, lang)
+                result = grade(sub, student, tol, weights)
+                if problems != sub.problems:
+                    result = replace(result, problems=problems)
+                outcomes.append(Outcome(sub.source, grade=result, nr=str(student.nr),
+                                        naam=student.naam))
+            except SubmissionError as exc:
+                outcomes.append(Outcome(sub.source, error=str(exc), nr=sub.student or "",
+                                        naam=sub.naam or ""))
+            except Exception as exc:  # one student's odd data never stops the class
+                outcomes.append(Outcome(sub.source, nr=sub.student or "", naam=sub.naam or "",
+                                        error=f"{sub.source}: interne fout (internal error): "
+                                              f"{type(exc).__name__}: {exc}"))
+    return outcomes
+
+
+# ---------------------------------------------------------------- writing
+def write_atomic(path: Path, data: bytes) -> None:
+    """``data`` into ``path`` via a temporary file in the same directory and ``os.replace``."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
+    try:
+        with os.fdopen(fd, "wb") as out:
+            out.write(data)
+        os.chmod(tmp, 0o644)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def class_csv(outcomes, lang: str = "nl") -> str:
+    """The gradebook CSV: one row per submission, graded or not (then the row says why)."""
+    buf = io.StringIO()
+    writer = csv.writer(buf, lineterminator="\n")
+    writer.writerow(report.class_header())
+    for o in outcomes:
+        writer.writerow(report.class_row(o.grade) if o.grade else
+                        report.error_row(o.nr, o.naam, o.error, lang))
+    return buf.getvalue()
+
+
+def _stems(outcomes) -> list[str | None]:
+    """A unique file stem per graded outcome (``12-Kindt``, ``12-Kindt-2`` for a second one)."""
+    seen: dict = {}
+    out = []
+    for o in outcomes:
+        if o.grade is None:
+            out.append(None)
+            continue
+        stem = file_stem(o.grade.student.nr, o.grade.student.naam)
+        seen[stem] = seen.get(stem, 0) + 1
+        out.append(stem if seen[stem] == 1 else f"{stem}-{seen[stem]}")
+    return out
+
+
+def _pdf(tex_source: str, target: Path) -> str | None:
+    """Typeset one feedback document with the sheets' locked-down runner; an error text or None."""
+    with tempfile.TemporaryDirectory(prefix="viewcalc-grade-") as work:
+        tex = Path(work) / "feedback.tex"
+        tex.write_text(tex_source, encoding="utf-8")
+        result = latex_runner.compile_tex(tex)
+        if not result.ok:
+            return f"{target.name}: LaTeX: " + " | ".join(result.log_lines[:8])
+        latex_runner.publish(result.pdf, target)
+    return None
+
+
+def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -> list[str]:
+    """Feedback files per graded submission and ``klas.csv``; returns the PDF errors, if any.
+
+    Raises :class:`viewcalc.sheets.latex.LatexMissing` when PDFs are asked for
+    and pdflatex is not installed (after the Markdown, JSON and CSV are written).
+    """
+    out_dir = Path(out_dir)
+    jobs = []
+    for o, stem in zip(outcomes, _stems(outcomes)):
+        if o.grade is None:
+            continue
+        write_atomic(out_dir / f"{stem}.md", report.markdown(o.grade, lang).encode("utf-8"))
+        data = json.dumps(report.grade_dict(o.grade, lang), ensure_ascii=False, indent=1,
+                          allow_nan=False)
+        write_atomic(out_dir / f"{stem}.json", (data + "\n").encode("utf-8"))
+        if pdf:
+            jobs.append((report.latex(o.grade, lang), out_dir / f"{stem}.pdf"))
+    write_atomic(out_dir / CLASS_CSV, class_csv(outcomes, lang).encode("utf-8"))
+    if not jobs:
+        return []
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        errors = list(pool.map(lambda job: _pdf(*job), jobs))
+    return [e for e in errors if e]

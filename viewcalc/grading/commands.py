@@ -1,0 +1,101 @@
+"""``viewcalc form`` and ``viewcalc grade``: arguments in, files and a summary out.
+
+Exit codes (as :mod:`viewcalc.cli`): 0 everything done; 2 bad input (a
+submission that could not be graded, a bad weights file, a PDF that cannot be
+read) — the other submissions are still graded and written; 3 pdflatex missing.
+"""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+from ..sheets.content import file_stem
+from ..sheets.latex import LatexMissing
+from . import batch, report
+from .compare import Tolerance
+from .extract import ExtractError, find_answers, pdf_text
+from .form import class_sheet_text, form_text
+from .score import Weights, WeightsError, read_weights
+from .texts import label
+
+
+def _fail(message: str) -> int:
+    print(f"viewcalc: {message}", file=sys.stderr)
+    return 2
+
+
+def run_form(args, students) -> int:
+    """Blank forms (one per student), a class sheet (``--format csv``) or a draft from a PDF."""
+    if args.format == "csv":
+        text = class_sheet_text(students)
+        return _emit(text, args.out)
+    if args.from_pdf:
+        if len(students) != 1:
+            return _fail("--from: kies precies één student met --student "
+                         "(choose exactly one student with --student)")
+        try:
+            found, missing = find_answers(pdf_text(Path(args.from_pdf)))
+        except ExtractError as exc:
+            return _fail(str(exc))
+        print(label("not_found", args.lang, items=", ".join(missing)) if missing
+              else label("all_found", args.lang), file=sys.stderr)
+        return _emit(form_text(students[0], args.lang, found, missing), args.out)
+    if len(students) == 1:
+        return _emit(form_text(students[0], args.lang), args.out)
+    if not args.out:
+        return _fail("meerdere studenten: geef --out MAP (several students: give --out DIR)")
+    for st in students:
+        batch.write_atomic(Path(args.out) / f"{file_stem(st.nr, st.naam)}.yaml",
+                           form_text(st, args.lang).encode("utf-8"))
+    return 0
+
+
+def _emit(text: str, out: str | None) -> int:
+    if out:
+        batch.write_atomic(Path(out), text.encode("utf-8"))
+    else:
+        sys.stdout.write(text)
+    return 0
+
+
+def run_grade(args, table) -> int:
+    """Grade every submission; feedback into ``--out``; a summary (text or JSON) on stdout."""
+    try:
+        weights = read_weights(Path(args.weights)) if args.weights else Weights()
+    except WeightsError as exc:
+        return _fail(str(exc))
+    tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
+    outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
+    for o in outcomes:
+        if o.error:
+            print(f"viewcalc: {o.error}", file=sys.stderr)
+    status = 2 if any(o.error for o in outcomes) else 0
+    if args.out:
+        try:
+            for error in batch.write_outputs(outcomes, Path(args.out), args.lang,
+                                             pdf=not args.no_pdf):
+                print(f"viewcalc: {error}", file=sys.stderr)
+                status = max(status, 1)
+        except LatexMissing as exc:
+            print(f"viewcalc: {exc}", file=sys.stderr)
+            return 3
+    if args.format == "json":
+        data = [report.grade_dict(o.grade, args.lang) if o.grade else
+                {"source": o.source, "error": o.error} for o in outcomes]
+        sys.stdout.write(json.dumps(data, ensure_ascii=False, indent=1, allow_nan=False) + "\n")
+    elif args.out:
+        for o in outcomes:
+            sys.stdout.write(_summary(o) + "\n")
+    else:
+        for o in outcomes:
+            sys.stdout.write(report.markdown(o.grade, args.lang) + "\n" if o.grade
+                             else f"{o.source}: {o.error}\n")
+    return status
+
+
+def _summary(o) -> str:
+    if o.grade is None:
+        return f"{o.source}: {o.error}"
+    g = o.grade
+    return f"{report.student_label(g.student)}: {g.score:g}/{g.max:g} ({g.convention})"

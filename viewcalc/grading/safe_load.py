@@ -1,0 +1,153 @@
+"""Reading untrusted YAML and JSON with bounds: size, nesting depth, node count, no aliases.
+
+A submission is written by a student, so its file is treated as hostile:
+
+- the file may be at most :data:`MAX_BYTES` long;
+- YAML goes through ``yaml.SafeLoader`` (no Python objects) extended to refuse
+  aliases (``*ref``; the "billion laughs" bomb and ``<<`` merges are built from
+  them), nesting deeper than :data:`MAX_DEPTH` and more than :data:`MAX_NODES`
+  nodes;
+- YAML and JSON numbers stay text (``"0.5571"``, ``"1e999999"``), so the one
+  bounded number parser (:mod:`.numbers_text`) decides what a number is; JSON's
+  ``NaN``/``Infinity`` are refused.
+
+Every refusal is a :class:`LoadError` with a message in Dutch and English.
+"""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import yaml
+
+MAX_BYTES = 256 * 1024   # a filled-in form is about 4 kB
+MAX_DEPTH = 8            # form → points → P1 → NC → list: 5 levels
+MAX_NODES = 5000         # a full form has about 250 nodes
+
+
+class LoadError(ValueError):
+    """A file that is refused before any grading; ``str(e)`` names the file."""
+
+    def __init__(self, source: str, message: str):
+        self.source, self.message = source, message
+        super().__init__(f"{source}: {message}")
+
+
+class _BoundedLoader(yaml.SafeLoader):
+    """SafeLoader without aliases, with a depth and a node budget; scalars stay text."""
+
+    def __init__(self, stream):
+        super().__init__(stream)
+        self._depth = 0
+        self._nodes = 0
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise yaml.YAMLError(
+                f"regel {event.start_mark.line + 1}: verwijzingen (aliassen '*{event.anchor}') "
+                "zijn niet toegestaan (aliases are not allowed)")
+        self._nodes += 1
+        if self._nodes > MAX_NODES:
+            raise yaml.YAMLError(f"meer dan {MAX_NODES} elementen (more than {MAX_NODES} nodes)")
+        self._depth += 1
+        try:
+            if self._depth > MAX_DEPTH:
+                raise yaml.YAMLError(f"dieper genest dan {MAX_DEPTH} niveaus "
+                                     f"(nested deeper than {MAX_DEPTH} levels)")
+            return super().compose_node(parent, index)
+        finally:
+            self._depth -= 1
+
+
+def _scalar_text(loader, node):
+    return loader.construct_scalar(node)
+
+
+for _tag in ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
+             "tag:yaml.org,2002:timestamp"):
+    _BoundedLoader.add_constructor(_tag, _scalar_text)
+
+
+def read_bounded(path: Path, limit: int = MAX_BYTES) -> str:
+    """The file's text (UTF-8, BOM dropped), refused above ``limit`` bytes."""
+    try:
+        with open(path, "rb") as fh:
+            raw = fh.read(limit + 1)
+    except OSError as exc:
+        raise LoadError(str(path), f"kan het bestand niet lezen (cannot read the file): "
+                                   f"{exc.strerror or exc}") from exc
+    if len(raw) > limit:
+        raise LoadError(str(path), f"bestand groter dan {limit // 1024} kB "
+                                   f"(file larger than {limit // 1024} kB)")
+    try:
+        return raw.decode("utf-8").lstrip("\ufeff")
+    except UnicodeDecodeError as exc:
+        raise LoadError(str(path), f"geen UTF-8-tekst (not UTF-8 text): byte {exc.start}") from exc
+
+
+def load_yaml(text: str, source: str):
+    """One YAML document, bounded as described above."""
+    if len(text) > MAX_BYTES:
+        raise LoadError(source, f"tekst groter dan {MAX_BYTES // 1024} kB (text too large)")
+    loader = _BoundedLoader(text)
+    try:
+        return loader.get_single_data()
+    except yaml.YAMLError as exc:
+        raise LoadError(source, f"ongeldige YAML (invalid YAML): {_yaml_message(exc)}") from exc
+    finally:
+        loader.dispose()
+
+
+def _yaml_message(exc: yaml.YAMLError) -> str:
+    if isinstance(exc, yaml.MarkedYAMLError) and exc.problem:
+        line = exc.problem_mark.line + 1 if exc.problem_mark else "?"
+        return f"regel (line) {line}: {exc.problem}"
+    return str(exc)
+
+
+def json_depth(text: str) -> int:
+    """The deepest ``[``/``{`` nesting of JSON text, strings skipped (checked before parsing)."""
+    depth = deepest = 0
+    in_string = escaped = False
+    for c in text:
+        if in_string:
+            if escaped:
+                escaped = False
+            elif c == "\\":
+                escaped = True
+            elif c == '"':
+                in_string = False
+        elif c == '"':
+            in_string = True
+        elif c in "[{":
+            depth += 1
+            deepest = max(deepest, depth)
+        elif c in "]}":
+            depth -= 1
+    return deepest
+
+
+def _no_constant(name):
+    raise ValueError(f"{name} is geen getal (not a number)")
+
+
+def load_json(text: str, source: str):
+    """JSON with the same bounds: size, depth; numbers kept as text; NaN/Infinity refused."""
+    if len(text) > MAX_BYTES:
+        raise LoadError(source, f"tekst groter dan {MAX_BYTES // 1024} kB (text too large)")
+    if json_depth(text) > MAX_DEPTH:
+        raise LoadError(source, f"dieper genest dan {MAX_DEPTH} niveaus "
+                                f"(nested deeper than {MAX_DEPTH} levels)")
+    try:
+        return json.loads(text, parse_int=str, parse_float=str, parse_constant=_no_constant)
+    except ValueError as exc:
+        raise LoadError(source, f"ongeldige JSON (invalid JSON): {exc}") from exc
+
+
+def load_document(path: Path):
+    """A ``.json`` file as JSON, anything else as YAML (JSON is YAML too, but slower)."""
+    text = read_bounded(path)
+    if path.suffix.lower() == ".json":
+        return load_json(text, str(path))
+    return load_yaml(text, str(path))
