@@ -15,7 +15,7 @@ APT_PACKAGES=(
   xvfb xauth xdotool                         # a real GLUT window on a virtual screen (tests)
   texlive-latex-recommended texlive-lang-european
   texlive-fonts-recommended latexmk          # the answer sheets
-  poppler-utils                              # pdftotext / pdftoppm (tests)
+  poppler-utils imagemagick                  # pdftotext, pdftoppm; import (window screenshots in tests)
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }

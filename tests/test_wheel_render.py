@@ -1,0 +1,371 @@
+"""Offscreen frames of the wheel (OSMesa, in one server process), checked on their pixels.
+
+Where a thing must appear is computed with the pure matrices of viewcalc.wheel.camera
+and viewcalc.wheel.transforms; the first test checks those equal GL's own.
+"""
+import subprocess
+import sys
+from collections import deque
+from dataclasses import replace
+
+import numpy as np
+import pytest
+
+from viewcalc.wheel import geometry as geo, keymap
+from viewcalc.wheel.camera import project_dc, projection_mat, view_mat
+from viewcalc.wheel.state import SceneState
+from viewcalc.wheel.transforms import control_points_wc
+
+W, H = 320, 240
+FRONT = replace(SceneState(), projection="o", eye_wc=(0.0, 0.0, 10.0))  # looking down -z
+
+
+@pytest.fixture(scope="module")
+def server():
+    from viewcalc.wheel.offscreen import FrameServer
+
+    with FrameServer() as s:
+        yield s
+
+
+def frame(server, state, keys="", w=W, h=H):
+    return server.frame(keymap.prepare(state, keymap.parse_keys(keys), 0.0), w, h)[..., :3].astype(int)
+
+
+# --------------------------------------------------------------- probes (run in the server)
+def probe_matrices(renderer, state, w, h):
+    import OpenGL.GL as gl
+
+    renderer.frame(state, w, h)
+    return (np.array(gl.glGetDoublev(gl.GL_PROJECTION_MATRIX)).T,
+            np.array(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)).T)
+
+
+def _gl_snapshot():
+    import OpenGL.GL as gl
+
+    enables = [gl.GL_LIGHTING, gl.GL_DEPTH_TEST, gl.GL_BLEND, gl.GL_FOG, gl.GL_TEXTURE_2D,
+               gl.GL_CLIP_PLANE0, gl.GL_LIGHT0, gl.GL_LIGHT3, gl.GL_NORMALIZE, gl.GL_AUTO_NORMAL,
+               gl.GL_MAP2_VERTEX_3, gl.GL_CULL_FACE]
+    return {
+        "enabled": [bool(gl.glIsEnabled(e)) for e in enables],
+        "matrix_mode": int(gl.glGetIntegerv(gl.GL_MATRIX_MODE)),
+        "modelview": np.array(gl.glGetDoublev(gl.GL_MODELVIEW_MATRIX)).tolist(),
+        "projection": np.array(gl.glGetDoublev(gl.GL_PROJECTION_MATRIX)).tolist(),
+        "viewport": list(gl.glGetIntegerv(gl.GL_VIEWPORT)),
+        "depth_mask": bool(gl.glGetBooleanv(gl.GL_DEPTH_WRITEMASK)),
+        "colour": list(gl.glGetFloatv(gl.GL_CURRENT_COLOR)),
+        "shade_model": int(gl.glGetIntegerv(gl.GL_SHADE_MODEL)),
+        "front_face": int(gl.glGetIntegerv(gl.GL_FRONT_FACE)),
+        "texture": int(gl.glGetIntegerv(gl.GL_TEXTURE_BINDING_2D)),
+        "point_size": float(gl.glGetFloatv(gl.GL_POINT_SIZE)),
+        "clear_colour": list(gl.glGetFloatv(gl.GL_COLOR_CLEAR_VALUE)),
+        "stack_depth": int(gl.glGetIntegerv(gl.GL_MODELVIEW_STACK_DEPTH)),
+    }
+
+
+def probe_contract(renderer, state, camera, w, h):
+    """draw_kermis under a caller's own camera and state, as the answer sheets call it."""
+    import OpenGL.GL as gl
+    import OpenGL.GLU as glu
+
+    eye, window, near, far = camera
+    renderer.ctx.resize(w, h)
+    gl.glViewport(0, 0, w, h)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glFrustum(*window, near, far)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(*eye, 0, 0, 0, 0, 1, 0)
+    gl.glMatrixMode(gl.GL_PROJECTION)      # a caller may leave any matrix mode
+    gl.glClearColor(1, 1, 1, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    gl.glDisable(gl.GL_DEPTH_TEST)
+    gl.glColor3f(0.2, 0.4, 0.6)
+    before = _gl_snapshot()
+    renderer.app.kermis.draw_kermis(state)
+    after = _gl_snapshot()
+    return before, after, renderer.ctx.read_rgba()[..., :3]
+
+
+def probe_menu(renderer, item_ids, w, h):
+    """Choose menu items through the app's menu callback, then draw."""
+    renderer.app.state = SceneState()
+    for item in item_ids:
+        renderer.app.on_menu(item)
+    state = renderer.app.state
+    return state, renderer.frame(state, w, h)[..., :3].astype(int)
+
+
+# --------------------------------------------------------------- helpers
+def at(img, point):
+    """The pixel nearest to a projected (col, row)."""
+    col, row = np.round(point).astype(int)
+    return img[row, col]
+
+
+def diff_mask(a, b, threshold=12):
+    return np.abs(a - b).sum(-1) > threshold
+
+
+def components(mask):
+    """Connected regions (4-neighbour) of a boolean mask, as a list of pixel counts."""
+    seen = np.zeros_like(mask)
+    sizes = []
+    for r, c in zip(*np.nonzero(mask)):
+        if seen[r, c]:
+            continue
+        seen[r, c] = True
+        queue, size = deque([(r, c)]), 0
+        while queue:
+            y, x = queue.popleft()
+            size += 1
+            for ny, nx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
+                if 0 <= ny < mask.shape[0] and 0 <= nx < mask.shape[1] and mask[ny, nx] and not seen[ny, nx]:
+                    seen[ny, nx] = True
+                    queue.append((ny, nx))
+        sizes.append(size)
+    return sizes
+
+
+def mc_to_wc(state, points_mc, wheel=0):
+    offset = np.array(geo.wheel_offset_mc(wheel))
+    return (np.asarray(points_mc, dtype=float) + offset) * state.radius
+
+
+# --------------------------------------------------------------- GL agrees with the pure matrices
+@pytest.mark.parametrize("kind,size", [("o", (W, H)), ("p", (W, H)), ("f", (W, H)), ("p", (200, 300))])
+def test_gl_matrices_are_the_pure_ones(server, kind, size):
+    state = replace(SceneState(), projection=kind)
+    proj, model = server.call("test_wheel_render:probe_matrices", state, *size)
+    assert np.allclose(proj, projection_mat(state, size[0] / size[1]), rtol=1e-6, atol=1e-7)
+    assert np.allclose(model, view_mat(state.eye_wc), rtol=1e-6, atol=1e-6)
+
+
+# --------------------------------------------------------------- the contract for the answer sheets
+STUDENT_CAMERAS = [  # (eye, (xwmin, xwmax, ywmin, ywmax), near, far) from the assignment's table
+    ((5.0, 3.0, 0.0), (-2.0, 3.0, -1.5, 2.5), 2.0, 15.0),
+    ((4.0, 0.0, 5.0), (-1.5, 3.5, -1.0, 2.0), 2.0, 12.0),
+    ((0.0, 2.0, 5.0), (-1.5, 2.5, -2.0, 2.0), 1.0, 12.0),
+    ((5.0, 0.0, 4.0), (-1.5, 4.5, -1.0, 2.0), 4.0, 15.0),
+]
+
+
+@pytest.mark.parametrize("camera", STUDENT_CAMERAS)
+def test_draw_kermis_keeps_the_callers_state_and_fits_student_cameras(server, camera):
+    state = keymap.prepare(SceneState(), ["t", "f", "m", "c", "d", "j", "k"], 0.0)
+    before, after, img = server.call("test_wheel_render:probe_contract", state, camera, W, H)
+    assert after == before
+    drawn = (img != 255).any(-1)
+    assert 0.10 < drawn.mean() < 0.98, "the wheel is visible in a student's window, not all of it"
+    # the origin (the wheel's axle) is inside the student's view
+    eye, (l, r, b, t), near, far = camera
+    vc = view_mat(eye) @ [0, 0, 0, 1]
+    x_near, y_near = near * vc[0] / -vc[2], near * vc[1] / -vc[2]
+    assert l < x_near < r and b < y_near < t
+
+
+# --------------------------------------------------------------- lights
+def _lit(server, keys):
+    return frame(server, SceneState(), "A B C D " + keys)
+
+
+def test_each_light_changes_the_image_as_its_colour_predicts(server):
+    dark = _lit(server, "")
+    sky = (dark == dark[0, 0]).all(-1)
+    assert dark[~sky].mean() < 25, "with every light off only the low global ambient remains"
+    # a: white ambient brightens everything that is drawn, in all three channels
+    amb = _lit(server, "a")
+    d = (amb - dark)[~sky]
+    assert (d.mean(0) > 8).all()
+    assert (amb[sky] == dark[sky]).all(), "lights do not change the sky"
+    # b: diffuse green-blue light: green and blue rise, red hardly
+    dif = _lit(server, "b") - dark
+    changed = dif.sum(-1) > 30
+    r, g, b = dif[changed].mean(0)
+    assert changed.sum() > 1000 and g > 2.5 * r and b > 2.5 * r
+    # c: red specular highlights: some pixels get much redder, not greener or bluer
+    spec = _lit(server, "c") - dark
+    red = (spec[..., 0] > 60) & (spec[..., 0] > 2 * spec[..., 1]) & (spec[..., 0] > 2 * spec[..., 2])
+    assert red.sum() > 30
+    assert (_lit(server, "c C") == dark).all(), "and they go with the light"
+    # d: yellow spot: red and green rise, blue does not
+    spot = _lit(server, "d") - dark
+    lit = spot.sum(-1) > 60
+    r, g, b = spot[lit].mean(0)
+    assert lit.sum() > 300 and r > 3 * b and g > 3 * b
+
+
+def _spot_centre(server, keys):
+    base = _lit(server, "a " + keys)
+    img = _lit(server, "a d " + keys)
+    weight = np.clip((img - base)[..., :2].sum(-1) - 40, 0, None).astype(float)
+    rows = np.arange(img.shape[0])[:, None]
+    return (weight * rows).sum() / weight.sum(), weight.sum()
+
+
+def test_the_spot_moves_with_h_and_H(server):
+    middle, w0 = _spot_centre(server, "")
+    higher, w1 = _spot_centre(server, "H " * 6)
+    lower, w2 = _spot_centre(server, "h " * 6)
+    assert min(w0, w1, w2) > 0
+    assert higher < middle - 5 and lower > middle + 5  # rows count downwards
+    # it moves about as far as the spot's aim point on the front disc
+    s = SceneState()
+    aims = project_dc(s, mc_to_wc(s, [(0, 0.6, geo.DISC_Z_MC), (0, -0.6, geo.DISC_Z_MC)]), W, H)
+    expected = aims[1, 1] - aims[0, 1]
+    assert 0.4 * expected < lower - higher < 1.6 * expected
+
+
+# --------------------------------------------------------------- glass
+def test_glass_shows_the_spokes_behind_a_disc(server):
+    state = replace(FRONT, cabins=6)
+    w = h = 400
+    spoke = [(r, 0.0, geo.SPOKE_Z_MC) for r in np.linspace(0.2, 0.4, 5)]      # spoke at 0°
+    gap = [(r * np.cos(np.radians(30)), r * np.sin(np.radians(30)), geo.SPOKE_Z_MC)
+           for r in np.linspace(0.2, 0.4, 5)]                                  # between spokes
+    p_spoke = project_dc(state, mc_to_wc(state, spoke), w, h)
+    p_gap = project_dc(state, mc_to_wc(state, gap), w, h)
+
+    def contrast(img):
+        a = np.median([at(img, p) for p in p_spoke], axis=0)
+        b = np.median([at(img, p) for p in p_gap], axis=0)
+        return np.abs(a - b).sum()
+
+    opaque, clear = frame(server, state, "", w, h), frame(server, state, "f", w, h)
+    assert contrast(opaque) < 12, "an opaque disc hides the spokes"
+    assert contrast(clear) > 40, "through the glass the spokes show"
+
+
+# --------------------------------------------------------------- n and fog
+def _haze(img, mask, fog_colour):
+    return np.abs(img[mask] - fog_colour).sum(-1).mean()
+
+
+def test_n_adds_wheels_and_fog_hazes_the_rear_one(server):
+    s = SceneState()
+    one, two, three = (frame(server, s, "n " * k) for k in range(3))
+    for before, after, wheel in ((one, two, 1), (two, three, 2)):
+        added = diff_mask(before, after)
+        assert added.sum() > 800
+        rows, cols = np.nonzero(added)
+        centre = project_dc(s, mc_to_wc(s, [(0, -0.3, 0)], wheel), W, H)[0]
+        assert abs(cols.mean() - centre[0]) < 40 and abs(rows.mean() - centre[1]) < 40
+    rear = diff_mask(one, two)
+    front = diff_mask(one, frame(server, replace(s, wheel_angle_deg=30.0))) & ~rear
+    fog_colour = np.round(np.array(s.background) * 255)
+    for keys in ("m", "M"):
+        fogged = frame(server, s, "n " + keys)
+        ratio_rear = _haze(fogged, rear, fog_colour) / _haze(two, rear, fog_colour)
+        ratio_front = _haze(fogged, front, fog_colour) / _haze(two, front, fog_colour)
+        assert ratio_rear < ratio_front < 1.0, keys
+
+
+# --------------------------------------------------------------- control points
+def _colour_mask(img, colour):
+    return (np.abs(img - np.array(colour) * 255) < 30).all(-1)
+
+
+def test_k_shows_the_control_points_where_they_project(server):
+    state = replace(SceneState(), cabins=4)
+    plain, shown = frame(server, state), frame(server, state, "k")
+    assert not _colour_mask(plain, (1, 0, 1)).any() and not _colour_mask(plain, (0, 1, 1)).any()
+    cps = control_points_wc(state)
+    for part, colour in (("kuipje", (1, 0, 1)), ("dak", (0, 1, 1))):
+        mask = _colour_mask(shown, colour)
+        pts = project_dc(state, cps[part], W, H)
+        inside = (pts[:, 0] > 3) & (pts[:, 0] < W - 3) & (pts[:, 1] > 3) & (pts[:, 1] < H - 3)
+        assert inside.sum() > 50
+        found = [mask[int(r) - 2:int(r) + 3, int(c) - 2:int(c) + 3].any() for c, r in pts[inside]]
+        assert np.mean(found) > 0.9, part
+        # and every point of that colour is near a control point
+        rows, cols = np.nonzero(mask)
+        nearest = np.min(np.hypot(cols[:, None] + 0.5 - pts[None, :, 0], rows[:, None] + 0.5 - pts[None, :, 1]), 1)
+        assert np.percentile(nearest, 99) < 4.5, part
+    # the cone roof has no control points
+    cone = frame(server, replace(state, roof="kegel"), "k")
+    assert not _colour_mask(cone, (0, 1, 1)).any() and _colour_mask(cone, (1, 0, 1)).any()
+
+
+def test_the_menu_callback_changes_the_materials(server):
+    state, img = server.call("test_wheel_render:probe_menu", [2, 3, 6], W, H)  # witachtig, chroom, lila
+    assert (state.tub_material, state.bar_material, state.roof_material) == ("witachtig", "chroom", "lila")
+    assert (img == frame(server, state)).all()
+    default = frame(server, SceneState())
+    r, g, b = (img - default).transpose(2, 0, 1)
+    assert ((b > 40) & (r < b)).sum() > 100, "the roofs turn lilac"
+
+
+# --------------------------------------------------------------- cabins, textures, shading, wire
+@pytest.mark.parametrize("cabins", [3, 5, 8])
+def test_the_number_of_cabins_follows_z(server, cabins):
+    state = replace(FRONT, cabins=cabins, roof_material="lila", lights=(True, False, False, False))
+    img = frame(server, state, "f", 400, 400)
+    r, g, b = img[..., 0], img[..., 1], img[..., 2]
+    lila = (b > g + 40) & (r > g + 15) & (b > r)
+    # a spoke in front of a roof cuts it in two: close gaps of a few pixels first
+    closed = lila.copy()
+    for shift in range(1, 4):
+        for axis in (0, 1):
+            closed |= np.roll(lila, shift, axis) | np.roll(lila, -shift, axis)
+    roofs = [size for size in components(closed) if size > 40]
+    assert len(roofs) == cabins
+
+
+def test_textures_change_the_ground(server):
+    s = SceneState()
+    patch_wc = mc_to_wc(s, [(x, geo.GROUND_Y_MC, z) for x in (-1.5, -1.0) for z in (1.2, 1.8)])
+    cols, rows = project_dc(s, patch_wc, W, H).T
+    box = (slice(int(rows.min()), int(rows.max())), slice(int(cols.min()), int(cols.max())))
+    plain, textured = frame(server, s)[box], frame(server, s, "t")[box]
+    assert plain.size > 300
+    assert textured.sum(-1).std() > 3 * plain.sum(-1).std(), "cobblestones: light and dark stones"
+    assert abs(textured.mean() - plain.mean()) > 20
+
+
+def test_shading_wire_axes_and_projections_change_the_picture(server):
+    s = SceneState()
+    smooth = frame(server, s)
+    assert diff_mask(smooth, frame(server, s, "s")).sum() > 300
+    wire = frame(server, s, "l f")
+    sky = smooth[0, 0]
+    assert (wire == sky).all(-1).sum() > (frame(server, s, "f") == sky).all(-1).sum() + 500
+    axes = frame(server, s, "j")
+    x_end = project_dc(s, [(1.5 * s.radius, 0, 0)], W, H)[0]
+    red = (axes[..., 0] > 200) & (axes[..., 1] < 60) & (axes[..., 2] < 60)
+    assert red[int(x_end[1]) - 3:int(x_end[1]) + 4, int(x_end[0]) - 3:int(x_end[0]) + 4].any()
+    images = [frame(server, replace(s, projection=k)) for k in "opf"]
+    assert diff_mask(images[0], images[1]).sum() > 1000 and diff_mask(images[1], images[2]).sum() > 1000
+
+
+# --------------------------------------------------------------- the command line
+def run_cli(*argv, cwd=None):
+    return subprocess.run([sys.executable, "-m", "viewcalc", "wheel", *argv],
+                          capture_output=True, text=True, cwd=cwd, timeout=120)
+
+
+def test_offscreen_cli_writes_a_deterministic_png(server, tmp_path):
+    from PIL import Image
+
+    keys = "a b c d g t f"
+    out = [tmp_path / "a.png", tmp_path / "b.png"]
+    for path in out:
+        result = run_cli("--offscreen", str(path), "--size", "160x120", "--keys", keys, "--time", "2.5", "-z5")
+        assert result.returncode == 0, result.stderr
+    a, b = (np.asarray(Image.open(p)) for p in out)
+    assert a.shape == (120, 160, 3) and (a == b).all()
+    state = keymap.prepare(replace(SceneState(), cabins=5), keymap.parse_keys(keys), 2.5)
+    assert state.wheel_angle_deg == pytest.approx(50.0)
+    assert (server.frame(state, 160, 120)[..., :3] == a).all(), "the CLI draws what the library draws"
+    assert list(tmp_path.iterdir()) == sorted(out) or set(tmp_path.iterdir()) == set(out)
+
+
+def test_cli_rejects_bad_input_and_writes_nothing(tmp_path):
+    target = tmp_path / "x.png"
+    for argv in (["--keys", "a ?"], ["--size", "80"], ["--size", "0x10"], ["-z", "0"], ["--time", "-1"]):
+        result = run_cli("--offscreen", str(target), *argv)
+        assert result.returncode == 2 and "viewcalc wheel:" in result.stderr, argv
+    assert not any(tmp_path.iterdir())
+    result = run_cli("--keys-help", "--lang", "en")
+    assert result.returncode == 0 and "the discs become glass" in result.stdout

@@ -1,0 +1,129 @@
+"""The real GLUT window of `viewcalc wheel` on a virtual screen (Xvfb), driven with xdotool."""
+import io
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+TOOLS = ("Xvfb", "xdotool", "import")
+
+
+@pytest.fixture(scope="module")
+def display():
+    missing = [t for t in TOOLS if shutil.which(t) is None]
+    if missing:
+        pytest.skip(f"missing {missing}: apt-get install xvfb xdotool imagemagick")
+    read, write = os.pipe()
+    # -displayfd: Xvfb picks a free display number itself and writes it to the pipe
+    xvfb = subprocess.Popen(["Xvfb", "-displayfd", str(write), "-screen", "0", "640x480x24",
+                             "-nolisten", "tcp"], pass_fds=(write,), stderr=subprocess.DEVNULL)
+    os.close(write)
+    with os.fdopen(read) as fh:
+        number = fh.readline().strip()
+    assert number, "Xvfb did not start"
+    yield f":{number}"
+    xvfb.terminate()
+    xvfb.wait(10)
+
+
+def x(display, *argv, check=True):
+    return subprocess.run(argv, env=dict(os.environ, DISPLAY=display), capture_output=True,
+                          timeout=30, check=check)
+
+
+def start(display, *argv):
+    proc = subprocess.Popen([sys.executable, "-m", "viewcalc", "wheel", "--size", "320x240",
+                             "--verbose", *argv], env=dict(os.environ, DISPLAY=display),
+                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    found = x(display, "xdotool", "search", "--sync", "--name", "^reuzenrad$", check=False)
+    assert found.returncode == 0, proc.stderr.read() if proc.poll() is not None else "no window"
+    return proc, found.stdout.split()[0].decode()
+
+
+def screenshot(display, window):
+    from PIL import Image
+
+    png = x(display, "import", "-window", window, "png:-").stdout
+    return np.asarray(Image.open(io.BytesIO(png)).convert("RGB")).astype(int)
+
+
+def keys(display, window, *names):
+    for name in names:
+        x(display, "xdotool", "key", "--window", window, name, check=False)  # the last may close it
+        time.sleep(0.15)
+
+
+def wait_for_change(display, window, before, timeout=5.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        now = screenshot(display, window)
+        if now.shape == before.shape and (np.abs(now - before).sum(-1) > 30).sum() > 200:
+            return now
+        time.sleep(0.2)
+    raise AssertionError("the window did not change")
+
+
+def test_window_draws_takes_keys_and_quits_with_q(display):
+    proc, window = start(display, "-z5")
+    try:
+        time.sleep(1.0)
+        first = screenshot(display, window)
+        assert first.shape[0] >= 230 and first.shape[1] >= 310  # 320×240, less a border pixel
+        sky = (first == first[0, 0]).all(-1)
+        assert 0.2 < sky.mean() < 0.9, "sky and a wheel on its ground"
+        keys(display, window, "t")          # textures: the ground changes
+        textured = wait_for_change(display, window, first)
+        keys(display, window, "g")          # the wheel turns: the picture keeps changing
+        wait_for_change(display, window, textured)
+        keys(display, window, "a", "f", "n", "q")
+        out, err = proc.communicate(timeout=20)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0, err
+    lines = out.splitlines()
+    assert lines[:4] == ["t: texturen op kuipjes, daken en grond aan/uit", "g: het rad draait aan/uit",
+                         "a: lichtbron 0 (ambient, wit) aan",
+                         "f: de schijven worden glas (doorzichtig) aan/uit"]
+    assert lines[-2:] == ["q: stoppen", "einde"]
+
+
+def test_right_button_opens_the_material_menu(display):
+    proc, window = start(display)
+    try:
+        time.sleep(1.0)
+        x(display, "xdotool", "mousemove", "--window", window, "40", "30")
+        before = screenshot(display, "root")
+        x(display, "xdotool", "mousedown", "3")
+        time.sleep(0.5)
+        shown = screenshot(display, "root")
+        x(display, "xdotool", "mouseup", "3")
+        time.sleep(0.5)
+        # the pop-up (three submenus: kuipje, stangen, dak) opens below and right of the pointer
+        menu = np.abs(shown - before).sum(-1)[30:100, 40:120] > 60
+        assert menu.mean() > 0.3
+        keys(display, window, "q")
+        proc.communicate(timeout=20)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0
+
+
+def test_escape_quits(display):
+    proc, window = start(display, "--projection", "f", "--lang", "en", "--fps")
+    try:
+        time.sleep(2.5)                     # --fps reports every 2 s
+        keys(display, window, "Escape")
+        out, err = proc.communicate(timeout=20)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0, err
+    assert "Esc: quit" in out and out.rstrip().endswith("end")
+    fps = [float(line.split()[1]) for line in out.splitlines() if line.startswith("fps:")]
+    assert fps and fps[0] > 5

@@ -1,0 +1,74 @@
+"""The program's callbacks (§2.6–2.7), independent of how the window is made.
+
+:class:`WheelApp` holds the scene state and a :class:`~.scene.Kermis`; GLUT
+(:mod:`.window`) or an offscreen context (:mod:`.offscreen`) calls its
+``on_reshape``, ``on_display``, ``on_key``, ``on_timer`` and ``on_menu``.
+"""
+from __future__ import annotations
+
+import OpenGL.GL as gl
+import OpenGL.GLU as glu
+
+from . import keymap
+from .actions import set_material
+from .camera import projection_call
+from .materials import menu_items
+from .scene import Kermis
+from .state import SceneState, advance
+
+
+class WheelApp:
+    def __init__(self, state: SceneState, *, log=None, lang: str = "nl"):
+        self.state = state
+        self.size = (1, 1)
+        self.frames = 0
+        self._log = log          # a callable for one line per key (--verbose), or None
+        self._lang = lang
+        self.kermis = Kermis()   # needs the current context
+        self._menu = {item_id: (part, choice) for item_id, part, choice in menu_items()}
+
+    def on_reshape(self, width: int, height: int) -> None:
+        """raam: viewport over the whole window, projection for its aspect (no distortion)."""
+        self.size = (width, max(height, 1))
+        gl.glViewport(0, 0, width, self.size[1])
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        name, args = projection_call(self.state, width / self.size[1])
+        (getattr(glu, name, None) or getattr(gl, name))(*args)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+
+    def on_display(self) -> None:
+        """teken: clear, the eye (gluLookAt at the origin), the kermis."""
+        gl.glClearColor(*self.state.background, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        glu.gluLookAt(*self.state.eye_wc, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+        self.kermis.draw_kermis(self.state)
+        self.frames += 1
+
+    def on_key(self, key: str) -> bool:
+        """toets: apply the key's action; False means quit, unknown keys are ignored."""
+        entry = keymap.BY_KEY.get(key)
+        if entry is None:
+            return True
+        if self._log:
+            self._log(f"{'Esc' if key == keymap.ESC else key}: {entry.nl if self._lang == 'nl' else entry.en}")
+        if entry.action == keymap.QUIT:
+            return False
+        self.state = keymap.apply_key(self.state, key)
+        return True
+
+    def on_timer(self, dt_s: float) -> None:
+        """anim: advance the turning and the swinging by ``dt_s`` seconds."""
+        self.state = advance(self.state, dt_s)
+
+    def on_menu(self, item_id: int) -> None:
+        """menu: the material chosen in the right-button menu."""
+        part, choice = self._menu[item_id]
+        if self._log:
+            self._log(f"menu: {part} {choice}")
+        self.state = set_material(self.state, part, choice)
+
+    def close(self) -> None:
+        self.kermis.delete()

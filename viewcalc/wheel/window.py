@@ -1,0 +1,79 @@
+"""The interactive program: a double-buffered GLUT window (§2.6–2.7) around WheelApp.
+
+GLUT and OSMesa cannot share a process (PyOpenGL fixes its platform at the
+first import), so this module is only imported by ``viewcalc wheel`` without
+``--offscreen``.  freeglut's ``glutLeaveMainLoop`` ends the loop on q/Esc or
+when the window is closed, and the program returns normally (exit code 0).
+"""
+from __future__ import annotations
+
+import sys
+import time
+
+from .materials import menu_items
+from .state import SceneState
+
+TIMER_MS = 16  # ≈ 60 frames per second
+
+
+def run_window(state: SceneState, *, size=(800, 600), lang: str = "nl", verbose: bool = False,
+               show_fps: bool = False, title: str = "reuzenrad") -> int:
+    from OpenGL import GLUT as glut
+
+    from .app import WheelApp
+
+    glut.glutInit(sys.argv[:1])
+    glut.glutInitDisplayMode(glut.GLUT_DOUBLE | glut.GLUT_RGBA | glut.GLUT_DEPTH)
+    glut.glutInitWindowSize(*size)
+    glut.glutCreateWindow(title.encode())
+    glut.glutSetOption(glut.GLUT_ACTION_ON_WINDOW_CLOSE, glut.GLUT_ACTION_GLUTMAINLOOP_RETURNS)
+    log = (lambda line: print(line, flush=True)) if verbose else None
+    app = WheelApp(state, log=log, lang=lang)
+    fps_clock = {"start": time.perf_counter(), "frames": 0}
+
+    def display():
+        app.on_display()
+        glut.glutSwapBuffers()
+        if show_fps:
+            fps_clock["frames"] += 1
+            elapsed = time.perf_counter() - fps_clock["start"]
+            if elapsed >= 2.0:
+                print(f"fps: {fps_clock['frames'] / elapsed:.1f}", flush=True)
+                fps_clock.update(start=time.perf_counter(), frames=0)
+
+    def keyboard(key: bytes, x: int, y: int):
+        if not app.on_key(key.decode("latin-1")):
+            glut.glutLeaveMainLoop()
+            return
+        glut.glutPostRedisplay()
+
+    def timer(value: int):
+        app.on_timer(TIMER_MS / 1000.0)
+        glut.glutPostRedisplay()
+        glut.glutTimerFunc(TIMER_MS, timer, value)
+
+    def menu(item_id: int) -> int:
+        app.on_menu(item_id)
+        glut.glutPostRedisplay()
+        return 0
+
+    # §2.6.2: submenus first (bottom-up), then the main menu on the right button
+    submenus = {}
+    for item_id, part, choice in menu_items():
+        if part not in submenus:
+            submenus[part] = glut.glutCreateMenu(menu)
+        glut.glutSetMenu(submenus[part])
+        glut.glutAddMenuEntry(choice.encode(), item_id)
+    glut.glutCreateMenu(menu)
+    for part, submenu in submenus.items():
+        glut.glutAddSubMenu(part.encode(), submenu)
+    glut.glutAttachMenu(glut.GLUT_RIGHT_BUTTON)
+
+    glut.glutDisplayFunc(display)
+    glut.glutReshapeFunc(app.on_reshape)
+    glut.glutKeyboardFunc(keyboard)
+    glut.glutTimerFunc(TIMER_MS, timer, 1)
+    glut.glutMainLoop()
+    if verbose:
+        print("einde" if lang == "nl" else "end", flush=True)
+    return 0
