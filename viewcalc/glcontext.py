@@ -24,6 +24,17 @@ INSTALL_HINT = (
 )
 
 
+def worker_env() -> dict:
+    """The environment for ``python -m viewcalc.…`` GL worker processes.
+
+    OSMesa as the platform, and this very viewcalc on the path (installed or not).
+    """
+    env = dict(os.environ, PYOPENGL_PLATFORM=_PLATFORM)
+    package_parent = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (package_parent, env.get("PYTHONPATH")) if p)
+    return env
+
+
 def _claim_platform() -> None:
     current = os.environ.get("PYOPENGL_PLATFORM")
     if "OpenGL" in sys.modules and current != _PLATFORM:

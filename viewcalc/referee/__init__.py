@@ -1,0 +1,50 @@
+"""Real OpenGL as the referee (issue 3): every number of the ``opengl`` convention checked
+against Mesa's OSMesa (llvmpipe), and the ``cursus``/``kijkrichting`` readings against it.
+
+- :mod:`.probe`: the plain numbers that go to GL and come back;
+- :mod:`.glrun`: the only module that touches GL (one context for a whole table);
+- :mod:`.worker`: the same in a process of its own (``python -m viewcalc.referee.worker``);
+- :mod:`.compare`, :mod:`.relations`, :mod:`.judge`: pure comparisons → :class:`Verification`;
+- :mod:`.report`: text (nl/en) and JSON.
+
+Use :func:`verify_students`; ``sol.verification = result[student.nr]`` attaches a result
+to a solution for the answer sheets (``Verification.stamp(lang)``).
+"""
+from __future__ import annotations
+
+import sys
+
+from ..glcontext import ContextError
+from .verdict import CheckResult, Departure, Difference, Verification
+
+__all__ = ["verify_students", "Verification", "CheckResult", "Departure", "Difference",
+           "ContextError"]
+
+
+def verify_students(students, *, isolated: bool | None = True) -> dict:
+    """``{nr: Verification}`` for ``students`` (:class:`~viewcalc.table.Student` s), all on
+    one OpenGL context.
+
+    ``isolated=True`` (default) runs the GL work in a fresh process, so the
+    caller may use any other PyOpenGL platform (GLUT); ``False`` runs it here
+    (this process's PyOpenGL becomes OSMesa); ``None`` runs it here unless this
+    process has already imported OpenGL.  Raises
+    :class:`~viewcalc.glcontext.ContextError` when no context can be made.
+    """
+    from .judge import judge, solutions_of
+    from .probe import probe_of
+
+    students = list(students)
+    if isolated is None:
+        isolated = "OpenGL" in sys.modules
+    probes = [probe_of(s) for s in students]
+    if isolated:
+        from .worker import run_isolated
+
+        readings = run_isolated(probes)
+    else:
+        from .glrun import run_probes
+
+        readings = run_probes(probes)
+    return {s.nr: judge(solutions_of(s), r, readings.renderer, readings.version)
+            for s, r in zip(students, readings.readings)}

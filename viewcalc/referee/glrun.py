@@ -1,0 +1,161 @@
+"""Runs :class:`~viewcalc.referee.probe.Probe` s on a real OpenGL context; the only referee
+module that touches GL.  It returns plain numbers (:class:`~viewcalc.referee.probe.Reading`)
+and judges nothing: :mod:`viewcalc.referee.compare` does that.
+
+Per probe, on one reused :class:`~viewcalc.glcontext.OffscreenContext`:
+
+1. ``gluLookAt(x,y,z, 0,0,0, 0,1,0)`` → ``GL_MODELVIEW_MATRIX`` (§5.4, §5.6.2);
+2. ``glFrustum(xwmin,xwmax,ywmin,ywmax,near,far)`` → ``GL_PROJECTION_MATRIX`` (§5.5.2);
+3. ``glViewport(0,0,b,h)`` → ``GL_VIEWPORT`` and ``GL_DEPTH_RANGE`` (§5.5.3);
+4. P1, P2 as ``GL_POINTS`` in ``GL_FEEDBACK`` mode (``GL_3D``): window x, y and depth,
+   or nothing when GL clips the point; a ``glPassThrough(i)`` marker before each
+   point says which vertex is whose;
+5. each point alone as one pixel (size 1, no smoothing, depth test ``GL_ALWAYS`` so
+   the depth is written) into a cleared ``b × h`` buffer; every lit pixel is found
+   by scanning the whole colour buffer and its depth read back.
+
+``glGetDoublev`` returns column-major arrays: they are transposed here, so a
+reading is row-major like the engine's matrices.
+"""
+from __future__ import annotations
+
+import ctypes
+
+import numpy as np
+
+from ..glcontext import OffscreenContext
+from .probe import Lit, Probe, Reading, Readings
+
+# the feedback buffer holds, per point, a pass-through token + value and a point token + x, y, z
+_FLOATS_PER_POINT = 6
+
+
+class GLRunner:
+    """One context for a whole table; :meth:`run` one probe at a time."""
+
+    def __init__(self) -> None:
+        self._ctx = OffscreenContext(1, 1)
+        from OpenGL import GL, GLU
+        from OpenGL.raw.GL.VERSION import GL_1_0  # the wrapped glRenderMode is broken in 3.1.10
+
+        self._GL, self._GLU, self._raw = GL, GLU, GL_1_0
+        GL.glPointSize(1.0)
+        GL.glDisable(GL.GL_POINT_SMOOTH)
+        GL.glClearColor(0.0, 0.0, 0.0, 0.0)
+        GL.glClearDepth(1.0)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+        GL.glDepthFunc(GL.GL_ALWAYS)  # the test passes always; enabled so that depth is written
+        GL.glColor4f(1.0, 1.0, 1.0, 1.0)
+
+    @property
+    def renderer(self) -> str:
+        return self._ctx.renderer
+
+    @property
+    def version(self) -> str:
+        return self._ctx.version
+
+    def close(self) -> None:
+        self._ctx.close()
+
+    def run(self, probe: Probe) -> Reading:
+        """All of OpenGL's numbers for one probe (see the module docstring)."""
+        GL = self._GL
+        self._ctx.resize(probe.b, probe.h)
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadIdentity()
+        GL.glFrustum(*probe.window, probe.near, probe.far)
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        self._GLU.gluLookAt(*probe.camera, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+        GL.glViewport(0, 0, probe.b, probe.h)
+        return Reading(
+            nr=probe.nr,
+            modelview=self._matrix(GL.GL_MODELVIEW_MATRIX),
+            projection=self._matrix(GL.GL_PROJECTION_MATRIX),
+            viewport=tuple(int(v) for v in GL.glGetIntegerv(GL.GL_VIEWPORT)),
+            depth_range=tuple(float(v) for v in GL.glGetDoublev(GL.GL_DEPTH_RANGE)),
+            feedback=self._feedback(probe.points),
+            pixels={name: self._pixels(wc) for name, wc in probe.points.items()},
+        )
+
+    def _matrix(self, which) -> list:
+        column_major = np.asarray(self._GL.glGetDoublev(which), dtype=float).reshape(4, 4)
+        return column_major.T.tolist()
+
+    def _feedback(self, points: dict) -> dict:
+        GL, raw = self._GL, self._raw
+        names = list(points)
+        size = _FLOATS_PER_POINT * len(names)
+        buffer = (ctypes.c_float * size)()
+        raw.glFeedbackBuffer(size, GL.GL_3D, buffer)
+        raw.glRenderMode(GL.GL_FEEDBACK)
+        try:
+            for i, name in enumerate(names):
+                raw.glPassThrough(float(i))
+                self._point(points[name])
+        finally:  # GL must stop writing into `buffer` before it is freed, even on an error
+            count = raw.glRenderMode(GL.GL_RENDER)
+        return _parse_feedback(list(buffer[:count]), names,
+                               int(GL.GL_PASS_THROUGH_TOKEN), int(GL.GL_POINT_TOKEN))
+
+    def _point(self, wc) -> None:
+        """One homogeneous WC point as ``GL_POINTS``."""
+        GL = self._GL
+        GL.glBegin(GL.GL_POINTS)
+        try:
+            GL.glVertex4d(*wc)
+        finally:
+            GL.glEnd()
+
+    def _pixels(self, wc) -> list:
+        GL = self._GL
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        self._point(wc)
+        GL.glFinish()
+        # OSMesa renders into this array; row 0 is the bottom row, like window y
+        lit = np.flatnonzero(self._ctx.pixels.view(np.uint32))
+        width = self._ctx.width
+        out = []
+        for index in lit.tolist():
+            x, y = index % width, index // width
+            depth = GL.glReadPixels(x, y, 1, 1, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT)
+            out.append(Lit(x, y, float(np.asarray(depth).flat[0])))
+        return out
+
+
+def _parse_feedback(values: list, names: list, pass_token: int, point_token: int) -> dict:
+    """``{name: (x_w, y_w, z_w) or None}`` from a ``GL_3D`` feedback buffer's floats."""
+    out = {name: None for name in names}
+    current, i = None, 0
+    while i < len(values):
+        token = int(values[i])
+        if token == pass_token:
+            current = names[int(values[i + 1])]
+            i += 2
+        elif token == point_token:
+            out[current] = tuple(values[i + 1:i + 4])
+            i += 4
+        else:
+            raise RuntimeError(f"unexpected feedback token {token:#x}")
+    return out
+
+
+def run_probes(probes: list) -> Readings:
+    """Every probe on one context, in this process (PyOpenGL's platform becomes OSMesa).
+
+    A probe on which GL fails gets a :class:`Reading` with ``error`` set; the
+    others go on.  Raises :class:`~viewcalc.glcontext.ContextError` when no
+    context can be made.
+    """
+    runner = GLRunner()
+    try:
+        readings = []
+        for probe in probes:
+            try:
+                readings.append(runner.run(probe))
+            except Exception as exc:  # one student's GL failure must not spoil the others
+                readings.append(Reading(nr=probe.nr, error=f"{type(exc).__name__}: {exc}"))
+        return Readings(runner.renderer, runner.version, readings)
+    finally:
+        runner.close()
