@@ -217,6 +217,16 @@ def test_cursus_flags_negative_coordinates_it_cannot_handle(st):
         assert np.allclose(sol.matrices["R"], intended, atol=1e-12)
 
 
+def test_float_rounding_in_the_camera_plane_is_still_no_projection():
+    """1.2/0.4 in floats leaves h ≈ 2e-16 for a point in the camera's plane."""
+    row = {"nr": "1", "naam": "T", "b": "450", "h": "957", "x": "1.2", "y": "0.0", "z": "0.4",
+           "xwmin": "-1", "xwmax": "1", "ywmin": "-1", "ywmax": "1", "near": "1", "far": "10",
+           "p1": "1.6;0;-0.8", "p2": "1;1;1"}
+    st = parse_table(",".join(row) + "\n" + ",".join(row.values()) + "\n").students[0]
+    assert solve(st).points["P1"].pc is None          # exact: h = 0 exactly
+    assert solve(st, exact=False).points["P1"].pc is None
+
+
 def test_point_in_the_camera_plane_has_no_projection():
     row = {"nr": "1", "naam": "X", "b": "100", "h": "100", "x": "3", "y": "0", "z": "4",
            "xwmin": "-1", "xwmax": "1", "ywmin": "-1", "ywmax": "1", "near": "1", "far": "10",

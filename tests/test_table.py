@@ -76,6 +76,7 @@ BAD = [
     ("ywmin >= ywmax", f"{HEADER}\n{row_with(ywmax='-2')}\n", 2, "ywmin", "kleiner zijn dan ywmax"),
     ("b not integer", f"{HEADER}\n{row_with(b='500.5')}\n", 2, "b", "positief geheel getal"),
     ("h zero", f"{HEADER}\n{row_with(h='0')}\n", 2, "h", "positief geheel getal"),
+    ("b too large", f"{HEADER}\n{row_with(b='20000')}\n", 2, "b", "grootste viewport"),
     ("duplicate nr", f"{HEADER}\n{GOOD}\n{GOOD}\n", 3, "nr", "twee keer.*rij 2"),
     ("empty", "", None, None, "leeg"),
     ("header only", HEADER + "\n", None, None, "geen studenten"),

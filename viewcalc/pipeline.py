@@ -54,9 +54,14 @@ def transform(matrix: np.ndarray, point: np.ndarray) -> np.ndarray:
 
 
 def dehomogenise(p_h: np.ndarray) -> np.ndarray | None:
-    """``(x_h/h, y_h/h, z_h/h, 1)`` (§5.5.2 "gedehomogeniseerde P_h"); ``None`` when h = 0."""
+    """``(x_h/h, y_h/h, z_h/h, 1)`` (§5.5.2 "gedehomogeniseerde P_h"); ``None`` when h = 0.
+
+    In floats, an h that is zero but for rounding (|h| ≤ 1e-12 of the point's
+    size) counts as zero too: dividing by it would print 1e16 for "no projection".
+    """
     h = p_h[3]
-    if h == 0:
+    scale = 0 if is_exact(h) else 1e-12 * max(1.0, *(abs(c) for c in p_h[:3]))
+    if abs(h) <= scale:
         return None
     return np.array([simplify(c / h) for c in p_h[:3]] + [p_h[3] / h],
                     dtype=object if p_h.dtype == object else float)

@@ -26,6 +26,10 @@ DEFAULT_P2 = {"xy": (2, 1, -1, 1), "yz": (2, -1, 1, 1), "xz": (2, 2, -1, 1)}
 
 PLANE_OF_ZERO_AXIS = {2: "xy", 0: "yz", 1: "xz"}
 
+#: The largest viewport OpenGL guarantees (GL_MAX_VIEWPORT_DIMS on Mesa): the referee must
+#: be able to draw every student's viewport.
+MAX_VIEWPORT = 16384
+
 
 class TableError(ValueError):
     """A problem in the table, located as precisely as it can be."""
@@ -135,6 +139,11 @@ def parse_student(record: dict, source: str, row: int) -> Student:
         raise TableError(source, "lege naam (empty name)", row, "naam")
     b = _positive_int(record["b"], source, row, "b")
     h = _positive_int(record["h"], source, row, "h")
+    for column, size in (("b", b), ("h", h)):
+        if size > MAX_VIEWPORT:
+            raise TableError(source, f"{column} = {size} is groter dan de grootste viewport van "
+                                     f"OpenGL ({MAX_VIEWPORT}) (exceeds OpenGL's largest viewport)",
+                             row, column)
     camera = (num["x"], num["y"], num["z"])
     plane = camera_plane(camera)
     if plane is None:
