@@ -14,7 +14,7 @@ APT_PACKAGES=(
   libosmesa6 libglu1-mesa freeglut3-dev      # OpenGL: the referee, the wheel, the pictures
   xvfb xauth xdotool                         # a real GLUT window on a virtual screen (tests)
   texlive-latex-recommended texlive-lang-european
-  texlive-fonts-recommended latexmk          # the answer sheets
+  texlive-fonts-recommended lmodern latexmk  # the answer sheets
   poppler-utils imagemagick                  # pdftotext, pdftoppm; import (window screenshots in tests)
 )
 

@@ -56,7 +56,150 @@ def _run_solve(args) -> int:
     return 0
 
 
-_COMMANDS = [_add_solve]
+# ---------------------------------------------------------------- verify
+def _add_verify(sub) -> None:
+    from .referee.report import HELP
+
+    p = sub.add_parser("verify", help=HELP["verify"])
+    _add_table_args(p)
+    p.add_argument("--format", choices=("text", "json"), default="text", help=HELP["format"])
+    p.set_defaults(run=_run_verify)
+
+
+def _run_verify(args) -> int:
+    from .referee import ContextError, verify_students
+    from .referee import report
+
+    students = _load_students(args)
+    try:  # in this process unless something here already imported OpenGL
+        verifications = verify_students(students, isolated=None)
+    except ContextError as exc:
+        print(report.no_context(exc, args.lang), file=sys.stderr)
+        return 3
+    if args.format == "json":
+        sys.stdout.write(report.dumps(students, verifications, args.lang) + "\n")
+    else:
+        sys.stdout.write(report.render_all(students, verifications, args.lang))
+    return 0 if all(v.ok for v in verifications.values()) else 1
+
+
+# ---------------------------------------------------------------- wheel
+def _add_wheel(sub) -> None:
+    from .wheel.texts import HELP
+
+    p = sub.add_parser("wheel", help=HELP["wheel"])
+    p.add_argument("-z", "--cabins", type=int, default=6, metavar="N", help=HELP["cabins"])
+    p.add_argument("--projection", choices=("o", "p", "f"), default="p", help=HELP["projection"])
+    p.add_argument("--roof", choices=("bspline", "kegel"), default="bspline", help=HELP["roof"])
+    p.add_argument("--offscreen", metavar="PNG", help=HELP["offscreen"])
+    p.add_argument("--size", default="800x600", metavar="BxH", help=HELP["size"])
+    p.add_argument("--keys", default="", metavar="TOETSEN", help=HELP["keys"])
+    p.add_argument("--time", type=float, default=0.0, metavar="S", help=HELP["time"])
+    p.add_argument("--fps", action="store_true", help=HELP["fps"])
+    p.add_argument("--keys-help", action="store_true", help=HELP["keys_help"])
+    p.add_argument("--verbose", action="store_true", help=HELP["verbose"])
+    p.add_argument("--lang", choices=("nl", "en"), default="nl", help=i18n.HELP["lang"])
+    p.set_defaults(run=_run_wheel)
+
+
+def _run_wheel(args) -> int:
+    from .wheel.run import main as run_wheel
+
+    return run_wheel(args)
+
+
+# ---------------------------------------------------------------- sheets, sheet
+def _add_sheet_args(p: argparse.ArgumentParser, out_default: str) -> None:
+    from .conventions import CONVENTIONS
+    from .sheets.words import HELP
+
+    _add_table_args(p)
+    p.add_argument("--convention", choices=sorted(CONVENTIONS), default="opengl",
+                   help=i18n.HELP["convention"])
+    p.add_argument("--out", default=out_default, metavar="DIR", help=HELP["out"])
+    p.add_argument("--jobs", type=int, default=None, metavar="N", help=HELP["jobs"])
+    p.add_argument("--keep-tex", metavar="DIR", help=HELP["keep_tex"])
+
+
+def _add_sheets(sub) -> None:
+    from .sheets.words import HELP
+
+    p = sub.add_parser("sheets", help=HELP["sheets"])
+    _add_sheet_args(p, "out")
+    p.add_argument("--no-key", action="store_true", help=HELP["no_key"])
+    p.set_defaults(run=_run_sheets)
+
+
+def _add_sheet(sub) -> None:
+    from .sheets.words import HELP
+
+    p = sub.add_parser("sheet", help=HELP["sheet"])
+    _add_sheet_args(p, ".")
+    p.set_defaults(run=_run_sheets, no_key=True)
+
+
+def _run_sheets(args) -> int:
+    from .glcontext import ContextError
+    from .sheets import build, latex
+
+    if args.command == "sheet" and not args.student:
+        print("viewcalc sheet: --student NAAM|NR is verplicht (required)", file=sys.stderr)
+        return 2
+    students = _load_students(args)
+    try:
+        result = build.build(students, args.out, lang=args.lang, convention=args.convention,
+                             jobs=args.jobs, key=not args.no_key, keep_tex=args.keep_tex,
+                             progress=sys.stderr.isatty())
+    except (latex.LatexMissing, ContextError) as exc:
+        print(f"viewcalc: {exc}", file=sys.stderr)
+        return 3
+    build.report(result, sys.stderr)
+    return 0 if result.ok else 1
+
+
+
+# ---------------------------------------------------------------- form, grade
+def _add_form(sub) -> None:
+    from .grading.texts import HELP
+
+    p = sub.add_parser("form", help=HELP["form"])
+    _add_table_args(p)
+    p.add_argument("--from", dest="from_pdf", metavar="PDF", help=HELP["from"])
+    p.add_argument("--format", choices=("yaml", "csv"), default="yaml", help=HELP["form_format"])
+    p.add_argument("--out", metavar="PATH", help=HELP["form_out"])
+    p.set_defaults(run=_run_form)
+
+
+def _run_form(args) -> int:
+    from .grading.commands import run_form
+
+    return run_form(args, _load_students(args))
+
+
+def _add_grade(sub) -> None:
+    from .grading.texts import HELP
+
+    p = sub.add_parser("grade", help=HELP["grade"])
+    p.add_argument("submissions", nargs="+", metavar="SUBMISSION", help=HELP["submissions"])
+    _add_table_args(p, selection=False)
+    p.add_argument("--out", metavar="DIR", help=HELP["grade_out"])
+    p.add_argument("--format", choices=("text", "json"), default="text", help=HELP["grade_format"])
+    p.add_argument("--weights", metavar="PATH", help=HELP["weights"])
+    p.add_argument("--rel-tol", type=float, default=1e-3, metavar="R", help=HELP["rel_tol"])
+    p.add_argument("--abs-tol", type=float, default=5e-4, metavar="A", help=HELP["abs_tol"])
+    p.add_argument("--pixel-tol", type=float, default=0.5, metavar="PX", help=HELP["pixel_tol"])
+    p.add_argument("--no-pdf", action="store_true", help=HELP["no_pdf"])
+    p.set_defaults(run=_run_grade)
+
+
+def _run_grade(args) -> int:
+    from .grading.commands import run_grade
+    from .table import read_table
+
+    return run_grade(args, read_table(args.table))
+
+
+_COMMANDS = [_add_solve, _add_verify, _add_wheel, _add_sheets, _add_sheet, _add_form, _add_grade]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -1,0 +1,66 @@
+"""Times ``viewcalc sheets --all`` (24 sheets with pictures + the answer key) against the bare
+pdflatex compilation of the very same ``.tex`` files, in the same run.
+
+Targets (issue 4, this 2-core machine): the whole class < 15 s, and viewcalc's total at
+most 1.3 × LaTeX's own time.  Both sides use the same number of parallel jobs (default:
+the cores), the same pdflatex command line and environment (viewcalc.sheets.latex).
+Prints the best of ``--runs`` runs of each, and the ratio.
+"""
+from __future__ import annotations
+
+import argparse
+import subprocess
+import sys
+import tempfile
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+from viewcalc.sheets import latex
+from viewcalc.sheets.build import default_jobs
+
+
+def time_viewcalc(out: Path, keep: Path, jobs: int) -> float:
+    start = time.perf_counter()
+    subprocess.run([sys.executable, "-m", "viewcalc", "sheets", "--all", "--out", str(out),
+                    "--keep-tex", str(keep), "--jobs", str(jobs)], check=True)
+    return time.perf_counter() - start
+
+
+def time_bare_latex(keep: Path, jobs: int) -> float:
+    """pdflatex once per kept ``.tex`` (each in its own directory), ``jobs`` at a time."""
+    docs = sorted(keep.glob("*/*.tex"))
+
+    def run(tex: Path) -> None:
+        subprocess.run(latex.command(tex.name), cwd=tex.parent, env=latex.environment(),
+                       stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, check=True)
+
+    start = time.perf_counter()
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        list(pool.map(run, docs))
+    return time.perf_counter() - start
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--jobs", type=int, default=default_jobs())
+    args = parser.parse_args()
+    t_viewcalc, t_latex = [], []
+    with tempfile.TemporaryDirectory() as tmp:
+        for i in range(args.runs):
+            out, keep = Path(tmp, f"out{i}"), Path(tmp, f"tex{i}")
+            t_viewcalc.append(time_viewcalc(out, keep, args.jobs))
+            t_latex.append(time_bare_latex(keep, args.jobs))
+            assert len(list(out.glob("*.pdf"))) == 25, "expected 24 sheets and the key"
+    best_v, best_l = min(t_viewcalc), min(t_latex)
+    print(f"jobs: {args.jobs}, runs: {args.runs} (best of each)")
+    print(f"viewcalc sheets --all (24 sheets + key, with pictures): {best_v:.2f} s "
+          f"(target < 15 s)")
+    print(f"bare pdflatex on the same 25 .tex files:                {best_l:.2f} s")
+    print(f"ratio viewcalc / LaTeX:                                 {best_v / best_l:.2f} "
+          f"(target <= 1.3)")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,96 @@
+"""The locked-down pdflatex runner (viewcalc.sheets.latex), with the real pdflatex.
+
+Defence in depth: these documents are raw LaTeX, not escaped table text, so they
+show what pdflatex itself refuses (reading /etc/passwd, writing outside its
+directory, running a shell command), whatever the templates do.
+"""
+import shutil
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from viewcalc.sheets import latex
+
+pytestmark = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex missing")
+
+HEAD = r"\documentclass{article}\pdfinfoomitdate=1 \pdftrailerid{}\begin{document}"
+TAIL = r"\end{document}"
+
+
+def _doc(tmp_path: Path, body: str, name: str = "doc") -> Path:
+    work = tmp_path / name
+    work.mkdir()
+    tex = work / f"{name}.tex"
+    tex.write_text(HEAD + body + TAIL)
+    return tex
+
+
+def _text(pdf: Path) -> str:
+    return subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True, text=True,
+                          check=True).stdout
+
+
+def test_compiles_and_is_reproducible(tmp_path):
+    first = latex.compile_tex(_doc(tmp_path, "Hallo wereld.", "a"))
+    second = latex.compile_tex(_doc(tmp_path, "Hallo wereld.", "b"))
+    assert first.ok and second.ok and first.log_lines == ()
+    assert "Hallo wereld." in _text(first.pdf)
+    assert first.pdf.read_bytes() == second.pdf.read_bytes()
+    assert any(f.endswith("article.cls") for f in first.files_read)
+
+
+def test_error_returns_the_error_line_and_context(tmp_path):
+    result = latex.compile_tex(_doc(tmp_path, r"Voor \ditbestaatniet{} na."))
+    assert not result.ok and result.pdf is None
+    assert result.log_lines[0].startswith("! Undefined control sequence.")
+    assert any(r"\ditbestaatniet" in line for line in result.log_lines)
+
+
+def test_reads_no_file_outside_its_directory(tmp_path):
+    result = latex.compile_tex(_doc(tmp_path, r"\input{/etc/passwd}"))
+    assert "/etc/passwd" not in result.files_read
+    if result.ok:
+        assert "root:" not in _text(result.pdf)
+    else:
+        assert any("passwd" in line for line in result.log_lines)
+    secret = tmp_path / "secret.tex"
+    secret.write_text("GEHEIM")
+    result = latex.compile_tex(_doc(tmp_path, r"\input{../secret.tex}", "up"))
+    assert not result.ok or "GEHEIM" not in _text(result.pdf)
+
+
+def test_writes_no_file_outside_its_directory(tmp_path):
+    body = (r"\newwrite\out\immediate\openout\out=../escaped.txt"
+            r"\immediate\write\out{x}\immediate\closeout\out ok")
+    latex.compile_tex(_doc(tmp_path, body))
+    assert not (tmp_path / "escaped.txt").exists()
+
+
+def test_runs_no_shell_command(tmp_path):
+    marker = tmp_path / "pwned"
+    latex.compile_tex(_doc(tmp_path, r"\immediate\write18{touch %s}ok" % marker))
+    assert not marker.exists()
+
+
+def test_timeout_stops_a_runaway_document(tmp_path):
+    result = latex.compile_tex(_doc(tmp_path, r"\loop\iftrue\repeat"), timeout=3)
+    assert not result.ok and "timeout" in result.log_lines[0]
+    assert result.seconds < 20
+
+
+def test_publish_replaces_atomically(tmp_path):
+    pdf = tmp_path / "in.pdf"
+    pdf.write_bytes(b"%PDF-new")
+    target = tmp_path / "out" / "01-X.pdf"
+    target.parent.mkdir()
+    target.write_bytes(b"%PDF-old")
+    latex.publish(pdf, target)
+    assert target.read_bytes() == b"%PDF-new"
+    assert [p.name for p in target.parent.iterdir()] == ["01-X.pdf"]  # no temporary left
+
+
+def test_missing_pdflatex_is_reported(tmp_path, monkeypatch):
+    monkeypatch.setattr(latex, "ENGINE", "pdflatex-bestaat-niet")
+    with pytest.raises(latex.LatexMissing):
+        latex.compile_tex(_doc(tmp_path, "x"))

@@ -1,0 +1,149 @@
+"""Makes the PDFs: one worked solution per student and the teacher's answer key.
+
+The steps overlap so that the run costs little more than LaTeX itself:
+
+1. the GL process (:class:`~viewcalc.sheets.pictures.PictureWorker`) starts at
+   once and draws every student's pictures, one student after the other; the
+   referee (:func:`viewcalc.referee.verify_students`, its own GL process) checks
+   every student against real OpenGL for the sheets' stamp;
+2. meanwhile the exact solutions are computed (:func:`viewcalc.solution.solve`);
+3. ``jobs`` threads render and compile the documents, the answer key first (it
+   needs no pictures), each sheet as soon as its pictures exist; pdflatex runs
+   once per document, each in its own temporary directory (:mod:`.latex`);
+4. each finished PDF is moved into ``out_dir`` atomically.
+
+A student whose sheet fails is reported with LaTeX's error lines; the others
+are still made.
+"""
+from __future__ import annotations
+
+import os
+import shutil
+import sys
+import tempfile
+import traceback
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from ..glcontext import ContextError
+from ..referee import verify_students
+from ..solution import solve
+from . import content, geometry, latex, render
+from .pictures import PictureWorker
+
+KEY_STEM = "antwoordsleutel"
+
+
+@dataclass(frozen=True)
+class Failure:
+    """One document that could not be made: who, and the lines that say why."""
+
+    label: str
+    lines: tuple
+
+
+@dataclass
+class BuildResult:
+    written: list = field(default_factory=list)
+    failures: list = field(default_factory=list)
+
+    @property
+    def ok(self) -> bool:
+        return not self.failures
+
+
+def default_jobs() -> int:
+    """The number of cores this process may use."""
+    return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()
+
+
+def _compile(workdir: Path, stem: str, tex: str, out_dir: Path, keep_tex: Path | None,
+             label: str) -> Path | Failure:
+    path = workdir / f"{stem}.tex"
+    path.write_text(tex, encoding="utf-8")
+    if keep_tex is not None:
+        kept = keep_tex / stem
+        kept.mkdir(parents=True, exist_ok=True)
+        for f in workdir.iterdir():
+            if f.suffix in (".tex", ".png"):
+                shutil.copy2(f, kept / f.name)
+    result = latex.compile_tex(path)
+    if not result.ok:
+        return Failure(label, result.log_lines)
+    target = out_dir / f"{stem}.pdf"
+    latex.publish(result.pdf, target)
+    return target
+
+
+def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
+          jobs: int | None = None, key: bool = True, keep_tex=None,
+          progress: bool = False) -> BuildResult:
+    """Sheets for ``students`` (and the answer key when ``key``) into ``out_dir``.
+
+    Raises :class:`~viewcalc.sheets.latex.LatexMissing` or
+    :class:`~viewcalc.glcontext.ContextError` when pdflatex or OpenGL is missing;
+    every other problem is a :class:`Failure` of one document in the result.
+    """
+    from tqdm import tqdm
+
+    out_dir = Path(out_dir)
+    out_dir.mkdir(parents=True, exist_ok=True)
+    keep_tex = Path(keep_tex) if keep_tex is not None else None
+    result = BuildResult()
+    with tempfile.TemporaryDirectory(prefix="viewcalc-sheets-") as root:
+        stems = {s.nr: content.file_stem(s.nr, s.naam) for s in students}
+        dirs = {nr: Path(root, stem) for nr, stem in stems.items()}
+        for d in dirs.values():
+            d.mkdir()
+        worker = PictureWorker([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students])
+        referee = ThreadPoolExecutor(max_workers=1)  # its own GL process, alongside the pictures
+        verified = referee.submit(verify_students, students)
+        with worker, referee, ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
+            solutions = [solve(s, convention, exact=True) for s in students]
+
+            def sheet(sol):
+                st = sol.student
+                ctx = content.sheet_context(sol, lang, verified.result()[st.nr])
+                tex = render.render("sheet.tex.j2", ctx)
+                worker.wait(st.nr)
+                return _compile(dirs[st.nr], stems[st.nr], tex, out_dir, keep_tex, st.label)
+
+            def answer_key():
+                key_dir = Path(root, KEY_STEM)
+                key_dir.mkdir()
+                tex = render.render("key.tex.j2", content.key_context(solutions, lang))
+                return _compile(key_dir, KEY_STEM, tex, out_dir, keep_tex, KEY_STEM)
+
+            futures = {}
+            if key:
+                futures[pool.submit(answer_key)] = KEY_STEM
+            for sol in solutions:
+                futures[pool.submit(sheet, sol)] = sol.student.label
+            done = as_completed(futures)
+            for future in tqdm(done, total=len(futures), disable=not progress, unit="pdf",
+                               desc="viewcalc sheets", file=sys.stderr):
+                try:
+                    outcome = future.result()
+                except (latex.LatexMissing, ContextError):
+                    for f in futures:
+                        f.cancel()
+                    raise
+                except Exception as exc:  # a bug for one student must not stop the others
+                    outcome = Failure(futures[future], tuple(
+                        traceback.format_exception_only(type(exc), exc)))
+                if isinstance(outcome, Failure):
+                    result.failures.append(outcome)
+                else:
+                    result.written.append(outcome)
+    result.written.sort()
+    result.failures.sort(key=lambda f: f.label)
+    return result
+
+
+def report(result: BuildResult, stream) -> None:
+    """Each failure with its LaTeX lines, for stderr."""
+    for failure in result.failures:
+        print(f"viewcalc: {failure.label}: mislukt (failed):", file=stream)
+        for line in failure.lines:
+            print(f"    {line}", file=stream)

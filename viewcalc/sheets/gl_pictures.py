@@ -1,0 +1,208 @@
+"""The sheets' pictures, drawn by real OpenGL (OSMesa): ``python -m viewcalc.sheets.gl_pictures``.
+
+A process of its own, because PyOpenGL fixes its platform at the first import
+(the caller may have imported another one).  One process draws every student:
+it reads a JSON list of jobs (:func:`viewcalc.sheets.geometry.job`) on stdin,
+writes ``camera.png``, ``overview.png`` and ``volume.png`` into each job's directory, and
+prints the job's ``nr`` on stdout as soon as that student is done, so that
+LaTeX can start on that sheet.  Exit status 3: no OpenGL context (message on stderr).
+
+Only numbers come in; the labels are LaTeX's business (:mod:`.geometry`).
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+
+NO_CONTEXT = 3
+AXIS_COLOURS = ((0.8, 0.1, 0.1), (0.05, 0.55, 0.1), (0.1, 0.2, 0.85))
+
+
+class Painter:
+    """One OSMesa context for every picture of the run.
+
+    Its buffer is as large as the largest picture; each picture is drawn into
+    the bottom-left ``width × height`` of it (``glViewport``) and read from
+    there, so that the buffer is never reallocated.
+    """
+
+    def __init__(self, width: int, height: int):
+        from ..glcontext import OffscreenContext
+
+        self.ctx = OffscreenContext(width, height)
+        from OpenGL import GL, GLU
+
+        from ..wheel.scene import Kermis  # imports OpenGL: only once the context exists
+        from ..wheel.state import SceneState
+
+        self.GL, self.GLU = GL, GLU
+        self.size = (width, height)
+        # lights a, b, c (white ambient, green-blue diffuse, red specular): a well-lit wheel
+        self.kermis, self.scene_state = Kermis(), SceneState(lights=(True, True, True, False))
+        GL.glClearColor(1.0, 1.0, 1.0, 1.0)
+        GL.glEnable(GL.GL_BLEND)
+        GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
+        GL.glEnable(GL.GL_LINE_SMOOTH)
+        GL.glEnable(GL.GL_POINT_SMOOTH)
+
+    # ------------------------------------------------------------ frame
+    def _begin(self, width: int, height: int) -> None:
+        GL = self.GL
+        self.size = (width, height)
+        GL.glViewport(0, 0, width, height)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glEnable(GL.GL_DEPTH_TEST)
+
+    def _camera_matrices(self, frustum, eye, target) -> None:
+        GL, GLU = self.GL, self.GLU
+        GL.glMatrixMode(GL.GL_PROJECTION)
+        GL.glLoadIdentity()
+        frustum()
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glLoadIdentity()
+        GLU.gluLookAt(*eye, *target, 0.0, 1.0, 0.0)
+
+    def _save(self, path: str) -> None:
+        import numpy as np
+
+        from .png import png_bytes
+
+        self.GL.glFinish()
+        width, height = self.size
+        # row 0 of the buffer is the bottom row (GL's window convention): flip for the PNG
+        rgb = np.asarray(self.ctx.pixels)[height - 1::-1, :width, :3]
+        tmp = path + ".part"
+        with open(tmp, "wb") as f:
+            f.write(png_bytes(rgb))
+        os.replace(tmp, path)
+
+    # ------------------------------------------------------------ pieces
+    def _axes(self, length: float) -> None:
+        GL = self.GL
+        GL.glLineWidth(2.0)
+        GL.glBegin(GL.GL_LINES)
+        for i, colour in enumerate(AXIS_COLOURS):
+            end = [0.0, 0.0, 0.0]
+            end[i] = length
+            GL.glColor3f(*colour)
+            GL.glVertex3f(0.0, 0.0, 0.0)
+            GL.glVertex3f(*end)
+        GL.glEnd()
+
+    def _scene(self) -> None:
+        """The Ferris wheel of Deel 2 (issue 6), in WC; it leaves every GL state as it was."""
+        self.kermis.draw_kermis(self.scene_state)
+
+    def _points(self, points: dict, colours: dict, size: float) -> None:
+        """The points on top of everything (no depth test): a dark rim, then the colour."""
+        GL = self.GL
+        GL.glDisable(GL.GL_DEPTH_TEST)
+        for extra, rim in ((3.0, True), (0.0, False)):
+            GL.glPointSize(size + extra)
+            GL.glBegin(GL.GL_POINTS)
+            for name, p in points.items():
+                GL.glColor3f(*((0.1, 0.1, 0.1) if rim else colours[name]))
+                GL.glVertex3f(*p)
+            GL.glEnd()
+        GL.glEnable(GL.GL_DEPTH_TEST)
+
+    # ------------------------------------------------------------ pictures
+    def camera(self, pic: dict, colours: dict, path: str) -> None:
+        """ "Wat de camera ziet": the student's gluLookAt and glFrustum at b × h."""
+        GL = self.GL
+        self._begin(pic["width"], pic["height"])
+        self._camera_matrices(lambda: GL.glFrustum(*pic["window"], pic["near"], pic["far"]),
+                              pic["eye"], (0.0, 0.0, 0.0))
+        self._axes(pic["axis_length"])
+        self._scene()
+        self._points(pic["points"], colours, 8.0)
+        self._save(path)
+
+    def overview(self, ov: dict, colours: dict, path: str) -> None:
+        """ "Overzicht": axes, scene, the student's camera, its frustum near → far, P1, P2."""
+        GL, GLU = self.GL, self.GLU
+        self._begin(ov["width"], ov["height"])
+        self._camera_matrices(
+            lambda: GLU.gluPerspective(ov["fovy"], ov["width"] / ov["height"], ov["near"],
+                                       ov["far"]),
+            ov["eye"], ov["target"])
+        self._axes(ov["axis_length"])
+        if not ov["whole"]:  # in the whole view volume the wheel is a speck: leave it out
+            self._scene()
+        corners, cam = ov["frustum"], ov["camera"]
+        near, far = corners[:4], corners[4:]
+        GL.glDepthMask(GL.GL_FALSE)  # translucent faces must not hide what lies behind
+        GL.glColor4f(0.95, 0.6, 0.1, 0.28)
+        GL.glBegin(GL.GL_QUADS)
+        for c in near:
+            GL.glVertex3f(*c)
+        GL.glEnd()
+        GL.glColor4f(0.95, 0.6, 0.1, 0.07)
+        GL.glBegin(GL.GL_QUADS)
+        for i in range(4):  # the four side faces
+            for c in (near[i], near[(i + 1) % 4], far[(i + 1) % 4], far[i]):
+                GL.glVertex3f(*c)
+        GL.glEnd()
+        GL.glDepthMask(GL.GL_TRUE)
+        GL.glLineWidth(1.5)
+        GL.glColor3f(0.85, 0.45, 0.0)
+        for rect in (near, far):
+            GL.glBegin(GL.GL_LINE_LOOP)
+            for c in rect:
+                GL.glVertex3f(*c)
+            GL.glEnd()
+        GL.glBegin(GL.GL_LINES)
+        for a, b in zip(near, far):
+            GL.glVertex3f(*a)
+            GL.glVertex3f(*b)
+        GL.glEnd()
+        GL.glLineWidth(1.0)
+        GL.glEnable(GL.GL_LINE_STIPPLE)
+        GL.glLineStipple(2, 0x5555)
+        GL.glColor3f(0.4, 0.4, 0.4)
+        GL.glBegin(GL.GL_LINES)
+        for c in near:  # the apex of the view pyramid: the camera
+            GL.glVertex3f(*cam)
+            GL.glVertex3f(*c)
+        GL.glEnd()
+        GL.glDisable(GL.GL_LINE_STIPPLE)
+        GL.glLineWidth(2.0)  # the viewing direction: camera → origin
+        GL.glColor3f(0.1, 0.1, 0.1)
+        GL.glBegin(GL.GL_LINES)
+        GL.glVertex3f(*cam)
+        GL.glVertex3f(0.0, 0.0, 0.0)
+        GL.glEnd()
+        GL.glLineWidth(1.0)
+        GL.glBegin(GL.GL_LINES)  # projection rays: camera → point
+        for name, p in ov["points"].items():
+            GL.glColor3f(*colours[name])
+            GL.glVertex3f(*cam)
+            GL.glVertex3f(*p)
+        GL.glEnd()
+        self._points({"C": cam, **ov["points"]}, {"C": (0.1, 0.1, 0.1), **colours}, 8.0)
+        self._save(path)
+
+
+def main() -> int:
+    from ..glcontext import ContextError
+
+    request = json.load(sys.stdin)
+    colours = {k: tuple(v) for k, v in request["colours"].items()}
+    jobs = request["jobs"]
+    pictures = [pic for job in jobs for pic in (job["camera"], *job["overviews"].values())]
+    try:
+        painter = Painter(max(p["width"] for p in pictures), max(p["height"] for p in pictures))
+    except ContextError as exc:
+        print(exc, file=sys.stderr)
+        return NO_CONTEXT
+    for job in jobs:
+        painter.camera(job["camera"], colours, os.path.join(job["dir"], "camera.png"))
+        for name, ov in job["overviews"].items():
+            painter.overview(ov, colours, os.path.join(job["dir"], f"{name}.png"))
+        print(job["nr"], flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,74 @@
+"""Runs :mod:`viewcalc.sheets.gl_pictures` for a whole class in one background process.
+
+:class:`PictureWorker` starts the process at once and returns; :meth:`wait`
+blocks until one student's two PNG files are written, so that LaTeX starts on
+a sheet while the pictures of the next students are still being drawn.
+"""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tempfile
+import threading
+
+from ..glcontext import ContextError, worker_env
+from . import geometry
+
+NO_CONTEXT = 3
+
+
+class PictureError(RuntimeError):
+    """The GL worker stopped before it drew a student's pictures."""
+
+
+class PictureWorker:
+    """``python -m viewcalc.sheets.gl_pictures`` with ``jobs`` (see :func:`geometry.job`)."""
+
+    def __init__(self, jobs: list):
+        self._done = {job["nr"]: threading.Event() for job in jobs}
+        self._finished = threading.Event()
+        self._stderr = tempfile.TemporaryFile(mode="w+")
+        self._proc = subprocess.Popen(
+            [sys.executable, "-m", "viewcalc.sheets.gl_pictures"], stdin=subprocess.PIPE,
+            stdout=subprocess.PIPE, stderr=self._stderr, text=True,
+            env=dict(worker_env(), PYOPENGL_ERROR_CHECKING="0"))  # speed: the calls are fixed
+        self._proc.stdin.write(json.dumps(geometry.request(jobs)))
+        self._proc.stdin.close()
+        self._reader = threading.Thread(target=self._read, daemon=True)
+        self._reader.start()
+
+    def _read(self) -> None:
+        for line in self._proc.stdout:
+            self._done[int(line)].set()
+        self._proc.wait()
+        self._finished.set()
+
+    def _failure(self) -> Exception:
+        self._stderr.seek(0)
+        message = self._stderr.read().strip()
+        if self._proc.returncode == NO_CONTEXT:
+            return ContextError(message)
+        return PictureError(f"OpenGL-tekenproces gestopt (exit {self._proc.returncode}): "
+                            f"{message[-2000:]}")
+
+    def wait(self, nr: int) -> None:
+        """Until student ``nr``'s pictures exist; raises when the worker died first."""
+        done = self._done[nr]
+        while not done.wait(0.05):
+            if self._finished.is_set() and not done.is_set():
+                raise self._failure()
+
+    def close(self) -> None:
+        """Stop the worker (if still running) and release its pipes."""
+        if self._proc.poll() is None:
+            self._proc.kill()
+        self._reader.join()
+        self._proc.stdout.close()
+        self._stderr.close()
+
+    def __enter__(self) -> "PictureWorker":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
