@@ -38,8 +38,10 @@ class Painter:
 
         self.GL, self.GLU = GL, GLU
         self.size = (width, height)
-        # lights a, b, c (white ambient, green-blue diffuse, red specular): a well-lit wheel
-        self.kermis, self.scene_state = Kermis(), SceneState(lights=(True, True, True, False))
+        # lights a, b, c (white ambient, green-blue diffuse, red specular): a well-lit wheel;
+        # glass discs (key f), so that spokes and cabins show from every side
+        self.kermis = Kermis()
+        self.scene_state = SceneState(lights=(True, True, True, False), glass=True)
         GL.glClearColor(1.0, 1.0, 1.0, 1.0)
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
@@ -91,8 +93,19 @@ class Painter:
         GL.glEnd()
 
     def _scene(self) -> None:
-        """The Ferris wheel of Deel 2 (issue 6), in WC; it leaves every GL state as it was."""
+        """The Ferris wheel of Deel 2 (issue 6), in WC; it leaves every GL state as it was.
+
+        The wheel stands in the xy-plane: turned 45° about the y-axis (its axle towards
+        (1, 0, 1)), no camera of the exercise (always in a coordinate plane) sees it edge-on.
+        A wheel that looks elliptic is the student's own distortion: a clipping window
+        whose aspect differs from the viewport's b/h.
+        """
+        GL = self.GL
+        GL.glMatrixMode(GL.GL_MODELVIEW)
+        GL.glPushMatrix()
+        GL.glRotatef(45.0, 0.0, 1.0, 0.0)
         self.kermis.draw_kermis(self.scene_state)
+        GL.glPopMatrix()
 
     def _points(self, points: dict, colours: dict, size: float) -> None:
         """The points on top of everything (no depth test): a dark rim, then the colour."""
