@@ -30,8 +30,16 @@ def sqrt(value):
 
 
 def simplify(value):
-    """Bring an exact value to a canonical short form (rationalised denominator)."""
-    return sp.expand(sp.radsimp(value)) if is_exact(value) else value
+    """Bring an exact value to a canonical short form (rationalised denominator, expanded).
+
+    sympy already rationalises ``5/sqrt(34)``; only a sum in a denominator (after the
+    perspective divide, ``1/(a + b·√k)``) needs ``radsimp``, which is slow: skip it otherwise.
+    """
+    if not is_exact(value) or value.is_Rational:
+        return value
+    if any(p.is_Pow and p.exp.is_negative and p.base.is_Add for p in sp.preorder_traversal(value)):
+        value = sp.radsimp(value)
+    return sp.expand(value)
 
 
 def mat(rows) -> np.ndarray:
