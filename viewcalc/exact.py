@@ -8,16 +8,22 @@ from __future__ import annotations
 
 import math
 import re
+from functools import lru_cache
 
 import sympy as sp
 
 from .pipeline import is_exact
+
+#: Values are hashable and the functions pure: each value is formatted once (a sheet repeats
+#: 0, 1 and the same √k forms many times, and sympy's printer is slow).
+_cache = lru_cache(maxsize=8192)
 
 #: An exact form is shown when its plain text is at most this long.
 SHORT = 16
 SIGNIFICANT = 4
 
 
+@_cache
 def decimal(value, digits: int = SIGNIFICANT) -> str:
     """``value`` to ``digits`` significant digits, plain notation, no trailing zeros.
 
@@ -40,6 +46,7 @@ def plain(value) -> str:
     return str(sp.sympify(value))
 
 
+@_cache
 def is_short(value) -> bool:
     """True when the exact form is worth showing: short and not a long decimal."""
     return is_exact(value) and len(plain(value)) <= SHORT
@@ -63,6 +70,7 @@ def text_with_decimal(value) -> str:
     return shown
 
 
+@_cache
 def latex(value) -> str:
     """For LaTeX maths mode: ``\\frac{5 \\sqrt{34}}{34}`` when short, else :func:`decimal`."""
     if is_short(value):

@@ -17,8 +17,28 @@ import sys
 from ..glcontext import ContextError
 from .verdict import CheckResult, Departure, Difference, Verification
 
-__all__ = ["verify_students", "Verification", "CheckResult", "Departure", "Difference",
-           "ContextError"]
+__all__ = ["verify_students", "probes_of", "verdicts", "Verification", "CheckResult",
+           "Departure", "Difference", "ContextError"]
+
+
+def probes_of(students) -> list:
+    """What GL must compute for ``students``: plain :class:`~.probe.Probe` s (JSON-able).
+
+    With :func:`verdicts`, a process that runs GL anyway (the answer sheets'
+    picture worker) can carry the referee's work: it runs
+    :func:`.glrun.run_probes` on these and sends back the :class:`~.probe.Readings`.
+    """
+    from .probe import probe_of
+
+    return [probe_of(s) for s in students]
+
+
+def verdicts(students, readings) -> dict:
+    """``{nr: Verification}``: GL's ``readings`` of :func:`probes_of` judged against the engine."""
+    from .judge import judge, solutions_of
+
+    return {s.nr: judge(solutions_of(s), r, readings.renderer, readings.version)
+            for s, r in zip(students, readings.readings)}
 
 
 def verify_students(students, *, isolated: bool | None = True) -> dict:
@@ -31,13 +51,10 @@ def verify_students(students, *, isolated: bool | None = True) -> dict:
     process has already imported OpenGL.  Raises
     :class:`~viewcalc.glcontext.ContextError` when no context can be made.
     """
-    from .judge import judge, solutions_of
-    from .probe import probe_of
-
     students = list(students)
     if isolated is None:
         isolated = "OpenGL" in sys.modules
-    probes = [probe_of(s) for s in students]
+    probes = probes_of(students)
     if isolated:
         from .worker import run_isolated
 
@@ -46,5 +63,4 @@ def verify_students(students, *, isolated: bool | None = True) -> dict:
         from .glrun import run_probes
 
         readings = run_probes(probes)
-    return {s.nr: judge(solutions_of(s), r, readings.renderer, readings.version)
-            for s, r in zip(students, readings.readings)}
+    return verdicts(students, readings)

@@ -3,9 +3,9 @@
 The steps overlap so that the run costs little more than LaTeX itself:
 
 1. the GL process (:class:`~viewcalc.sheets.pictures.PictureWorker`) starts at
-   once and draws every student's pictures, one student after the other; the
-   referee (:func:`viewcalc.referee.verify_students`, its own GL process) checks
-   every student against real OpenGL for the sheets' stamp;
+   once, runs the referee's probes (every student against real OpenGL, for the
+   sheets' stamp: :func:`viewcalc.referee.verdicts`), then draws every student's
+   pictures, one student after the other;
 2. meanwhile the exact solutions are computed (:func:`viewcalc.solution.solve`);
 3. ``jobs`` threads render and compile the documents, the answer key first (it
    needs no pictures), each sheet as soon as its pictures exist; pdflatex runs
@@ -27,7 +27,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..glcontext import ContextError
-from ..referee import verify_students
+from .. import referee
 from ..solution import solve
 from . import content, geometry, latex, render
 from .pictures import PictureWorker
@@ -96,11 +96,11 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
         dirs = {nr: Path(root, stem) for nr, stem in stems.items()}
         for d in dirs.values():
             d.mkdir()
-        worker = PictureWorker([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students])
-        referee = ThreadPoolExecutor(max_workers=1)  # its own GL process, alongside the pictures
-        verified = referee.submit(verify_students, students)
-        with worker, referee, ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
+        worker = PictureWorker([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
+                               referee.probes_of(students))
+        with worker, ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
             solutions = [solve(s, convention, exact=True) for s in students]
+            verified = pool.submit(lambda: referee.verdicts(students, worker.readings()))
 
             def sheet(sol):
                 st = sol.student

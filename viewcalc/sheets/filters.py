@@ -102,19 +102,11 @@ def prose(text: str) -> str:
     return "".join(out)
 
 
-#: exact.is_short prints the value to measure it (slow for long forms): once per value.
-_is_short = lru_cache(maxsize=8192)(exact.is_short)
-
-
-@lru_cache(maxsize=8192)
 def number(value) -> str:
     """One value for maths mode: short exact (``\\frac{5 \\sqrt{34}}{34}``) or 4 digits."""
-    import sympy as sp
-
-    return sp.latex(sp.sympify(value)) if _is_short(value) else exact.decimal(value)
+    return exact.latex(value)
 
 
-@lru_cache(maxsize=8192)
 def decimal(value) -> str:
     """One value to 4 significant digits (``0.8575``), for maths mode."""
     return exact.decimal(value)
@@ -131,7 +123,7 @@ def is_irrational(value) -> bool:
     """An exact value shown exactly that is not a fraction (``√34/17``): worth an ≈."""
     import sympy as sp
 
-    return _is_short(value) and not sp.sympify(value).is_Rational
+    return exact.is_short(value) and not sp.sympify(value).is_Rational
 
 
 @lru_cache(maxsize=8192)
@@ -144,7 +136,7 @@ def approx(value) -> str:
     """
     import sympy as sp
 
-    if not _is_short(value):
+    if not exact.is_short(value):
         return decimal(value)
     exact_value = sp.sympify(value)
     if exact_value.is_Integer:

@@ -214,6 +214,6 @@ def job(nr: int, directory: str, student) -> dict:
                           for name, o in OVERVIEWS.items()}}
 
 
-def request(jobs: list) -> dict:
-    """Everything the GL worker reads on stdin."""
-    return {"colours": POINT_COLOURS, "jobs": jobs}
+def request(jobs: list, probes: list) -> dict:
+    """Everything the GL worker reads on stdin: the pictures' jobs and the referee's probes."""
+    return {"colours": POINT_COLOURS, "jobs": jobs, "probes": [p.to_dict() for p in probes]}

@@ -3,9 +3,12 @@
 A process of its own, because PyOpenGL fixes its platform at the first import
 (the caller may have imported another one).  One process draws every student:
 it reads a JSON list of jobs (:func:`viewcalc.sheets.geometry.job`) on stdin,
-writes ``camera.png``, ``overview.png`` and ``volume.png`` into each job's directory, and
+first runs the referee's probes (:func:`viewcalc.referee.probes_of`) and prints
+their readings as one JSON line (the sheets' verification stamp), then writes
+``camera.png``, ``overview.png`` and ``volume.png`` into each job's directory and
 prints the job's ``nr`` on stdout as soon as that student is done, so that
-LaTeX can start on that sheet.  Exit status 3: no OpenGL context (message on stderr).
+LaTeX can start on that sheet.  One process for both saves a Python and
+PyOpenGL start-up.  Exit status 3: no OpenGL context (message on stderr).
 
 Only numbers come in; the labels are LaTeX's business (:mod:`.geometry`).
 """
@@ -200,11 +203,16 @@ class Painter:
 def main() -> int:
     from ..glcontext import ContextError
 
+    from ..referee.glrun import run_probes
+    from ..referee.probe import Probe
+
     request = json.load(sys.stdin)
     colours = {k: tuple(v) for k, v in request["colours"].items()}
     jobs = request["jobs"]
     pictures = [pic for job in jobs for pic in (job["camera"], *job["overviews"].values())]
     try:
+        readings = run_probes([Probe.from_dict(d) for d in request["probes"]])
+        print(json.dumps(readings.to_dict()), flush=True)
         painter = Painter(max(p["width"] for p in pictures), max(p["height"] for p in pictures))
     except ContextError as exc:
         print(exc, file=sys.stderr)

@@ -1,8 +1,9 @@
 """Runs :mod:`viewcalc.sheets.gl_pictures` for a whole class in one background process.
 
-:class:`PictureWorker` starts the process at once and returns; :meth:`wait`
-blocks until one student's two PNG files are written, so that LaTeX starts on
-a sheet while the pictures of the next students are still being drawn.
+:class:`PictureWorker` starts the process at once and returns; :meth:`readings`
+blocks until the referee's GL readings have come back (the worker sends them
+first); :meth:`wait` blocks until one student's PNG files are written, so that
+LaTeX starts on a sheet while the pictures of the next students are still being drawn.
 """
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ import tempfile
 import threading
 
 from ..glcontext import ContextError, worker_env
+from ..referee.probe import Readings
 from . import geometry
 
 NO_CONTEXT = 3
@@ -23,9 +25,12 @@ class PictureError(RuntimeError):
 
 
 class PictureWorker:
-    """``python -m viewcalc.sheets.gl_pictures`` with ``jobs`` (see :func:`geometry.job`)."""
+    """``python -m viewcalc.sheets.gl_pictures`` with ``jobs`` (see :func:`geometry.job`)
+    and the referee's ``probes`` (:func:`viewcalc.referee.probes_of`)."""
 
-    def __init__(self, jobs: list):
+    def __init__(self, jobs: list, probes: list):
+        self._readings = None
+        self._read_readings = threading.Event()
         self._done = {job["nr"]: threading.Event() for job in jobs}
         self._finished = threading.Event()
         self._stderr = tempfile.TemporaryFile(mode="w+")
@@ -33,14 +38,18 @@ class PictureWorker:
             [sys.executable, "-m", "viewcalc.sheets.gl_pictures"], stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, stderr=self._stderr, text=True,
             env=dict(worker_env(), PYOPENGL_ERROR_CHECKING="0"))  # speed: the calls are fixed
-        self._proc.stdin.write(json.dumps(geometry.request(jobs)))
+        self._proc.stdin.write(json.dumps(geometry.request(jobs, probes)))
         self._proc.stdin.close()
         self._reader = threading.Thread(target=self._read, daemon=True)
         self._reader.start()
 
     def _read(self) -> None:
         for line in self._proc.stdout:
-            self._done[int(line)].set()
+            if self._readings is None:
+                self._readings = Readings.from_dict(json.loads(line))
+                self._read_readings.set()
+            else:
+                self._done[int(line)].set()
         self._proc.wait()
         self._finished.set()
 
@@ -52,9 +61,16 @@ class PictureWorker:
         return PictureError(f"OpenGL-tekenproces gestopt (exit {self._proc.returncode}): "
                             f"{message[-2000:]}")
 
+    def readings(self) -> Readings:
+        """The referee's GL readings (the worker's first line); raises when it died first."""
+        self._wait_for(self._read_readings)
+        return self._readings
+
     def wait(self, nr: int) -> None:
         """Until student ``nr``'s pictures exist; raises when the worker died first."""
-        done = self._done[nr]
+        self._wait_for(self._done[nr])
+
+    def _wait_for(self, done: threading.Event) -> None:
         while not done.wait(0.05):
             if self._finished.is_set() and not done.is_set():
                 raise self._failure()
