@@ -37,7 +37,9 @@ class PictureWorker:
         self._proc = subprocess.Popen(
             [sys.executable, "-m", "viewcalc.sheets.gl_pictures"], stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, stderr=self._stderr, text=True,
-            env=dict(worker_env(), PYOPENGL_ERROR_CHECKING="0"))  # speed: the calls are fixed
+            # speed: the calls are fixed (no error checks), and llvmpipe renders in the
+            # worker's own thread (LP_NUM_THREADS=0): the cores belong to pdflatex
+            env=dict(worker_env(), PYOPENGL_ERROR_CHECKING="0", LP_NUM_THREADS="0"))
         self._proc.stdin.write(json.dumps(geometry.request(jobs, probes)))
         self._proc.stdin.close()
         self._reader = threading.Thread(target=self._read, daemon=True)
