@@ -5,6 +5,7 @@ import sympy as sp
 from hypothesis import given, settings
 
 from strategies import any_sign_students, students
+from viewcalc import pipeline as pl
 from viewcalc.solution import run_point, solve
 from viewcalc.table import parse_table, read_table
 
@@ -239,3 +240,30 @@ def test_point_in_the_camera_plane_has_no_projection():
         assert p1.pc is None and p1.nc is None and p1.dc is None and not p1.inside
         assert sol.closest == "P2"
         assert any(n.code == "no_projection" for n in sol.notes)
+
+
+# ---------------------------------------------------------------- GL's other calls
+@SETTINGS
+@given(students)
+def test_look_at_at_the_origin_is_the_exercise_view_matrix(st):
+    cam = tuple(float(c) for c in st.camera)
+    assert np.allclose(pl.look_at(cam), solve(st, exact=False).matrices["WC_VC"], atol=1e-12)
+    # a shifted target: the same as looking at the origin from eye - target, then translating
+    target = (0.5, -1.0, 2.0)
+    eye = tuple(c + t for c, t in zip(cam, target))
+    shifted = pl.look_at(eye, target) @ pl.translation(*target)
+    assert np.allclose(shifted, pl.look_at(cam), atol=1e-12)
+
+
+def test_rotation_is_glrotate():
+    r = pl.rotation(90, 0, 0, 1)
+    assert np.allclose(r @ [1, 0, 0, 1], [0, 1, 0, 1])        # x onto y, right-handed
+    r = pl.rotation(30, 1, 2, 3)
+    assert np.allclose(r[:3, :3] @ r[:3, :3].T, np.eye(3)) and np.isclose(np.linalg.det(r), 1)
+    assert np.allclose(r[:3, :3] @ np.array([1, 2, 3]), [1, 2, 3])   # the axis stays
+
+
+def test_symmetric_frustum_is_gluperspective():
+    m = pl.symmetric_frustum(90, 2.0, 1.0, 10.0)
+    assert np.allclose(m[0, 0], 0.5) and np.allclose(m[1, 1], 1.0)   # cot(45°)/aspect, cot(45°)
+    assert np.allclose(m, pl.frustum(-2.0, 2.0, -1.0, 1.0, 1.0, 10.0))

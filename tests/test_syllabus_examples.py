@@ -63,3 +63,12 @@ def test_opengl_normalised_perspective_is_glfrustum_symbolically():
 
 def test_section_2_5_clip_plane():
     assert pl.clip_plane((0, 1, 0), (1, 0, 0), (0, 0, 1)) == (-1, -1, -1, 1)
+
+
+def test_section_5_5_1_ortho_maps_the_box_onto_the_cube():
+    near, far = sp.symbols("near far", positive=True)
+    xmin, xmax, ymin, ymax = sp.symbols("xw_min xw_max yw_min yw_max", real=True)
+    m = pl.ortho(xmin, xmax, ymin, ymax, near, far)
+    for x, y, z, expected in ((xmin, ymin, -near, (-1, -1, -1)), (xmax, ymax, -far, (1, 1, 1))):
+        out = pl.transform(m, pl.vec([x, y, z, 1]))
+        assert exact_equal(out[:3], expected)

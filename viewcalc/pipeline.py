@@ -86,6 +86,20 @@ def scaling(sx, sy, sz) -> np.ndarray:
     return mat([[sx, 0, 0, 0], [0, sy, 0, 0], [0, 0, sz, 0], [0, 0, 0, 1]])
 
 
+def rotation(angle_deg, x, y, z) -> np.ndarray:
+    """4×4 of ``glRotate(angle, x, y, z)``: right-handed about the axis (§4.2.3), floats.
+
+    Rodrigues' formula ``R = cos θ·I + sin θ·[a]× + (1 - cos θ)·a aᵀ`` with a the unit axis.
+    """
+    a = np.array([x, y, z], dtype=float)
+    a /= np.linalg.norm(a)
+    c, s = math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg))
+    skew = np.array([[0, -a[2], a[1]], [a[2], 0, -a[0]], [-a[1], a[0], 0]])
+    out = np.eye(4)
+    out[:3, :3] = c * np.eye(3) + s * skew + (1 - c) * np.outer(a, a)
+    return out
+
+
 def cross(a, b) -> tuple:
     return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
@@ -115,6 +129,12 @@ def rotation_from_basis(u, v, n) -> np.ndarray:
 def view_matrix(rotation: np.ndarray, camera) -> np.ndarray:
     """``M_WC,VC = R · T`` with ``T = translation(-camera)`` (§5.4)."""
     return product(rotation, translation(*(-c for c in camera)))
+
+
+def look_at(eye, target=(0, 0, 0), up=(0, 1, 0)) -> np.ndarray:
+    """4×4 of ``gluLookAt(eye, target, up)`` (§5.6.2): ``R·T`` with n along ``eye - target``."""
+    u, v, n = look_at_basis(tuple(e - t for e, t in zip(eye, target)), up)
+    return view_matrix(rotation_from_basis(u, v, n), eye)
 
 
 def depth_opengl(near, far) -> tuple:
@@ -156,6 +176,26 @@ def frustum(left, right, bottom, top, near, far) -> np.ndarray:
                 [0, 2 * near / (top - bottom), (top + bottom) / (top - bottom), 0],
                 [0, 0, -(far + near) / (far - near), -2 * far * near / (far - near)],
                 [0, 0, -1, 0]])
+
+
+def symmetric_frustum(fovy_deg, aspect, near, far) -> np.ndarray:
+    """4×4 of ``gluPerspective(fovy, aspect, near, far)`` (§5.6.1): the symmetric special case
+    of :func:`frustum`, ``top = near·tan(fovy/2)``, ``right = aspect·top``; floats."""
+    top = near * math.tan(math.radians(fovy_deg) / 2)
+    return frustum(-aspect * top, aspect * top, -top, top, near, far)
+
+
+def ortho(left, right, bottom, top, near, far) -> np.ndarray:
+    """4×4 of ``glOrtho`` (§5.5.1, §5.6.1): ``s = 2/(max-min)``, ``t = -(max+min)/(max-min)``
+    per axis, with z from ``-near`` … ``-far`` onto -1 … +1::
+
+        [[2/(r-l), 0, 0, -(r+l)/(r-l)], [0, 2/(t-b), 0, -(t+b)/(t-b)],
+         [0, 0, -2/(f-n), -(f+n)/(f-n)], [0, 0, 0, 1]]
+    """
+    return mat([[2 / (right - left), 0, 0, -(right + left) / (right - left)],
+                [0, 2 / (top - bottom), 0, -(top + bottom) / (top - bottom)],
+                [0, 0, -2 / (far - near), -(far + near) / (far - near)],
+                [0, 0, 0, 1]])
 
 
 def viewport_matrix(width, height, x0=0, y0=0, depth_near=0, depth_far=1) -> np.ndarray:

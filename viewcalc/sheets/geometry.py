@@ -112,20 +112,13 @@ def camera_labels(solution) -> list[Label]:
         else:
             labels.append(Label(name, float(p.dc[0]), float(p.dc[1]), p.inside))
     pic = camera_picture(st)
-    wc_nc = pl.product(pl.frustum(*pic.window, pic.near, pic.far), _look_at(pic.eye, (0, 0, 0)))
+    wc_nc = pl.product(pl.frustum(*pic.window, pic.near, pic.far), pl.look_at(pic.eye))
     viewport = pl.viewport_matrix(float(st.b), float(st.h))
     for i, axis in enumerate("xyz"):
         end = [0.0, 0.0, 0.0]
         end[i] = AXIS_LENGTH
         labels.append(_label(axis, _dc(wc_nc, viewport, end), st.b, st.h, True))
     return labels
-
-
-def _look_at(eye, target) -> np.ndarray:
-    """``gluLookAt(eye, target, (0,1,0))`` as a 4×4 matrix (§5.6.2), floats."""
-    rel = tuple(float(e) - float(t) for e, t in zip(eye, target))
-    u, v, n = pl.look_at_basis(rel)
-    return pl.view_matrix(pl.rotation_from_basis(u, v, n), tuple(float(e) for e in eye))
 
 
 def frustum_corners(pic: CameraPicture) -> tuple:
@@ -137,8 +130,8 @@ def frustum_corners(pic: CameraPicture) -> tuple:
     """
     u, v, n = (np.array(a, dtype=float) for a in pl.look_at_basis(pic.eye))
     eye = np.array(pic.eye)
-    l, r, b, t = pic.window
-    rect = [(l, b), (r, b), (r, t), (l, t)]
+    left, right, bottom, top = pic.window
+    rect = [(left, bottom), (right, bottom), (right, top), (left, top)]
     corners = []
     for scale in (1.0, pic.far / pic.near):
         for x, y in rect:
@@ -186,10 +179,8 @@ def overview_picture(student, whole: bool, size: tuple) -> OverviewPicture:
 
 def overview_projection(ov: OverviewPicture) -> np.ndarray:
     """``gluPerspective(fovy, w/h, near, far) · gluLookAt(eye, target, up)`` (4×4 WC → NC)."""
-    top = ov.near * math.tan(math.radians(ov.fovy) / 2)
-    right = top * ov.width / ov.height
-    return pl.product(pl.frustum(-right, right, -top, top, ov.near, ov.far),
-                      _look_at(ov.eye, ov.target))
+    return pl.product(pl.symmetric_frustum(ov.fovy, ov.width / ov.height, ov.near, ov.far),
+                      pl.look_at(ov.eye, ov.target))
 
 
 def overview_labels(ov: OverviewPicture) -> list[Label]:
