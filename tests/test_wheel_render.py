@@ -297,6 +297,198 @@ def test_the_menu_callback_changes_the_materials(server):
     assert ((b > 40) & (r < b)).sum() > 100, "the roofs turn lilac"
 
 
+# --------------------------------------------------------------- the roof: tessellated once
+def probe_roof_callbacks(renderer, states, w, h):
+    """GLU's tessellator callbacks into a fresh Kermis: while it is built, then after ``states``."""
+    from viewcalc.wheel.scene import NURBS_STEPS, Kermis
+
+    kermis, app_kermis = Kermis(), renderer.app.kermis
+    built = dict(kermis.roof_tessellator.calls)
+    renderer.app.kermis = kermis
+    try:
+        for state in states:
+            renderer.frame(state, w, h)
+    finally:
+        renderer.app.kermis = app_kermis
+    drawn = dict(kermis.roof_tessellator.calls)
+    kermis.delete()
+    return NURBS_STEPS, built, drawn
+
+
+def test_glu_tessellates_the_roof_while_the_kermis_is_built_never_while_drawing(server):
+    states = [keymap.prepare(SceneState(), keymap.parse_keys(keys), 1.0)
+              for keys in ("", "l", "t g G", "t l k", "z z f n")]
+    states.append(replace(states[2], roof="kegel"))
+    steps, built, drawn = server.call("test_wheel_render:probe_roof_callbacks", states, W, H)
+    assert drawn == built, "drawing the roofs made GLU tessellate again"
+    # GLU_DOMAIN_DISTANCE: `steps` samples per unit of u and v; the clamped knots cut
+    # the quarter into spans × spans Bézier patches, each a quad strip per row of quads
+    spans = len(np.unique(geo.clamped_knots())) - 1
+    per_patch = steps / spans
+    strips = 2 * 4 * spans ** 2 * per_patch          # fill and wire lists, 4 quarters each
+    assert built["begin"] == built["end"] == strips
+    assert built["vertex"] == strips * 2 * (per_patch + 1)
+    assert built["normal"] == built["texcoord"] == built["vertex"], "each vertex: a normal, (s, t)"
+
+
+def _feedback_primitives(values, tokens):
+    """A GL_3D_COLOR_TEXTURE feedback buffer as [(kind, (n, 11) array)], kind "polygon" or "line".
+
+    ``tokens`` maps GL's token values to those kinds; a vertex is x, y, z (window),
+    r, g, b, a (lit colour), s, t, r, q.
+    """
+    prims, i = [], 0
+    while i < len(values):
+        kind = tokens[int(values[i])]
+        n = int(values[i + 1]) if kind == "polygon" else 2
+        start = i + 2 if kind == "polygon" else i + 1
+        prims.append((kind, values[start:start + 11 * n].reshape(n, 11)))
+        i = start + 11 * n
+    return prims
+
+
+def probe_roof_feedback(renderer):
+    """Feedback of the roof built by Kermis.build_roof (fill, wire) and of GLU's own rendering mode.
+
+    GLU's rendering mode (the default, GLU_NURBS_RENDERER) draws through evaluators with
+    GL_AUTO_NORMAL; it gets the same control points, sampling and quarter matrices.
+    Lit by one directional light only, front faces red, back faces green.
+    """
+    import OpenGL.GL as gl
+    import OpenGL.GLU as glu
+    from OpenGL.raw.GL.VERSION.GL_1_0 import glFeedbackBuffer, glRenderMode
+    from OpenGL.raw.GLU import gluNurbsSurface
+
+    from viewcalc.wheel.scene import NURBS_STEPS
+    from viewcalc.wheel.transforms import roof_quarter_local
+
+    tokens = {int(gl.GL_POLYGON_TOKEN): "polygon", int(gl.GL_LINE_TOKEN): "line",
+              int(gl.GL_LINE_RESET_TOKEN): "line"}
+
+    def feedback(draw, size=1 << 18):
+        buf = (gl.GLfloat * size)()
+        glFeedbackBuffer(size, gl.GL_3D_COLOR_TEXTURE, buf)
+        glRenderMode(gl.GL_FEEDBACK)
+        draw()
+        count = glRenderMode(gl.GL_RENDER)
+        assert 0 < count < size
+        return _feedback_primitives(np.ctypeslib.as_array(buf)[:count].copy(), tokens)
+
+    renderer.ctx.resize(200, 200)
+    gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+    gl.glViewport(0, 0, 200, 200)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    gl.glOrtho(-0.3, 0.3, -0.3, 0.3, -2, 2)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(0.4, 0.5, 0.3, 0, geo.ROOF_BASE_Y_MC, 0, 0, 1, 0)
+    for cap in (gl.GL_LIGHTING, gl.GL_LIGHT0, gl.GL_NORMALIZE, gl.GL_AUTO_NORMAL):
+        gl.glEnable(cap)
+    gl.glLightfv(gl.GL_LIGHT0, gl.GL_POSITION, (1.0, 2.0, 0.5, 0.0))
+    gl.glLightModeli(gl.GL_LIGHT_MODEL_TWO_SIDE, gl.GL_TRUE)
+    gl.glLightModelfv(gl.GL_LIGHT_MODEL_AMBIENT, (0, 0, 0, 1))
+    gl.glMaterialfv(gl.GL_FRONT, gl.GL_DIFFUSE, (1, 0, 0, 1))
+    gl.glMaterialfv(gl.GL_BACK, gl.GL_DIFFUSE, (0, 1, 0, 1))
+    lists = {}
+    for wire in (False, True):
+        lists[wire] = gl.glGenLists(1)
+        gl.glNewList(lists[wire], gl.GL_COMPILE)
+        renderer.app.kermis.build_roof(wire)
+        gl.glEndList()
+    fill = feedback(lambda: gl.glCallList(lists[False]))
+    wire = feedback(lambda: gl.glCallList(lists[True]))
+
+    nurb = glu.gluNewNurbsRenderer()
+    glu.gluNurbsProperty(nurb, glu.GLU_SAMPLING_METHOD, glu.GLU_DOMAIN_DISTANCE)
+    glu.gluNurbsProperty(nurb, glu.GLU_U_STEP, NURBS_STEPS)
+    glu.gluNurbsProperty(nurb, glu.GLU_V_STEP, NURBS_STEPS)
+    c = geo.ROOF_C
+    points = np.ascontiguousarray(geo.roof_control_points(c), dtype=np.float32)
+    knots = np.asarray(geo.clamped_knots(c), dtype=np.float32)
+    st_points = np.array([[[0, 0], [0, 1]], [[1, 0], [1, 1]]], dtype=np.float32)
+    st_knots = np.array([0, 0, 1, 1], dtype=np.float32)
+
+    def glu_rendering():
+        for quarter in range(4):
+            gl.glPushMatrix()
+            gl.glMultMatrixd(roof_quarter_local(quarter).T)
+            glu.gluBeginSurface(nurb)
+            gluNurbsSurface(nurb, 4, st_knots, 4, st_knots, 4, 2, st_points, 2, 2,
+                            gl.GL_MAP2_TEXTURE_COORD_2)
+            gluNurbsSurface(nurb, c + 4, knots, c + 4, knots, 3 * c, 3, points, 4, 4,
+                            gl.GL_MAP2_VERTEX_3)
+            glu.gluEndSurface(nurb)
+            gl.glPopMatrix()
+
+    reference = feedback(glu_rendering)
+    glu.gluDeleteNurbsRenderer(nurb)
+    gl.glDeleteLists(lists[False], 1)
+    gl.glDeleteLists(lists[True], 1)
+    gl.glPopAttrib()
+    return fill, wire, reference
+
+
+def _window_area(polygons):
+    """Total window area of convex polygons (fans from their first vertex)."""
+    total = 0.0
+    for p in polygons:
+        u, v = p[1:-1, :2] - p[0, :2], p[2:, :2] - p[0, :2]
+        total += 0.5 * np.abs(u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]).sum()
+    return total
+
+
+def test_the_tessellated_roof_is_what_glu_draws_with_evaluators(server):
+    fill, wire, reference = server.call("test_wheel_render:probe_roof_feedback")
+    mine = [v for kind, v in fill if kind == "polygon"]
+    theirs = [v for kind, v in reference if kind == "polygon"]
+    assert len(mine) == len(fill) and len(theirs) == len(reference) > 100
+    assert len(mine) == len(theirs)
+    a, b = np.concatenate(mine), np.concatenate(theirs)
+    # every vertex (window position, lit colour, texture coordinate) is one GLU's evaluators make
+    distance = np.abs(a[:, None, :] - b[None, :, :]).max(-1)
+    assert distance.min(1).max() < 1e-3 and distance.min(0).max() < 1e-3
+    assert _window_area(mine) == pytest.approx(_window_area(theirs), rel=1e-4)
+    assert (a[:, 7:9] < 0.01).any(0).all() and (a[:, 7:9] > 0.99).any(0).all(), "(s, t) spans 0…1"
+    # n = ∂P/∂u × ∂P/∂v points into the roof: from above every facet shows its (lit) back
+    assert (a[:, 4] > 0.05).all() and (a[:, 3] == 0).all(), "one orientation for all facets"
+    # the outline: edges only, along the same vertices
+    edges = np.concatenate([v for kind, v in wire if kind == "line"])
+    assert all(kind == "line" for kind, _ in wire) and len(wire) > len(mine)
+    assert np.abs(edges[:, None, :3] - a[None, :, :3]).max(-1).min(1).max() < 1e-3
+
+
+def probe_glu_error(renderer):
+    """A surface GLU rejects (decreasing knots): NurbsTessellator.check names the error."""
+    import OpenGL.GL as gl
+    import OpenGL.GLU as glu
+    from OpenGL.raw.GLU import gluNurbsSurface
+
+    from viewcalc.wheel.nurbs import NurbsTessellator
+
+    tessellator = NurbsTessellator(8.0, 8.0)
+    knots = np.array([0, 0, 0, 0, 1, 1, 1, 0.5], dtype=np.float32)
+    glu.gluBeginSurface(tessellator.nurb)
+    gluNurbsSurface(tessellator.nurb, 8, knots, 8, knots, 12, 3, np.zeros((4, 4, 3), np.float32),
+                    4, 4, gl.GL_MAP2_VERTEX_3)
+    glu.gluEndSurface(tessellator.nurb)
+    try:
+        tessellator.check()
+    except RuntimeError as exc:
+        message = str(exc)
+    else:
+        message = None
+    tessellator.check()  # reported once
+    tessellator.delete()
+    return message, dict(tessellator.calls)
+
+
+def test_a_surface_glu_rejects_raises_with_glus_message(server):
+    message, calls = server.call("test_wheel_render:probe_glu_error")
+    assert message is not None and message.startswith("GLU NURBS: ") and "knot" in message
+    assert calls == {}
+
+
 # --------------------------------------------------------------- cabins, textures, shading, wire
 @pytest.mark.parametrize("cabins", [3, 5, 8])
 def test_the_number_of_cabins_follows_z(server, cabins):

@@ -13,6 +13,7 @@ and :mod:`.keymap` (what the keys do, as data), :mod:`.materials`,
 :mod:`.transforms` (the model matrices), :mod:`.camera` (projection and view
 matrices), :mod:`.textures` (procedural texels).  GL lives in :mod:`.scene`
 (``Kermis.draw_kermis``: the whole scene into the current context),
+:mod:`.nurbs` (GLU's NURBS tessellator, so display lists hold the roof's vertices),
 :mod:`.app` (the callbacks), :mod:`.window` (GLUT) and :mod:`.offscreen`
 (OSMesa frames, PNG files, a frame-serving process).
 """

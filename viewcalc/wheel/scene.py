@@ -1,8 +1,11 @@
 """The kermis: every element of the Ferris wheel drawn with fixed-function OpenGL.
 
-:class:`Kermis` tessellates the surfaces once into display lists (in the GL
+:class:`Kermis` compiles the surfaces once into display lists (in the GL
 context that is current when it is made) and :meth:`Kermis.draw_kermis` draws
 the whole scene into the current context for a :class:`~.state.SceneState`.
+GLU tessellates the roof while its list is compiled (:mod:`.nurbs`), so the list
+holds plain vertices; the tub's list holds the evaluator commands themselves
+(``glMap2f``, ``glEvalMesh2``), which Mesa evaluates at every ``glCallList``.
 
 Contract of ``draw_kermis`` (used by the answer sheets, issue 4):
 
@@ -32,11 +35,12 @@ from . import geometry as geo
 from . import materials as mat
 from . import textures
 from .lights import GLOBAL_AMBIENT, lights
+from .nurbs import NurbsTessellator
 from .state import SceneState, swing_angle_deg
 from .transforms import MIRROR_X, apply, roof_quarter_local, tub_half_local
 
 TUB_GRID = (8, 16)          # glMapGrid2f: 8 steps across (u, 4 points), 16 along (v, 6 points)
-NURBS_STEPS = 8.0           # GLU_U_STEP/GLU_V_STEP per unit of parameter: 8×8 per quarter roof
+NURBS_STEPS = 8.0           # GLU_U_STEP/GLU_V_STEP per unit of parameter: 8×8 quads a quarter
 SLICES = 16
 CONTROL_POINT_COLOURS = {"kuipje": (1.0, 0.0, 1.0), "dak": (0.0, 1.0, 1.0)}  # magenta, cyan
 FOG_FRONT_FACTOR = 0.75     # exponential fog: f = 0.75 at the front wheel's centre
@@ -49,12 +53,7 @@ class Kermis:
         self._quadric = glu.gluNewQuadric()
         glu.gluQuadricNormals(self._quadric, glu.GLU_SMOOTH)
         glu.gluQuadricTexture(self._quadric, gl.GL_TRUE)
-        self._nurb = glu.gluNewNurbsRenderer()
-        # sample in parameter space: the tessellation must not depend on the
-        # matrices current while the display list is compiled
-        glu.gluNurbsProperty(self._nurb, glu.GLU_SAMPLING_METHOD, glu.GLU_DOMAIN_DISTANCE)
-        glu.gluNurbsProperty(self._nurb, glu.GLU_U_STEP, NURBS_STEPS)
-        glu.gluNurbsProperty(self._nurb, glu.GLU_V_STEP, NURBS_STEPS)
+        self.roof_tessellator = NurbsTessellator(NURBS_STEPS, NURBS_STEPS)
         self._textures = dict(zip(("kuipje", "dak", "grond"), gl.glGenTextures(3)))
         for name, texels in (("kuipje", textures.tub_stripes()), ("dak", textures.roof_tiles()),
                              ("grond", textures.cobblestones())):
@@ -205,27 +204,34 @@ class Kermis:
 
         gluNurbsSurface(nurb, C+4, knots, C+4, knots, 3C, 3, points, 4, 4,
         GL_MAP2_VERTEX_3), preceded by a bilinear GL_MAP2_TEXTURE_COORD_2 surface;
-        each quarter is the previous one turned 90° about y.
+        each quarter is the previous one turned 90° about y.  GLU tessellates
+        here, once (:mod:`.nurbs`): the display list holds plain vertices with
+        their normals and texture coordinates.  The outline (key l) is
+        glPolygonMode(GL_LINE), which GLU_OUTLINE_POLYGON would set in GLU's
+        rendering mode.
         """
         c = geo.ROOF_C
         points = np.ascontiguousarray(geo.roof_control_points(c), dtype=np.float32)
         knots = np.asarray(geo.clamped_knots(c), dtype=np.float32)
         tex_points = np.array([[[0, 0], [0, 1]], [[1, 0], [1, 1]]], dtype=np.float32)
         tex_knots = np.array([0, 0, 1, 1], dtype=np.float32)
-        glu.gluNurbsProperty(self._nurb, glu.GLU_DISPLAY_MODE,
-                             glu.GLU_OUTLINE_POLYGON if wire else glu.GLU_FILL)
+        nurb = self.roof_tessellator.nurb
+        gl.glPushAttrib(gl.GL_POLYGON_BIT)
+        gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE if wire else gl.GL_FILL)
         for quarter in range(4):
             gl.glPushMatrix()
             gl.glTranslatef(0, geo.ROOF_BASE_Y_MC, 0)
             gl.glRotatef(90.0 * quarter, 0, 1, 0)
             gl.glScalef(geo.ROOF_HALF_MC, geo.ROOF_HEIGHT_MC, geo.ROOF_HALF_MC)
-            glu.gluBeginSurface(self._nurb)
-            _gluNurbsSurface(self._nurb, 4, tex_knots, 4, tex_knots, 2 * 2, 2, tex_points,
+            glu.gluBeginSurface(nurb)
+            _gluNurbsSurface(nurb, 4, tex_knots, 4, tex_knots, 2 * 2, 2, tex_points,
                              2, 2, gl.GL_MAP2_TEXTURE_COORD_2)
-            _gluNurbsSurface(self._nurb, c + 4, knots, c + 4, knots, 3 * c, 3, points,
+            _gluNurbsSurface(nurb, c + 4, knots, c + 4, knots, 3 * c, 3, points,
                              4, 4, gl.GL_MAP2_VERTEX_3)
-            glu.gluEndSurface(self._nurb)
+            glu.gluEndSurface(nurb)
             gl.glPopMatrix()
+        gl.glPopAttrib()
+        self.roof_tessellator.check()
 
     def build_cone_roof(self, wire: bool) -> None:
         """The simple version of the roof: a cone (gluCylinder with top radius 0) and its base."""
@@ -529,5 +535,5 @@ class Kermis:
             gl.glDeleteLists(index, 1)
         gl.glDeleteTextures(list(self._textures.values()))
         glu.gluDeleteQuadric(self._quadric)
-        glu.gluDeleteNurbsRenderer(self._nurb)
+        self.roof_tessellator.delete()
         self._lists.clear()
