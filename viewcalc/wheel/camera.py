@@ -10,15 +10,15 @@ the picture is never distorted:
   plane is off-centre, b = -0.50, t = 0.22, centre x = 0.05, half-width 0.36·a).
 
 ``projection_mat`` builds the same matrices from the formulas of §5.5
-(4×4, VC → clip coordinates), independently of GL; ``view_mat`` is gluLookAt's
-M_WC,VC = R·T with up (0, 1, 0) (CONVENTIONS.md, convention ``opengl``).
+(4×4, VC → clip coordinates, :mod:`viewcalc.pipeline`), independently of GL;
+``view_mat`` is gluLookAt's M_WC,VC = R·T with up (0, 1, 0) (CONVENTIONS.md,
+convention ``opengl``).
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+from .. import pipeline as pl
 from .state import SceneState
 
 NEAR_VC, FAR_VC = 1.0, 40.0
@@ -40,35 +40,14 @@ def projection_call(state: SceneState, aspect: float) -> tuple[str, tuple[float,
 def projection_mat(state: SceneState, aspect: float) -> np.ndarray:
     """M_VC,clip (4×4) of that call, from §5.5.1 (orthogonal) and §5.5.2 (perspective)."""
     name, args = projection_call(state, aspect)
-    if name == "gluPerspective":
-        fovy, a, n, f = args
-        top = n * math.tan(math.radians(fovy) / 2)
-        l, r, b, t = -top * a, top * a, -top, top
-    else:
-        l, r, b, t, n, f = args
-    if name == "glOrtho":
-        return np.array([[2 / (r - l), 0, 0, -(r + l) / (r - l)],
-                         [0, 2 / (t - b), 0, -(t + b) / (t - b)],
-                         [0, 0, -2 / (f - n), -(f + n) / (f - n)],
-                         [0, 0, 0, 1.0]])
-    return np.array([[2 * n / (r - l), 0, (r + l) / (r - l), 0],
-                     [0, 2 * n / (t - b), (t + b) / (t - b), 0],
-                     [0, 0, -(f + n) / (f - n), -2 * f * n / (f - n)],
-                     [0, 0, -1.0, 0]])
+    build = {"glOrtho": pl.ortho, "gluPerspective": pl.symmetric_frustum,
+             "glFrustum": pl.frustum}[name]
+    return build(*(float(a) for a in args))
 
 
 def view_mat(eye_wc) -> np.ndarray:
     """gluLookAt(eye, origin, up=(0,1,0)): rows u, v, n of R, times T(-eye) (4×4)."""
-    eye = np.asarray(eye_wc, dtype=float)
-    n = eye / np.linalg.norm(eye)
-    u = np.cross([0.0, 1.0, 0.0], n)
-    u /= np.linalg.norm(u)
-    v = np.cross(n, u)
-    rot = np.eye(4)
-    rot[:3, :3] = [u, v, n]
-    tr = np.eye(4)
-    tr[:3, 3] = -eye
-    return rot @ tr
+    return pl.look_at(tuple(float(c) for c in eye_wc))
 
 
 def project_dc(state: SceneState, points_wc, width: int, height: int) -> np.ndarray:

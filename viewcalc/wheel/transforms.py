@@ -14,38 +14,14 @@ R_z(α)·T·R_z(-α) moves the pivot round the axle but keeps the cabin upright.
 """
 from __future__ import annotations
 
-import math
-
 import numpy as np
 
+# glRotate, glScale, glTranslate as 4×4 matrices: the pipeline's, the same for Deel 1 and 2
+from ..pipeline import rotation as rotate
+from ..pipeline import scaling as scale
+from ..pipeline import translation as translate
 from . import geometry as geo
 from .state import SceneState, swing_angle_deg
-
-
-def translate(x: float, y: float, z: float) -> np.ndarray:
-    """glTranslate: 4×4 with (x, y, z) in the last column."""
-    m = np.eye(4)
-    m[:3, 3] = (x, y, z)
-    return m
-
-
-def scale(x: float, y: float, z: float) -> np.ndarray:
-    """glScale: diag(x, y, z, 1)."""
-    return np.diag([x, y, z, 1.0])
-
-
-def rotate(angle_deg: float, x: float, y: float, z: float) -> np.ndarray:
-    """glRotate: angle about the axis (x, y, z), right-handed (Rodrigues' formula)."""
-    axis = np.array([x, y, z], dtype=float)
-    ux, uy, uz = axis / np.linalg.norm(axis)
-    c, s = math.cos(math.radians(angle_deg)), math.sin(math.radians(angle_deg))
-    m = np.eye(4)
-    m[:3, :3] = [
-        [c + ux * ux * (1 - c), ux * uy * (1 - c) - uz * s, ux * uz * (1 - c) + uy * s],
-        [uy * ux * (1 - c) + uz * s, c + uy * uy * (1 - c), uy * uz * (1 - c) - ux * s],
-        [uz * ux * (1 - c) - uy * s, uz * uy * (1 - c) + ux * s, c + uz * uz * (1 - c)],
-    ]
-    return m
 
 
 def wheel_mat(state: SceneState, wheel: int) -> np.ndarray:
