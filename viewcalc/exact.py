@@ -11,6 +11,7 @@ import re
 from functools import lru_cache
 
 import sympy as sp
+from sympy.printing.str import sstr
 
 from .pipeline import is_exact
 
@@ -48,8 +49,12 @@ def plain(value) -> str:
 
 @_cache
 def is_short(value) -> bool:
-    """True when the exact form is worth showing: short and not a long decimal."""
-    return is_exact(value) and len(plain(value)) <= SHORT
+    """True when the exact form is worth showing: short and not a long decimal.
+
+    Measured on sympy's text with the terms unordered: the same length as :func:`plain`,
+    without the cost of sorting them.
+    """
+    return is_exact(value) and len(sstr(value, order="none")) <= SHORT
 
 
 def text(value) -> str:
