@@ -11,7 +11,6 @@ import argparse
 import sys
 
 from . import i18n
-from .table import TableError
 
 
 def _add_table_args(p: argparse.ArgumentParser, *, selection: bool = True) -> None:
@@ -58,7 +57,7 @@ def _run_solve(args) -> int:
 
 # ---------------------------------------------------------------- verify
 def _add_verify(sub) -> None:
-    from .referee.report import HELP
+    from .referee.texts import HELP
 
     p = sub.add_parser("verify", help=HELP["verify"])
     _add_table_args(p)
@@ -140,19 +139,24 @@ def _add_sheet(sub) -> None:
 
 def _run_sheets(args) -> int:
     from .glcontext import ContextError
-    from .sheets import build, latex
+    from .sheets import latex
+    from .sheets.pictures import PictureWorker
 
     if args.command == "sheet" and not args.student:
         print("viewcalc sheet: --student NAAM|NR is verplicht (required)", file=sys.stderr)
         return 2
-    students = _load_students(args)
-    try:
-        result = build.build(students, args.out, lang=args.lang, convention=args.convention,
-                             jobs=args.jobs, key=not args.no_key, keep_tex=args.keep_tex,
-                             progress=sys.stderr.isatty())
-    except (latex.LatexMissing, ContextError) as exc:
-        print(f"viewcalc: {exc}", file=sys.stderr)
-        return 3
+    # first the GL worker: its OpenGL start-up overlaps sympy's import and the table
+    with PictureWorker() as worker:
+        from .sheets import build
+
+        students = _load_students(args)
+        try:
+            result = build.build(students, args.out, lang=args.lang, convention=args.convention,
+                                 jobs=args.jobs, key=not args.no_key, keep_tex=args.keep_tex,
+                                 progress=sys.stderr.isatty(), worker=worker)
+        except (latex.LatexMissing, ContextError) as exc:
+            print(f"viewcalc: {exc}", file=sys.stderr)
+            return 3
     build.report(result, sys.stderr)
     return 0 if result.ok else 1
 
@@ -214,11 +218,17 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.run(args)
-    except TableError as exc:
-        print(f"viewcalc: {exc}", file=sys.stderr)
-        return 2
     except BrokenPipeError:  # `viewcalc solve | head`
         return 0
+    except Exception as exc:
+        # imported here, not at the top: the table needs sympy, and `sheets` starts its
+        # OpenGL worker before sympy is loaded
+        from .table import TableError
+
+        if not isinstance(exc, TableError):
+            raise
+        print(f"viewcalc: {exc}", file=sys.stderr)
+        return 2
 
 
 if __name__ == "__main__":

@@ -17,8 +17,6 @@ import math
 from dataclasses import dataclass, field
 from typing import Callable
 
-import sympy as sp
-
 from . import pipeline as pl
 
 
@@ -135,7 +133,7 @@ def rotation_cursus(camera, plane: str) -> ViewRotation:
 
 def _differs(a, b) -> bool:
     if pl.is_exact(a) or pl.is_exact(b):
-        return sp.simplify(a - b) != 0
+        return pl.simplify(a - b) != 0  # canonical for sums of rational multiples of √k
     return abs(a - b) > 1e-12
 
 

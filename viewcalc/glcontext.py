@@ -35,7 +35,8 @@ def worker_env() -> dict:
     return env
 
 
-def _claim_platform() -> None:
+def claim_platform() -> None:
+    """Make OSMesa PyOpenGL's platform; call before the first ``import OpenGL`` of a process."""
     current = os.environ.get("PYOPENGL_PLATFORM")
     if "OpenGL" in sys.modules and current != _PLATFORM:
         raise ContextError(
@@ -54,7 +55,7 @@ class OffscreenContext:
     """
 
     def __init__(self, width: int, height: int):
-        _claim_platform()
+        claim_platform()
         try:
             from OpenGL import GL, arrays, osmesa
         except Exception as exc:  # the shared library is missing or broken

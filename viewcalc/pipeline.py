@@ -13,20 +13,26 @@ when exact), row-major as written on paper, acting on column vectors:
 from __future__ import annotations
 
 import math
+import sys
 
 import numpy as np
-import sympy as sp
 
 
 
 # ---------------------------------------------------------------- scalars
+# sympy is imported where exact numbers are made (the table, the exact paths below), not
+# here: float callers (the wheel, the GL worker) are spared its 0.2 s import.
 def is_exact(value) -> bool:
-    return isinstance(value, sp.Basic)
+    sympy = sys.modules.get("sympy")  # no sympy imported: no sympy value exists
+    return sympy is not None and isinstance(value, sympy.Basic)
 
 
 def sqrt(value):
     """√value, exact for sympy numbers, float otherwise."""
-    return sp.sqrt(value) if is_exact(value) else math.sqrt(value)
+    if is_exact(value):
+        import sympy as sp
+        return sp.sqrt(value)
+    return math.sqrt(value)
 
 
 def simplify(value):
@@ -37,6 +43,7 @@ def simplify(value):
     """
     if not is_exact(value) or value.is_Rational:
         return value
+    import sympy as sp
     if any(p.is_Pow and p.exp.is_negative and p.base.is_Add for p in sp.preorder_traversal(value)):
         value = sp.radsimp(value)
     return sp.expand(value)
@@ -47,6 +54,7 @@ def mat(rows) -> np.ndarray:
     flat = [v for row in rows for v in row]
     exact = any(is_exact(v) for v in flat)
     if exact:
+        import sympy as sp
         return np.array([[sp.sympify(v) for v in row] for row in rows], dtype=object)
     return np.array(rows, dtype=float)
 
@@ -206,7 +214,10 @@ def viewport_matrix(width, height, x0=0, y0=0, depth_near=0, depth_far=1) -> np.
 
     With the default depth range ``(0, 1)``, DC z is the depth-buffer value.
     """
-    half = sp.Rational(1, 2) if is_exact(width) else 0.5
+    half = 0.5
+    if is_exact(width):
+        import sympy as sp
+        half = sp.Rational(1, 2)
     return mat([[width * half, 0, 0, x0 + width * half],
                 [0, height * half, 0, y0 + height * half],
                 [0, 0, (depth_far - depth_near) * half, (depth_far + depth_near) * half],
@@ -222,6 +233,7 @@ def ortho2d(left, right, bottom, top) -> np.ndarray:
 
 def viewport2d(x0, y0, width, height) -> np.ndarray:
     """3×3 NC → DC of ``glViewport`` in 2D (§3.3): ``x_d = x0 + b/2·(x_n + 1)``."""
+    import sympy as sp
     half_w, half_h = sp.Rational(width, 2), sp.Rational(height, 2)
     return mat([[half_w, 0, x0 + half_w], [0, half_h, y0 + half_h], [0, 0, 1]])
 

@@ -2,8 +2,8 @@
 
 The steps overlap so that the run costs little more than LaTeX itself:
 
-1. the GL process (:class:`~viewcalc.sheets.pictures.PictureWorker`) starts at
-   once, runs the referee's probes (every student against real OpenGL, for the
+1. the GL process (:class:`~viewcalc.sheets.pictures.PictureWorker`) starts
+   first (the command line starts it before it reads the table), runs the referee's probes (every student against real OpenGL, for the
    sheets' stamp: :func:`viewcalc.referee.verdicts`), then draws every student's
    pictures, one student after the other;
 2. meanwhile the exact solutions are computed (:func:`viewcalc.solution.solve`);
@@ -78,8 +78,11 @@ def _compile(workdir: Path, stem: str, tex: str, out_dir: Path, keep_tex: Path |
 
 def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
           jobs: int | None = None, key: bool = True, keep_tex=None,
-          progress: bool = False) -> BuildResult:
+          progress: bool = False, worker: PictureWorker | None = None) -> BuildResult:
     """Sheets for ``students`` (and the answer key when ``key``) into ``out_dir``.
+
+    ``worker``: a :class:`PictureWorker` the caller started early (it is closed
+    here); by default one is started now.
 
     Raises :class:`~viewcalc.sheets.latex.LatexMissing` or
     :class:`~viewcalc.glcontext.ContextError` when pdflatex or OpenGL is missing;
@@ -96,8 +99,9 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
         dirs = {nr: Path(root, stem) for nr, stem in stems.items()}
         for d in dirs.values():
             d.mkdir()
-        worker = PictureWorker([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
-                               referee.probes_of(students))
+        worker = worker or PictureWorker()
+        worker.send([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
+                    referee.probes_of(students))
         with worker, ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
             solutions = [solve(s, convention, exact=True) for s in students]
             verified = pool.submit(lambda: referee.verdicts(students, worker.readings()))

@@ -201,11 +201,17 @@ class Painter:
 
 
 def main() -> int:
-    from ..glcontext import ContextError
-
+    from ..glcontext import ContextError, claim_platform
     from ..referee.glrun import run_probes
     from ..referee.probe import Probe
 
+    # OpenGL and the scene are imported while the caller still reads its table (the
+    # request comes after); where they fail, the context below says why, with the hint
+    try:
+        claim_platform()
+        from ..wheel import scene  # noqa: F401
+    except Exception:
+        pass
     request = json.load(sys.stdin)
     colours = {k: tuple(v) for k, v in request["colours"].items()}
     jobs = request["jobs"]

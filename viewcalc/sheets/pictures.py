@@ -1,6 +1,7 @@
 """Runs :mod:`viewcalc.sheets.gl_pictures` for a whole class in one background process.
 
-:class:`PictureWorker` starts the process at once and returns; :meth:`readings`
+:class:`PictureWorker` starts the process at once and returns, so that its imports
+overlap the caller's; :meth:`send` hands it the work; :meth:`readings`
 blocks until the referee's GL readings have come back (the worker sends them
 first); :meth:`wait` blocks until one student's PNG files are written, so that
 LaTeX starts on a sheet while the pictures of the next students are still being drawn.
@@ -25,13 +26,13 @@ class PictureError(RuntimeError):
 
 
 class PictureWorker:
-    """``python -m viewcalc.sheets.gl_pictures`` with ``jobs`` (see :func:`geometry.job`)
-    and the referee's ``probes`` (:func:`viewcalc.referee.probes_of`)."""
+    """``python -m viewcalc.sheets.gl_pictures``, started at once: its OpenGL start-up
+    overlaps the caller's (sympy, the table); :meth:`send` gives it the work."""
 
-    def __init__(self, jobs: list, probes: list):
+    def __init__(self):
         self._readings = None
         self._read_readings = threading.Event()
-        self._done = {job["nr"]: threading.Event() for job in jobs}
+        self._done = {}
         self._finished = threading.Event()
         self._stderr = tempfile.TemporaryFile(mode="w+")
         self._proc = subprocess.Popen(
@@ -40,9 +41,17 @@ class PictureWorker:
             # speed: the calls are fixed (no error checks), and llvmpipe renders in the
             # worker's own thread (LP_NUM_THREADS=0): the cores belong to pdflatex
             env=dict(worker_env(), PYOPENGL_ERROR_CHECKING="0", LP_NUM_THREADS="0"))
-        self._proc.stdin.write(json.dumps(geometry.request(jobs, probes)))
-        self._proc.stdin.close()
         self._reader = threading.Thread(target=self._read, daemon=True)
+
+    def send(self, jobs: list, probes: list) -> None:
+        """The work: the pictures' ``jobs`` (:func:`geometry.job`) and the referee's
+        ``probes`` (:func:`viewcalc.referee.probes_of`); once per worker."""
+        self._done = {job["nr"]: threading.Event() for job in jobs}
+        try:
+            self._proc.stdin.write(json.dumps(geometry.request(jobs, probes)))
+            self._proc.stdin.close()
+        except BrokenPipeError:  # the worker died at start-up: _read reports why
+            pass
         self._reader.start()
 
     def _read(self) -> None:
@@ -81,7 +90,12 @@ class PictureWorker:
         """Stop the worker (if still running) and release its pipes."""
         if self._proc.poll() is None:
             self._proc.kill()
-        self._reader.join()
+        if self._reader.is_alive():
+            self._reader.join()
+        else:  # never sent any work
+            self._proc.wait()
+        if not self._proc.stdin.closed:
+            self._proc.stdin.close()
         self._proc.stdout.close()
         self._stderr.close()
 
