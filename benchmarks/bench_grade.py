@@ -69,7 +69,8 @@ def main_bench(n: int = 500) -> float:
         assert rows == n, rows
         print(f"graded {n} submissions (files, real CLI, Markdown+JSON+CSV, no PDF) in "
               f"{seconds:.2f} s = {1000 * seconds / n:.1f} ms each "
-              f"(target < {TARGET_SECONDS:g} s): {'OK' if seconds < TARGET_SECONDS else 'TOO SLOW'}")
+              f"(target < {TARGET_SECONDS:g} s): "
+              f"{'OK' if seconds < TARGET_SECONDS else 'TOO SLOW'}")
 
         few = paths[:4]
         started = time.perf_counter()

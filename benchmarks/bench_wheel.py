@@ -48,7 +48,8 @@ def main() -> int:
         print(f"\n2 x 8 without textures, 2 lights: {best(plain):.1f}")
         glass_fog = keymap.prepare(replace(full, wheels=2, cabins=8), ["f", "m"], 0.0)
         print(f"2 x 8 with glass and fog too:      {best(glass_fog):.1f}")
-        print(f"320x240, 2 x 8, full:              {best(replace(full, wheels=2, cabins=8), 320, 240):.1f}")
+        print("320x240, 2 x 8, full:              "
+              f"{best(replace(full, wheels=2, cabins=8), 320, 240):.1f}")
     return 0 if fps >= TARGET_FPS else 1
 
 

@@ -1,4 +1,5 @@
-"""`viewcalc form` and `viewcalc grade` end to end: files, class sheets, PDFs (real pdflatex, pdftotext)."""
+"""`viewcalc form` and `viewcalc grade` end to end: files, class sheets, PDFs (real pdflatex,
+pdftotext)."""
 import csv
 import hashlib
 import io
@@ -60,7 +61,8 @@ def test_grade_writes_feedback_json_gradebook_and_pdf(tmp_path, capsys):
     assert (data["score"], data["max"]) == (23, 25)
     items = {i["item"]: i for i in data["items"]}
     assert list(items) == list(ITEMS)
-    assert {i["verdict"] for i in data["items"]} <= {"correct", "follow_through", "wrong", "missing"}
+    assert {i["verdict"] for i in data["items"]} <= {"correct", "follow_through", "wrong",
+                                                     "missing"}
     assert items["WC_VC"]["verdict"] == "wrong" and items["WC_VC"]["mistakes"] == ["tr_order"]
     assert np.allclose(items["WC_VC"]["expected"], right_values(st12, "cursus")["WC_VC"])
     assert np.allclose(items["WC_VC"]["given"], slip["WC_VC"])
@@ -211,14 +213,16 @@ TYPED_REPORT = r"""
 Camera in $(0, 2, 5)$, kijkt naar de oorsprong.
 
 Translatie:
-\[ T = \begin{bmatrix} 1 & 0 & 0 & 0\\ 0 & 1 & 0 & -2\\ 0 & 0 & 1 & -5\\ 0 & 0 & 0 & 1 \end{bmatrix} \]
+\[ T = \begin{bmatrix} 1 & 0 & 0 & 0\\ 0 & 1 & 0 & -2\\
+   0 & 0 & 1 & -5\\ 0 & 0 & 0 & 1 \end{bmatrix} \]
 Viewmatrix:
 \[ M_{WC,VC} = \begin{bmatrix} 1 & 0 & 0 & 0\\ 0 & 0.9285 & -0.3714 & 0\\
    0 & 0.3714 & 0.9285 & -5.3852\\ 0 & 0 & 0 & 1 \end{bmatrix} \]
 Viewport (3 bij 3):
 \[ M_{NC,DC} = \begin{bmatrix} 250 & 0 & 250\\ 0 & 250 & 250\\ 0 & 0 & 1 \end{bmatrix} \]
 Twee matrices naast elkaar worden niet gelezen:
-\[ R \times T = \begin{bmatrix} 1 & 0\\ 0 & 1 \end{bmatrix} \begin{bmatrix} 2 & 0\\ 0 & 2 \end{bmatrix} \]
+\[ R \times T = \begin{bmatrix} 1 & 0\\ 0 & 1 \end{bmatrix}
+   \begin{bmatrix} 2 & 0\\ 0 & 2 \end{bmatrix} \]
 
 VC van $P_1$: $(1, 0.5571, -4.0853, 1)$
 

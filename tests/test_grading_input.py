@@ -169,7 +169,8 @@ closest: p_1
     ("R", {"a": 1}, "verwacht een matrix"),
 ])
 def test_matrix_of_the_wrong_shape_is_named_and_the_rest_graded(field, raw, words):
-    sub = parse_form({"student": "1", "matrices": {field: raw, "S_n": "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"}},
+    sub = parse_form({"student": "1",
+                      "matrices": {field: raw, "S_n": "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1"}},
                      "f.yaml")
     (problem,) = sub.problems
     assert problem.field == field and words in problem.message

@@ -48,7 +48,8 @@ def test_right_answers_score_full_marks_in_every_convention(nr, convention):
     # the convention reported explains every item (xy/xz: cursus and kijkrichting coincide)
     assert g.matched[g.convention] == len(verdicts(g))
     assert right_values(st, g.convention).keys() == right_values(st, convention).keys()
-    expected_remarks = {"yz_literal_near"} if (st.plane == "yz" and convention == "cursus") else set()
+    expected_remarks = ({"yz_literal_near"} if (st.plane == "yz" and convention == "cursus")
+                        else set())
     assert codes(g) == expected_remarks
 
 
@@ -162,7 +163,8 @@ def test_each_named_mistake_is_recognised(mistake, convention, nr):
             assert verdict in ("correct", "follow_through", "missing"), (item, g.item(item))
             assert g.item(item).mistakes == ()
     assert codes(g) - {"yz_literal_near"} == set(wrong.values())
-    assert g.convention in ((convention, "cursus") if convention == "kijkrichting" else (convention,))
+    assert g.convention in ((convention, "cursus") if convention == "kijkrichting"
+                            else (convention,))
     lost = sum(r.weight * (1 - r.credit) for r in g.items if r.item in wrong)
     missing = sum(r.weight for r in g.items if r.verdict == "missing")
     assert g.score == pytest.approx(g.max - lost - missing)

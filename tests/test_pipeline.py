@@ -279,7 +279,8 @@ def test_float_callers_never_import_sympy():
             "from viewcalc import cli, pipeline as pl\n"
             "from viewcalc.wheel import transforms\n"
             "cli.build_parser()\n"
-            "m = pl.product(pl.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 5.0), pl.look_at((1.0, 2.0, 3.0)),\n"
+            "m = pl.product(pl.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 5.0), "
+            "pl.look_at((1.0, 2.0, 3.0)),\n"
             "               pl.viewport_matrix(500.0, 400.0))\n"
             "assert m.dtype == float and pl.sqrt(4.0) == 2.0 and not pl.is_exact(2.0)\n"
             "print('sympy' in sys.modules)\n")

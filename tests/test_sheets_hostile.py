@@ -67,8 +67,8 @@ def test_every_hostile_name_typesets_literally(hostile):
     assert result.ok, result.failures
     # the key's first column only (x < 125 pt of the landscape page): a name broken over
     # lines there must not be interleaved with the other columns' text; -raw: no de-hyphenation
-    key_text = norm(subprocess.run(["pdftotext", "-raw", "-x", "0", "-y", "0", "-W", "125", "-H", "595",
-                                    str(out / "antwoordsleutel.pdf"), "-"],
+    key_text = norm(subprocess.run(["pdftotext", "-raw", "-x", "0", "-y", "0", "-W", "125",
+                                    "-H", "595", str(out / "antwoordsleutel.pdf"), "-"],
                                    capture_output=True, text=True, check=True).stdout)
     for st, expected in zip(students, HOSTILE.values()):
         pdf = out / f"{content.file_stem(st.nr, st.naam)}.pdf"

@@ -29,7 +29,8 @@ def server():
 
 
 def frame(server, state, keys="", w=W, h=H):
-    return server.frame(keymap.prepare(state, keymap.parse_keys(keys), 0.0), w, h)[..., :3].astype(int)
+    return server.frame(keymap.prepare(state, keymap.parse_keys(keys), 0.0),
+                        w, h)[..., :3].astype(int)
 
 
 # --------------------------------------------------------------- probes (run in the server)
@@ -122,7 +123,8 @@ def components(mask):
             y, x = queue.popleft()
             size += 1
             for ny, nx in ((y + 1, x), (y - 1, x), (y, x + 1), (y, x - 1)):
-                if 0 <= ny < mask.shape[0] and 0 <= nx < mask.shape[1] and mask[ny, nx] and not seen[ny, nx]:
+                if (0 <= ny < mask.shape[0] and 0 <= nx < mask.shape[1] and mask[ny, nx]
+                        and not seen[ny, nx]):
                     seen[ny, nx] = True
                     queue.append((ny, nx))
         sizes.append(size)
@@ -135,7 +137,8 @@ def mc_to_wc(state, points_mc, wheel=0):
 
 
 # --------------------------------------------------------------- GL agrees with the pure matrices
-@pytest.mark.parametrize("kind,size", [("o", (W, H)), ("p", (W, H)), ("f", (W, H)), ("p", (200, 300))])
+@pytest.mark.parametrize("kind,size",
+                         [("o", (W, H)), ("p", (W, H)), ("f", (W, H)), ("p", (200, 300))])
 def test_gl_matrices_are_the_pure_ones(server, kind, size):
     state = replace(SceneState(), projection=kind)
     proj, model = server.call("test_wheel_render:probe_matrices", state, *size)
@@ -160,10 +163,10 @@ def test_draw_kermis_keeps_the_callers_state_and_fits_student_cameras(server, ca
     drawn = (img != 255).any(-1)
     assert 0.10 < drawn.mean() < 0.98, "the wheel is visible in a student's window, not all of it"
     # the origin (the wheel's axle) is inside the student's view
-    eye, (l, r, b, t), near, far = camera
+    eye, (left, r, b, t), near, far = camera
     vc = view_mat(eye) @ [0, 0, 0, 1]
     x_near, y_near = near * vc[0] / -vc[2], near * vc[1] / -vc[2]
-    assert l < x_near < r and b < y_near < t
+    assert left < x_near < r and b < y_near < t
 
 
 # --------------------------------------------------------------- lights
@@ -187,7 +190,8 @@ def test_each_light_changes_the_image_as_its_colour_predicts(server):
     assert changed.sum() > 1000 and g > 2.5 * r and b > 2.5 * r
     # c: red specular highlights: some pixels get much redder, not greener or bluer
     spec = _lit(server, "c") - dark
-    red = (spec[..., 0] > 60) & (spec[..., 0] > 2 * spec[..., 1]) & (spec[..., 0] > 2 * spec[..., 2])
+    red = ((spec[..., 0] > 60) & (spec[..., 0] > 2 * spec[..., 1])
+           & (spec[..., 0] > 2 * spec[..., 2]))
     assert red.sum() > 30
     assert (_lit(server, "c C") == dark).all(), "and they go with the light"
     # d: yellow spot: red and green rise, blue does not
@@ -281,7 +285,8 @@ def test_k_shows_the_control_points_where_they_project(server):
         assert np.mean(found) > 0.9, part
         # and every point of that colour is near a control point
         rows, cols = np.nonzero(mask)
-        nearest = np.min(np.hypot(cols[:, None] + 0.5 - pts[None, :, 0], rows[:, None] + 0.5 - pts[None, :, 1]), 1)
+        nearest = np.min(np.hypot(cols[:, None] + 0.5 - pts[None, :, 0],
+                                  rows[:, None] + 0.5 - pts[None, :, 1]), 1)
         assert np.percentile(nearest, 99) < 4.5, part
     # the cone roof has no control points
     cone = frame(server, replace(state, roof="kegel"), "k")
@@ -289,8 +294,10 @@ def test_k_shows_the_control_points_where_they_project(server):
 
 
 def test_the_menu_callback_changes_the_materials(server):
-    state, img = server.call("test_wheel_render:probe_menu", [2, 3, 6], W, H)  # witachtig, chroom, lila
-    assert (state.tub_material, state.bar_material, state.roof_material) == ("witachtig", "chroom", "lila")
+    # witachtig, chroom, lila
+    state, img = server.call("test_wheel_render:probe_menu", [2, 3, 6], W, H)
+    assert ((state.tub_material, state.bar_material, state.roof_material)
+            == ("witachtig", "chroom", "lila"))
     assert (img == frame(server, state)).all()
     default = frame(server, SceneState())
     r, g, b = (img - default).transpose(2, 0, 1)
@@ -528,7 +535,8 @@ def test_shading_wire_axes_and_projections_change_the_picture(server):
     red = (axes[..., 0] > 200) & (axes[..., 1] < 60) & (axes[..., 2] < 60)
     assert red[int(x_end[1]) - 3:int(x_end[1]) + 4, int(x_end[0]) - 3:int(x_end[0]) + 4].any()
     images = [frame(server, replace(s, projection=k)) for k in "opf"]
-    assert diff_mask(images[0], images[1]).sum() > 1000 and diff_mask(images[1], images[2]).sum() > 1000
+    assert (diff_mask(images[0], images[1]).sum() > 1000
+            and diff_mask(images[1], images[2]).sum() > 1000)
 
 
 # --------------------------------------------------------------- the command line
@@ -543,19 +551,22 @@ def test_offscreen_cli_writes_a_deterministic_png(server, tmp_path):
     keys = "a b c d g t f"
     out = [tmp_path / "a.png", tmp_path / "b.png"]
     for path in out:
-        result = run_cli("--offscreen", str(path), "--size", "160x120", "--keys", keys, "--time", "2.5", "-z5")
+        result = run_cli("--offscreen", str(path), "--size", "160x120", "--keys", keys,
+                         "--time", "2.5", "-z5")
         assert result.returncode == 0, result.stderr
     a, b = (np.asarray(Image.open(p)) for p in out)
     assert a.shape == (120, 160, 3) and (a == b).all()
     state = keymap.prepare(replace(SceneState(), cabins=5), keymap.parse_keys(keys), 2.5)
     assert state.wheel_angle_deg == pytest.approx(50.0)
-    assert (server.frame(state, 160, 120)[..., :3] == a).all(), "the CLI draws what the library draws"
+    assert (server.frame(state, 160, 120)[..., :3] == a).all(), \
+        "the CLI draws what the library draws"
     assert list(tmp_path.iterdir()) == sorted(out) or set(tmp_path.iterdir()) == set(out)
 
 
 def test_cli_rejects_bad_input_and_writes_nothing(tmp_path):
     target = tmp_path / "x.png"
-    for argv in (["--keys", "a ?"], ["--size", "80"], ["--size", "0x10"], ["-z", "0"], ["--time", "-1"]):
+    for argv in (["--keys", "a ?"], ["--size", "80"], ["--size", "0x10"], ["-z", "0"],
+                 ["--time", "-1"]):
         result = run_cli("--offscreen", str(target), *argv)
         assert result.returncode == 2 and "viewcalc wheel:" in result.stderr, argv
     assert not any(tmp_path.iterdir())

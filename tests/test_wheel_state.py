@@ -16,7 +16,7 @@ from viewcalc.wheel.lights import lights
 from viewcalc.wheel.materials import MATERIALS, glass, menu_items
 from viewcalc.wheel.state import MAX_WHEELS, TURN_SPEED_DEG_S, SceneState, advance, swing_angle_deg
 from viewcalc.wheel.transforms import (MIRROR_X, apply, cabin_mat, control_points_wc, rotate,
-                                       roof_quarter_local, scale, translate, tub_half_local)
+                                       roof_quarter_local, tub_half_local)
 
 ROOT = Path(__file__).resolve().parent.parent
 PACKAGE = ROOT / "viewcalc" / "wheel"
@@ -269,15 +269,17 @@ def test_projection_never_distorts(kind, width, height):
 
 def test_projection_mat_values():
     s = replace(SceneState(), projection="f")
-    l, r, b, t, n, f = projection_call(s, 1.0)[1]
-    assert (l, r, b, t) == (0.05 - 0.36, 0.05 + 0.36, -0.5, 0.22) and l + r != 0 and b + t != 0
+    left, r, b, t, n, f = projection_call(s, 1.0)[1]
+    assert ((left, r, b, t) == (0.05 - 0.36, 0.05 + 0.36, -0.5, 0.22)
+            and left + r != 0 and b + t != 0)
     # glFrustum maps the near window's corners to NC (±1, ±1, -1)
     m = projection_mat(s, 1.0)
-    for x, y, ncx, ncy in [(l, b, -1, -1), (r, t, 1, 1)]:
+    for x, y, ncx, ncy in [(left, b, -1, -1), (r, t, 1, 1)]:
         clip = m @ [x, y, -n, 1]
         assert np.allclose(clip[:3] / clip[3], [ncx, ncy, -1])
     o = projection_mat(replace(s, projection="o"), 2.0)
-    assert np.allclose(o @ [0, 0, -n, 1], [0, 0, -1, 1]) and np.allclose(o @ [0, 0, -f, 1], [0, 0, 1, 1])
+    assert (np.allclose(o @ [0, 0, -n, 1], [0, 0, -1, 1])
+            and np.allclose(o @ [0, 0, -f, 1], [0, 0, 1, 1]))
 
 
 def test_project_dc_centre():

@@ -86,7 +86,8 @@ def test_window_draws_takes_keys_and_quits_with_q(display):
             proc.kill()
     assert proc.returncode == 0, err
     lines = out.splitlines()
-    assert lines[:4] == ["t: texturen op kuipjes, daken en grond aan/uit", "g: het rad draait aan/uit",
+    assert lines[:4] == ["t: texturen op kuipjes, daken en grond aan/uit",
+                         "g: het rad draait aan/uit",
                          "a: lichtbron 0 (ambient, wit) aan",
                          "f: de schijven worden glas (doorzichtig) aan/uit"]
     assert lines[-2:] == ["q: stoppen", "einde"]

@@ -23,7 +23,7 @@ from ..sheets import latex as latex_runner
 from ..sheets.content import file_stem
 from ..table import TableError, select_students
 from . import report
-from .compare import Tolerance
+from .compare import DEFAULT_TOLERANCE, Tolerance
 from .grade import Grade, grade
 from .score import Weights
 from .submission import Problem, SubmissionError, read_submissions
@@ -62,9 +62,11 @@ def _resolve(sub, table, lang: str):
     return student, problems
 
 
-def grade_files(paths, table, tol: Tolerance = Tolerance(), weights: Weights = Weights(),
+def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weights | None = None,
                 lang: str = "nl") -> list[Outcome]:
     """Every submission in ``paths`` (forms and class sheets) graded against ``table``."""
+    if weights is None:
+        weights = Weights()
     outcomes = []
     for path in paths:
         try:

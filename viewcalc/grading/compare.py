@@ -23,6 +23,9 @@ class Tolerance:
     pixels: float = 0.5
 
 
+DEFAULT_TOLERANCE = Tolerance()
+
+
 def allowed(item: str, expected: np.ndarray, tol: Tolerance) -> np.ndarray:
     """The allowed deviation per entry of ``expected`` (same shape)."""
     out = np.maximum(tol.relative * np.abs(expected), tol.absolute)
@@ -47,7 +50,8 @@ def shaped_expected(item: str, given, full):
 
 
 def matches(item: str, given, full, tol: Tolerance) -> bool:
-    """``given`` equals ``full`` (4×4 / 4-vector / choice) within tolerance, in ``given``'s shape."""
+    """``given`` equals ``full`` (4×4 / 4-vector / choice) within tolerance, in ``given``'s
+    shape."""
     expected = shaped_expected(item, given, full)
     if expected is None:
         return False
@@ -76,7 +80,8 @@ def _truncate(x: float, places: int) -> float:
 
 
 def _roundings(e: float):
-    """What a student makes of ``e`` with 1–3 significant digits or 0–3 decimals (rounded or cut)."""
+    """What a student makes of ``e`` with 1–3 significant digits or 0–3 decimals (rounded or
+    cut)."""
     out = {round_significant(e, d) for d in (1, 2, 3)}
     for places in (0, 1, 2, 3):
         out.update((round(e, places), _truncate(e, places)))

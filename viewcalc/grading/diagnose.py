@@ -58,7 +58,8 @@ def rotation_form(plane: str, convention: str, cos: float, sin: float) -> np.nda
 
 
 def wrong_unit_angles(theta_radians: float) -> dict:
-    """The two unit mix-ups: θ in degrees fed to radian-mode cos/sin, θ in radians to degree mode."""
+    """The two unit mix-ups: θ in degrees fed to radian-mode cos/sin, θ in radians to degree
+    mode."""
     degrees = math.degrees(theta_radians)
     return {"degrees_as_radians": degrees, "radians_as_degrees": math.radians(theta_radians)}
 

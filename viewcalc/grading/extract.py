@@ -125,7 +125,8 @@ def _centred_block(rows: list, index: int, own: list, n: int, width: int) -> lis
     pdftotext puts a matrix's label at its vertical centre: on its own line
     between rows n/2 and n/2+1, or on the middle row (then ``own`` holds that
     row's numbers).  Blank lines (tall brackets, spacing) are skipped; a line
-    with text ends the search; a number row right beyond the block rejects it.  ``None`` unless exactly one reading fits.
+    with text ends the search; a number row right beyond the block rejects it.  ``None`` unless
+    exactly one reading fits.
     """
     splits = [(k, n - 1 - k) for k in sorted({(n - 1) // 2, n // 2})] if own else \
         ([(n // 2, n // 2)] if n % 2 == 0 else [])
@@ -148,7 +149,8 @@ def _parsed(texts: list[str]) -> list[float] | None:
 
 
 def find_answers(text: str) -> tuple[dict, list[str]]:
-    """``(values, not_found)``: item → numbers as text (rows for matrices), and the items missing."""
+    """``(values, not_found)``: item → numbers as text (rows for matrices), and the items
+    missing."""
     lines = [_clean(line) for line in text.splitlines()]
     rows = [_numbers_only(line) for line in lines]
     found: dict = {}

@@ -1,4 +1,5 @@
-"""Follow-through (error carried forward): what a stage should be, given the student's own earlier work.
+"""Follow-through (error carried forward): what a stage should be, given the student's own
+earlier work.
 
 A stage that is wrong only because an earlier stage was wrong still earns its
 credit when it equals the right transformation applied to the student's own

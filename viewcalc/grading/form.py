@@ -41,7 +41,8 @@ _HEAD = {
 #   sqrt(34)   "5√34/34"   -2*sqrt(29)/29   1.2e-3
 # Matrices row by row: [[1, 0, 0, 0], [0, 1, 0, -2], [0, 0, 1, -5], [0, 0, 0, 1]]
 #   R may be 3×3, NC_DC also §3.3's 3×3 form ([[b/2, 0, b/2], [0, h/2, h/2], [0, 0, 1]]).
-# Points as a list: [x, y, z, 1] or [x, y, z]; PC_h with its h: [x_h, y_h, z_h, h]; DC may be [x, y].
+# Points as a list: [x, y, z, 1] or [x, y, z]; PC_h with its h: [x_h, y_h, z_h, h]; \
+DC may be [x, y].
 # closest: P1, P2 or equal (the point with the smaller NC z is closest to the camera).
 """,
 }

@@ -25,7 +25,8 @@ import numpy as np
 from ..solution import solve
 from . import diagnose, followthrough
 from . import items as it
-from .compare import Tolerance, is_trivial, matches, shaped_expected, wrong_cells
+from .compare import (DEFAULT_TOLERANCE, Tolerance, is_trivial, matches, shaped_expected,
+                      wrong_cells)
 from .score import Weights, credit
 
 CONVENTION_ORDER = ("opengl", "cursus", "kijkrichting")
@@ -86,7 +87,8 @@ class Grade:
 
 
 def answers(student) -> dict:
-    """Convention → the right value per item (float), with the WC points as ``"P1.WC"``, ``"P2.WC"``."""
+    """Convention → the right value per item (float), with the WC points as ``"P1.WC"``,
+    ``"P2.WC"``."""
     out = {}
     for conv in CONVENTION_ORDER:
         sol = solve(student, conv, exact=False)
@@ -107,8 +109,11 @@ def choose_convention(given: dict, right: dict, tol: Tolerance) -> tuple[str, di
     return best, counts
 
 
-def grade(sub, student, tol: Tolerance = Tolerance(), weights: Weights = Weights()) -> Grade:
+def grade(sub, student, tol: Tolerance = DEFAULT_TOLERANCE,
+          weights: Weights | None = None) -> Grade:
     """Grade ``sub`` (a Submission) for ``student`` (see the module text for the rules)."""
+    if weights is None:
+        weights = Weights()
     right = answers(student)
     given = sub.values
     chosen, counts = choose_convention(given, right, tol)
@@ -121,8 +126,8 @@ def grade(sub, student, tol: Tolerance = Tolerance(), weights: Weights = Weights
 
     results = []
     for item in it.ITEMS:
-        result = _grade_item(item, given.get(item), exp[item], ordered, own, predicted.get(item, []),
-                             tol)
+        result = _grade_item(item, given.get(item), exp[item], ordered, own,
+                             predicted.get(item, []), tol)
         mistakes = result.pop("mistakes", ())
         results.append(ItemResult(item=item, expected=exp[item], given=given.get(item),
                                   weight=float(weights.items[item]),

@@ -89,7 +89,8 @@ def reduce_to(item: str, full, shape: tuple):
 
 
 def lift_matrix(item: str, given, reference):
-    """A given matrix as 4×4 for computing with it; 3×3 ``NC_DC`` keeps ``reference``'s depth row."""
+    """A given matrix as 4×4 for computing with it; 3×3 ``NC_DC`` keeps ``reference``'s depth
+    row."""
     if given.shape == (4, 4):
         return given
     out = np.array(reference, dtype=float) if item == "NC_DC" else np.eye(4)

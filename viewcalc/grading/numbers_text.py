@@ -1,4 +1,5 @@
-"""Numbers as students write them, read safely: ``"0,5571"``, ``"5/34"``, ``"5√34/34"``, ``"1.2e-3"``.
+"""Numbers as students write them, read safely: ``"0,5571"``, ``"5/34"``, ``"5√34/34"``,
+``"1.2e-3"``.
 
 A tiny recursive-descent parser over a fixed grammar; nothing is ever
 evaluated as code (no ``eval``, no ``sympy.parse_expr``)::
@@ -152,7 +153,8 @@ class _Parser:
             else:
                 arg = self.nested(self.atom)
             if arg < 0:
-                raise NumberError("wortel uit een negatief getal (square root of a negative number)")
+                raise NumberError("wortel uit een negatief getal "
+                                  "(square root of a negative number)")
             return math.sqrt(arg)
         if tok == "(":
             value = self.nested(self.expr)

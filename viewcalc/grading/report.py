@@ -167,7 +167,8 @@ def markdown(grade, lang: str = "nl") -> str:
         given = _md_value(r.given, r.wrong_cells) if show else ""
         expected = _md_value(_shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
         out.append(f"| {r.item} | {verdict(r.verdict, lang)} | {_points(r.points)}/"
-                   f"{_points(r.weight)} | {given} | {expected} | {_remark(r, grade.convention, lang)} |")
+                   f"{_points(r.weight)} | {given} | {expected} | "
+                   f"{_remark(r, grade.convention, lang)} |")
     out += ["", f"## {label('mistakes', lang)}", ""]
     if not grade.diagnoses:
         out.append(label("no_mistakes", lang))
@@ -209,7 +210,8 @@ def latex(grade, lang: str = "nl") -> str:
              r"\usepackage{xcolor}", r"\usepackage[margin=18mm]{geometry}",
              r"\setlength{\parindent}{0pt}", r"\begin{document}",
              rf"\section*{{{escape(label('title', lang, student=student_label(st)))}}}",
-             rf"\textbf{{{escape(label('score', lang, score=_points(grade.score), max=_points(grade.max)))}}}\\",
+             r"\textbf{" + escape(label("score", lang, score=_points(grade.score),
+                                        max=_points(grade.max))) + r"}\\",
              escape(label("convention", lang,
                           convention=CONVENTION_NAMES[grade.convention][lang])) + r"\\",
              escape(label("source", lang, source=grade.source)),

@@ -146,7 +146,8 @@ def _empty(raw) -> bool:
 
 # ---------------------------------------------------------------- a whole form
 def _flatten(data: dict) -> list[tuple[str, object]]:
-    """The form's fields as (path, raw value): ``matrices.T`` → ``T``, ``points.P1.NC`` → ``P1.NC``."""
+    """The form's fields as (path, raw value): ``matrices.T`` → ``T``, ``points.P1.NC`` →
+    ``P1.NC``."""
     out = []
     for key, value in data.items():
         nk = it.normal_key(key)

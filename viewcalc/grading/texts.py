@@ -147,7 +147,8 @@ MISTAKES = {
         "nl": ("Juist, maar te grof afgerond",
                "De waarden kloppen, maar met één tot drie beduidende cijfers is de afwijking "
                "groter dan de tolerantie. Reken met volle precisie verder en rond pas het "
-               "eindresultaat af op vier beduidende cijfers (of geef de exacte vorm, bv. 5√34/34)."),
+               "eindresultaat af op vier beduidende cijfers (of geef de exacte vorm, "
+               "bv. 5√34/34)."),
         "en": ("Right, but rounded too coarsely",
                "The values are right, but with one to three significant digits the error "
                "exceeds the tolerance. Carry full precision and round only the result, to "

@@ -3,8 +3,9 @@
 The steps overlap so that the run costs little more than LaTeX itself:
 
 1. the GL process (:class:`~viewcalc.sheets.pictures.PictureWorker`) starts
-   first (the command line starts it before it reads the table), runs the referee's probes (every student against real OpenGL, for the
-   sheets' stamp: :func:`viewcalc.referee.verdicts`), then draws every student's
+   first (the command line starts it before it reads the table), runs the referee's probes
+   (every student against real OpenGL, for the sheets' stamp:
+   :func:`viewcalc.referee.verdicts`), then draws every student's
    pictures, one student after the other;
 2. meanwhile the exact solutions are computed (:func:`viewcalc.solution.solve`);
 3. ``jobs`` threads render and compile the documents, the answer key first (it

@@ -31,7 +31,8 @@ LABEL_OFFSET_MM = 1.6
 
 @dataclass(frozen=True)
 class PlacedLabel:
-    """A label in picture units (pixels): ring at ``(x, y)``, text at ``(tx, ty)`` anchored ``pos``."""
+    """A label in picture units (pixels): ring at ``(x, y)``, text at ``(tx, ty)`` anchored
+    ``pos``."""
 
     text: str
     colour: str
@@ -47,8 +48,8 @@ def file_stem(nr: int, naam: str) -> str:
     """``01-Beuselinck``: the number, zero-padded, and the name as a safe file name.
 
     Accents are dropped (``Çelik`` → ``Celik``), anything but letters, digits,
-    ``.``, ``_`` and ``-`` is removed (and ``..`` becomes ``.``), at most 40 characters; the PDF shows
-    the real name.
+    ``.``, ``_`` and ``-`` is removed (and ``..`` becomes ``.``), at most 40 characters; the PDF
+    shows the real name.
     """
     ascii_name = unicodedata.normalize("NFKD", naam).encode("ascii", "ignore").decode()
     safe = re.sub(r"[^A-Za-z0-9._-]+", "", ascii_name.replace(" ", "_"))

@@ -17,7 +17,8 @@ from .. import exact
 
 
 def _unihex(char: str) -> str:
-    """A character TeX cannot set, shown as its code point: ``⟨U+200F⟩`` (a line may break after it)."""
+    """A character TeX cannot set, shown as its code point: ``⟨U+200F⟩`` (a line may break
+    after it)."""
     return r"\ensuremath{\langle}\texttt{U+%04X}\ensuremath{\rangle}\allowbreak{}" % ord(char)
 
 
@@ -209,8 +210,8 @@ def degrees(radians: float) -> str:
     return f"{math.degrees(radians):.2f}^\\circ"
 
 
-FILTERS = {f.__name__: f for f in (escape, prose, number, decimal, given, approx, bmatrix, bmatrix_decimal,
-                                   smallmatrix,
+FILTERS = {f.__name__: f for f in (escape, prose, number, decimal, given, approx, bmatrix,
+                                   bmatrix_decimal, smallmatrix,
                                    column, row, row_decimal, row_approx, cells,
                                    degrees)}
 TESTS = {"irrational": is_irrational, "any_irrational": any_irrational}

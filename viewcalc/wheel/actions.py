@@ -44,7 +44,8 @@ def set_smooth(state: SceneState, smooth: bool) -> SceneState:
 
 
 def change_spot_cutoff(state: SceneState, step: float) -> SceneState:
-    return replace(state, spot_cutoff_deg=_clamp(state.spot_cutoff_deg + step, SPOT_CUTOFF_RANGE_DEG))
+    return replace(state,
+                   spot_cutoff_deg=_clamp(state.spot_cutoff_deg + step, SPOT_CUTOFF_RANGE_DEG))
 
 
 def change_spot_exponent(state: SceneState, step: float) -> SceneState:

@@ -53,7 +53,8 @@ class WheelApp:
         if entry is None:
             return True
         if self._log:
-            self._log(f"{'Esc' if key == keymap.ESC else key}: {entry.nl if self._lang == 'nl' else entry.en}")
+            self._log(f"{'Esc' if key == keymap.ESC else key}: "
+                      f"{entry.nl if self._lang == 'nl' else entry.en}")
         if entry.action == keymap.QUIT:
             return False
         self.state = keymap.apply_key(self.state, key)

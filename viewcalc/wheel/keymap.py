@@ -40,7 +40,8 @@ def _pair(letter, action, step, nl_low, nl_high, en_low, en_high) -> list[Key]:
 
 
 KEYS: tuple[Key, ...] = tuple(
-    [Key(c, "move_eye", (axis, sign * EYE_STEP_WC), f"oog {EYE_STEP_WC} naar {'-+'[sign > 0]}{c.lower()}",
+    [Key(c, "move_eye", (axis, sign * EYE_STEP_WC),
+         f"oog {EYE_STEP_WC} naar {'-+'[sign > 0]}{c.lower()}",
          f"eye {EYE_STEP_WC} towards {'-+'[sign > 0]}{c.lower()}")
      for axis, low in enumerate("xyz") for c, sign in ((low, -1), (low.upper(), 1))]
     + _light_keys("a", 0, "lichtbron 0 (ambient, wit)", "light 0 (ambient, white)")
@@ -50,15 +51,18 @@ KEYS: tuple[Key, ...] = tuple(
     + [Key("s", "set_smooth", (False,), "FLAT shading", "flat shading"),
        Key("S", "set_smooth", (True,), "SMOOTH shading (Gouraud)", "smooth (Gouraud) shading")]
     + _pair("v", "change_spot_cutoff", SPOT_CUTOFF_STEP_DEG,
-            f"spothoek {SPOT_CUTOFF_STEP_DEG:g}° kleiner", f"spothoek {SPOT_CUTOFF_STEP_DEG:g}° groter",
-            f"spot cutoff {SPOT_CUTOFF_STEP_DEG:g}° smaller", f"spot cutoff {SPOT_CUTOFF_STEP_DEG:g}° wider")
+            f"spothoek {SPOT_CUTOFF_STEP_DEG:g}° kleiner",
+            f"spothoek {SPOT_CUTOFF_STEP_DEG:g}° groter",
+            f"spot cutoff {SPOT_CUTOFF_STEP_DEG:g}° smaller",
+            f"spot cutoff {SPOT_CUTOFF_STEP_DEG:g}° wider")
     + _pair("w", "change_spot_exponent", EXPONENT_STEP,
             "spot exponent -5 (begint op 20)", "spot exponent +5",
             "spot exponent -5 (starts at 20)", "spot exponent +5")
     + _pair("e", "change_shininess", EXPONENT_STEP,
             "shininess -5 (begint op 10)", "shininess +5",
             "shininess -5 (starts at 10)", "shininess +5")
-    + [Key("l", "toggle", ("wire",), "draadmodellen van cylinders, schijven en oppervlakken aan/uit",
+    + [Key("l", "toggle", ("wire",),
+           "draadmodellen van cylinders, schijven en oppervlakken aan/uit",
            "wireframes of cylinders, discs and surfaces on/off"),
        Key("j", "toggle", ("axes",), "xyz-assen en plaats van de lichtbronnen aan/uit",
            "xyz axes and light positions on/off"),
@@ -124,28 +128,54 @@ class Routine:
 
 
 ROUTINES: tuple[Routine, ...] = (
-    Routine("raam", "app:WheelApp.on_reshape", "herschaal-callback: viewport en glOrtho, gluPerspective of glFrustum zonder vervorming",
-            "reshape callback: viewport and glOrtho, gluPerspective or glFrustum without distortion"),
-    Routine("teken", "app:WheelApp.on_display", "teken-callback: gluLookAt en kermis", "display callback: gluLookAt and kermis"),
-    Routine("toets", "app:WheelApp.on_key", "toets-callback: zoekt de toets op in de keymap", "keyboard callback: looks the key up in the keymap"),
-    Routine("menu", "app:WheelApp.on_menu", "menu-callback: materiaal van kuipje, stangen of dak", "menu callback: material of tub, bars or roof"),
-    Routine("anim", "app:WheelApp.on_timer", "timer-callback: het rad draait, de cabines wiebelen", "timer callback: the wheel turns, the cabins swing"),
-    Routine("kermis", "scene:Kermis.draw_kermis", "basisfunctie: lichten, assen, grond, de raderen, glas, controlepunten",
+    Routine("raam", "app:WheelApp.on_reshape",
+            "herschaal-callback: viewport en glOrtho, gluPerspective of glFrustum "
+            "zonder vervorming",
+            "reshape callback: viewport and glOrtho, gluPerspective or glFrustum "
+            "without distortion"),
+    Routine("teken", "app:WheelApp.on_display", "teken-callback: gluLookAt en kermis",
+            "display callback: gluLookAt and kermis"),
+    Routine("toets", "app:WheelApp.on_key", "toets-callback: zoekt de toets op in de keymap",
+            "keyboard callback: looks the key up in the keymap"),
+    Routine("menu", "app:WheelApp.on_menu", "menu-callback: materiaal van kuipje, stangen of dak",
+            "menu callback: material of tub, bars or roof"),
+    Routine("anim", "app:WheelApp.on_timer", "timer-callback: het rad draait, de cabines wiebelen",
+            "timer callback: the wheel turns, the cabins swing"),
+    Routine("kermis", "scene:Kermis.draw_kermis",
+            "basisfunctie: lichten, assen, grond, de raderen, glas, controlepunten",
             "base function: lights, axes, ground, the wheels, glass, control points"),
-    Routine("licht", "scene:Kermis.set_lights", "vier lichtbronnen met glLight (positie na gluLookAt)", "four light sources with glLight (positioned after gluLookAt)"),
-    Routine("assen", "scene:Kermis.draw_axes", "xyz-assen en de plaats van de lichtbronnen", "xyz axes and the light positions"),
-    Routine("grond", "scene:Kermis.draw_ground", "grondvlak, kasseien als textuur", "ground, cobblestones as texture"),
-    Routine("steunbalken", "scene:Kermis.draw_supports", "vier schuine balken, afgesneden door glClipPlane", "four slanted beams cut by glClipPlane"),
-    Routine("rad", "scene:Kermis.draw_wheel", "as, verbindingscylinders en spaken (gluCylinder)", "axle, connecting cylinders and spokes (gluCylinder)"),
-    Routine("schijven", "scene:Kermis.draw_discs", "de twee schijven (gluDisk), doorzichtig met blending", "the two discs (gluDisk), transparent with blending"),
-    Routine("cabines", "scene:Kermis.draw_cabins", "ophangstaaf, kuipje en dak per cabine, rechtop", "rod, tub and roof per cabin, kept upright"),
-    Routine("kuipje", "scene:Kermis.build_tub", "half kuipje: Bézier-oppervlak 6×4 (glMap2f, glEvalMesh2), gespiegeld",
+    Routine("licht", "scene:Kermis.set_lights",
+            "vier lichtbronnen met glLight (positie na gluLookAt)",
+            "four light sources with glLight (positioned after gluLookAt)"),
+    Routine("assen", "scene:Kermis.draw_axes", "xyz-assen en de plaats van de lichtbronnen",
+            "xyz axes and the light positions"),
+    Routine("grond", "scene:Kermis.draw_ground", "grondvlak, kasseien als textuur",
+            "ground, cobblestones as texture"),
+    Routine("steunbalken", "scene:Kermis.draw_supports",
+            "vier schuine balken, afgesneden door glClipPlane",
+            "four slanted beams cut by glClipPlane"),
+    Routine("rad", "scene:Kermis.draw_wheel", "as, verbindingscylinders en spaken (gluCylinder)",
+            "axle, connecting cylinders and spokes (gluCylinder)"),
+    Routine("schijven", "scene:Kermis.draw_discs",
+            "de twee schijven (gluDisk), doorzichtig met blending",
+            "the two discs (gluDisk), transparent with blending"),
+    Routine("cabines", "scene:Kermis.draw_cabins", "ophangstaaf, kuipje en dak per cabine, rechtop",
+            "rod, tub and roof per cabin, kept upright"),
+    Routine("kuipje", "scene:Kermis.build_tub",
+            "half kuipje: Bézier-oppervlak 6×4 (glMap2f, glEvalMesh2), gespiegeld",
             "half tub: Bézier surface 6×4 (glMap2f, glEvalMesh2), mirrored"),
-    Routine("dak", "scene:Kermis.build_roof", "kwart dak: B-spline orde 4 (gluNurbsSurface), driemaal over 90° gedraaid; of een kegel",
-            "quarter roof: B-spline of order 4 (gluNurbsSurface), rotated three times by 90°; or a cone"),
-    Routine("controlepunten", "scene:Kermis.draw_control_points", "de controlepunten van kuipje en dak", "the control points of tub and roof"),
-    Routine("mist", "scene:Kermis.set_fog", "glFog lineair of exponentieel", "glFog linear or exponential"),
-    Routine("textuur", "textures:cobblestones", "procedurele texturen (kasseien, strepen, pannen)", "procedural textures (cobbles, stripes, tiles)"),
+    Routine("dak", "scene:Kermis.build_roof",
+            "kwart dak: B-spline orde 4 (gluNurbsSurface), driemaal over 90° gedraaid; "
+            "of een kegel",
+            "quarter roof: B-spline of order 4 (gluNurbsSurface), rotated three times by 90°; "
+            "or a cone"),
+    Routine("controlepunten", "scene:Kermis.draw_control_points",
+            "de controlepunten van kuipje en dak",
+            "the control points of tub and roof"),
+    Routine("mist", "scene:Kermis.set_fog", "glFog lineair of exponentieel",
+            "glFog linear or exponential"),
+    Routine("textuur", "textures:cobblestones", "procedurele texturen (kasseien, strepen, pannen)",
+            "procedural textures (cobbles, stripes, tiles)"),
 )
 
 
@@ -174,7 +204,8 @@ def menu_markdown() -> str:
     rows = ["| Menu | Materiaal | ambient | diffuus | specular |", "|---|---|---|---|---|"]
     for part, choices in MATERIALS.items():
         for choice, m in choices.items():
-            cells = [" ".join(f"{v:.2f}" for v in c[:3]) for c in (m.ambient, m.diffuse, m.specular)]
+            cells = [" ".join(f"{v:.2f}" for v in c[:3])
+                     for c in (m.ambient, m.diffuse, m.specular)]
             rows.append(f"| {part} | {choice} | " + " | ".join(cells) + " |")
     return "\n".join(rows) + "\n"
 
@@ -185,7 +216,8 @@ README_END = "<!-- /wheel:generated -->"
 
 def readme_block() -> str:
     """What the README holds between README_BEGIN and README_END: keys, routines, menu."""
-    return ("#### Toetsen / keys\n\n" + keys_markdown() + "\n#### Routines\n\n" + routines_markdown()
+    return ("#### Toetsen / keys\n\n" + keys_markdown() + "\n#### Routines\n\n"
+            + routines_markdown()
             + "\n#### Menu (rechtermuisknop / right button)\n\n" + menu_markdown())
 
 

@@ -50,7 +50,8 @@ GLASS_ALPHA = 0.3  # the discs with `f`: 30 % disc, 70 % what lies behind (§7.1
 
 def glass(material: Material, alpha: float = GLASS_ALPHA) -> Material:
     """The same material, partly transparent: α on every component (§7.1.2)."""
-    return Material(*(c[:3] + (alpha,) for c in (material.ambient, material.diffuse, material.specular)))
+    return Material(*(c[:3] + (alpha,)
+                      for c in (material.ambient, material.diffuse, material.specular)))
 
 
 def menu_items() -> list[tuple[int, str, str]]:

@@ -93,7 +93,8 @@ def _handle(renderer_box: list, target: str, args: tuple):
 
 
 def serve() -> None:
-    """The server's loop on stdin/stdout: pickled ``(target, args)`` → ``("ok", value)``/``("error", text)``.
+    """The server's loop on stdin/stdout: pickled ``(target, args)`` →
+    ``("ok", value)``/``("error", text)``.
 
     ``target`` is a Renderer method or ``"module:function"``, called as
     ``function(renderer, *args)`` (probes that need the context itself).
@@ -140,7 +141,8 @@ class FrameServer:
         try:
             status, value = pickle.load(self._proc.stdout)
         except EOFError:
-            raise RuntimeError(f"the frame server stopped (exit code {self._proc.wait()})") from None
+            raise RuntimeError("the frame server stopped "
+                               f"(exit code {self._proc.wait()})") from None
         if status != "ok":
             raise RuntimeError(value)
         return value

@@ -165,7 +165,8 @@ class Kermis:
         self._style(wire)
         gl.glPushMatrix()
         gl.glRotatef(90, 1, 0, 0)
-        glu.gluCylinder(self._quadric, geo.ROD_RADIUS_MC, geo.ROD_RADIUS_MC, geo.ROD_LENGTH_MC, 6, 1)
+        glu.gluCylinder(self._quadric, geo.ROD_RADIUS_MC, geo.ROD_RADIUS_MC, geo.ROD_LENGTH_MC,
+                        6, 1)
         gl.glPopMatrix()
 
     def build_tub(self, wire: bool) -> None:
@@ -263,9 +264,11 @@ class Kermis:
             gl.glEnd()
 
     def build_control_points(self, part: str) -> None:
-        """The control points of the tub (both halves) or the roof (4 quarters) in the cabin frame."""
+        """The control points of the tub (both halves) or the roof (4 quarters) in the cabin
+        frame."""
         if part == "kuipje":
-            pts = [apply(h @ tub_half_local(), geo.tub_control_points()) for h in (np.eye(4), MIRROR_X)]
+            pts = [apply(h @ tub_half_local(), geo.tub_control_points())
+                   for h in (np.eye(4), MIRROR_X)]
         else:
             pts = [apply(roof_quarter_local(q), geo.roof_control_points()) for q in range(4)]
         gl.glBegin(gl.GL_POINTS)
@@ -298,7 +301,8 @@ class Kermis:
 
     # ------------------------------------------------------------- drawing
     def draw_kermis(self, state: SceneState) -> None:
-        """Draw the whole scene for ``state`` into the current context (see the module's contract)."""
+        """Draw the whole scene for ``state`` into the current context (see the module's
+        contract)."""
         gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glPushMatrix()
@@ -372,7 +376,8 @@ class Kermis:
         if not state.fog:
             gl.glDisable(gl.GL_FOG)
             return
-        depths = [self._eye_depth(view_mat, state, geo.wheel_offset_mc(w)) for w in range(state.wheels)]
+        depths = [self._eye_depth(view_mat, state, geo.wheel_offset_mc(w))
+                  for w in range(state.wheels)]
         front, rear = min(depths), max(depths)
         gl.glEnable(gl.GL_FOG)
         gl.glFogfv(gl.GL_FOG_COLOR, (*state.background, 1.0))
@@ -472,7 +477,8 @@ class Kermis:
             gl.glPopMatrix()
 
     def draw_glass(self, state: SceneState, view_mat: np.ndarray) -> None:
-        """The discs as glass (§7.1.4): after the opaque parts, depth buffer read-only, far to near."""
+        """The discs as glass (§7.1.4): after the opaque parts, depth buffer read-only, far to
+        near."""
         material = mat.glass(mat.MATERIALS["stangen"][state.bar_material])
         discs = [(self._eye_depth(view_mat, state, np.add(geo.wheel_offset_mc(w), (0, 0, z))), w, z)
                  for w in range(state.wheels) for z in (geo.DISC_Z_MC, -geo.DISC_Z_MC)]

@@ -2,11 +2,13 @@
 from __future__ import annotations
 
 HELP = {
-    "wheel": "het reuzenrad van Deel 2 (venster of PNG) / the Ferris wheel of part 2 (window or PNG)",
+    "wheel": "het reuzenrad van Deel 2 (venster of PNG) / "
+             "the Ferris wheel of part 2 (window or PNG)",
     "cabins": "aantal cabines, bijv. -z5 / number of cabins",
     "projection": "o: glOrtho, p: gluPerspective (standaard), f: glFrustum / projection",
     "roof": "dak: bspline (standaard) of kegel (eenvoudige versie) / roof: B-spline or cone",
-    "offscreen": "geen venster: schrijf één beeld naar dit PNG-bestand (OSMesa) / write one frame as PNG",
+    "offscreen": "geen venster: schrijf één beeld naar dit PNG-bestand (OSMesa) / "
+                 "write one frame as PNG",
     "size": "beeldgrootte BxH, bijv. 800x600 / frame or window size WxH",
     "keys": 'toetsen, met spaties, vóór het beeld, bijv. "a b c d g t f" / keys applied first',
     "time": "seconden animatie na de toetsen / seconds of animation after the keys",
@@ -16,11 +18,13 @@ HELP = {
 }
 
 MESSAGES = {
-    "bad_size": {"nl": "--size {value!r}: verwacht BxH met positieve gehele getallen, bijv. 800x600",
+    "bad_size": {"nl": "--size {value!r}: verwacht BxH met positieve gehele getallen, "
+                       "bijv. 800x600",
                  "en": "--size {value!r}: expected WxH with positive integers, e.g. 800x600"},
     "bad_key": {"nl": "--keys: onbekende toets {value!r} (zie --keys-help)",
                 "en": "--keys: unknown key {value!r} (see --keys-help)"},
-    "bad_cabins": {"nl": "-z/--cabins {value}: minstens 1 cabine", "en": "-z/--cabins {value}: at least 1 cabin"},
+    "bad_cabins": {"nl": "-z/--cabins {value}: minstens 1 cabine",
+                   "en": "-z/--cabins {value}: at least 1 cabin"},
     "bad_time": {"nl": "--time {value}: moet >= 0 zijn", "en": "--time {value}: must be >= 0"},
     "no_context": {"nl": "geen OpenGL-context: {value}", "en": "no OpenGL context: {value}"},
     "written": {"nl": "geschreven: {value}", "en": "written: {value}"},

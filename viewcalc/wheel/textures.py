@@ -39,7 +39,8 @@ def cobblestones(size: int = 128, cells: int = 8, seed: int = 7) -> np.ndarray:
 
 def tub_stripes(size: int = 64) -> np.ndarray:
     """The tub: a kermis colour palette (red, yellow, blue, white bands, §7.3.2)."""
-    palette = np.array([[0.85, 0.12, 0.10], [0.98, 0.82, 0.15], [0.15, 0.35, 0.85], [0.95, 0.95, 0.92]])
+    palette = np.array([[0.85, 0.12, 0.10], [0.98, 0.82, 0.15], [0.15, 0.35, 0.85],
+                        [0.95, 0.95, 0.92]])
     t = np.arange(size)
     band = (t * len(palette) * 2 // size) % len(palette)
     rgb = np.broadcast_to(palette[band][:, None, :], (size, size, 3)).copy()
