@@ -65,8 +65,7 @@ def _gl_snapshot():
     }
 
 
-def probe_contract(renderer, state, camera, w, h):
-    """draw_kermis under a caller's own camera and state, as the answer sheets call it."""
+def _student_camera(renderer, camera, w, h):
     import OpenGL.GL as gl
     import OpenGL.GLU as glu
 
@@ -79,15 +78,44 @@ def probe_contract(renderer, state, camera, w, h):
     gl.glMatrixMode(gl.GL_MODELVIEW)
     gl.glLoadIdentity()
     glu.gluLookAt(*eye, 0, 0, 0, 0, 1, 0)
-    gl.glMatrixMode(gl.GL_PROJECTION)      # a caller may leave any matrix mode
     gl.glClearColor(1, 1, 1, 1)
     gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+
+
+def probe_contract(renderer, state, camera, w, h):
+    """draw_kermis under a caller's own camera and state, as the answer sheets call it."""
+    import OpenGL.GL as gl
+
+    _student_camera(renderer, camera, w, h)
+    gl.glMatrixMode(gl.GL_PROJECTION)      # a caller may leave any matrix mode
     gl.glDisable(gl.GL_DEPTH_TEST)
     gl.glColor3f(0.2, 0.4, 0.6)
     before = _gl_snapshot()
     renderer.app.kermis.draw_kermis(state)
     after = _gl_snapshot()
     return before, after, renderer.ctx.read_rgba()[..., :3]
+
+
+def probe_static_list(renderer, state, cameras, w, h):
+    """The static display list against draw_kermis itself, camera by camera (the list is
+    compiled under the first camera); and whether a fogged state is refused."""
+    import OpenGL.GL as gl
+
+    kermis = renderer.app.kermis
+    worst = []
+    for camera in cameras:
+        images = []
+        # the list first: as in the sheets, it is compiled before anything else is drawn
+        for draw in (lambda s: gl.glCallList(kermis.static_list(s)), kermis.draw_kermis):
+            _student_camera(renderer, camera, w, h)
+            draw(state)
+            images.append(renderer.ctx.read_rgba()[..., :3].astype(int))
+        worst.append(int(np.abs(images[0] - images[1]).max()))
+    try:
+        kermis.static_list(replace(state, fog=True))
+    except ValueError:
+        return worst, True
+    return worst, False
 
 
 def probe_menu(renderer, item_ids, w, h):
@@ -167,6 +195,16 @@ def test_draw_kermis_keeps_the_callers_state_and_fits_student_cameras(server, ca
     vc = view_mat(eye) @ [0, 0, 0, 1]
     x_near, y_near = near * vc[0] / -vc[2], near * vc[1] / -vc[2]
     assert left < x_near < r and b < y_near < t
+
+
+def test_the_static_display_list_draws_what_draw_kermis_draws(server):
+    """The answer sheets' scene, compiled once, looks the same from every student's camera."""
+    state = replace(SceneState(), lights=(True, True, True, False), glass=True)
+    for textured in (state, replace(state, textures=True, cabins=11)):
+        worst, fog_refused = server.call("test_wheel_render:probe_static_list", textured,
+                                         STUDENT_CAMERAS, W, H)
+        assert max(worst) <= 2, worst  # rounding only
+        assert fog_refused
 
 
 # --------------------------------------------------------------- lights

@@ -107,7 +107,7 @@ class Painter:
         GL.glMatrixMode(GL.GL_MODELVIEW)
         GL.glPushMatrix()
         GL.glRotatef(45.0, 0.0, 1.0, 0.0)
-        self.kermis.draw_kermis(self.scene_state)
+        GL.glCallList(self.kermis.static_list(self.scene_state))  # the wheel stands still
         GL.glPopMatrix()
 
     def _points(self, points: dict, colours: dict, size: float) -> None:

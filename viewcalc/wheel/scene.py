@@ -283,6 +283,21 @@ class Kermis:
             self._compile(key, self._build_frame, cabins, wire)
         return self._lists[key]
 
+    def static_list(self, state: SceneState) -> int:
+        """The whole scene for ``state`` as one display list (cached), for a wheel that
+        stands still: the answer sheets draw it for many cameras.
+
+        Right for any camera only without fog and with the discs opaque or, as glass, all
+        alike: fog and the glass discs' order are fitted to the camera at compile time.
+        """
+        if state.fog:
+            raise ValueError("fog is fitted to the camera: no static display list")
+        key = ("static", state)
+        if key not in self._lists:
+            self._frame_list(state.cabins, state.wire)  # no glNewList inside glNewList
+            self._compile(key, self.draw_kermis, state)
+        return self._lists[key]
+
     def _build_frame(self, cabins: int, wire: bool) -> None:
         gl.glCallList(self._lists[("axle", wire)])
         for angle in geo.cabin_angles_deg(cabins, 0.0):

@@ -23,13 +23,12 @@ def cobblestones(size: int = 128, cells: int = 8, seed: int = 7) -> np.ndarray:
     shades = rng.uniform(0.55, 1.0, len(centres))
     tints = rng.uniform(-0.06, 0.06, len(centres))
     ys, xs = np.mgrid[0:size, 0:size] + 0.5
-    d = np.abs(np.stack([xs, ys], -1)[:, :, None, :] - centres[None, None])
-    d = np.minimum(d, size - d)
-    dist = np.sqrt((d ** 2).sum(-1))
-    order = np.argsort(dist, axis=-1)
-    nearest, second = order[..., 0], order[..., 1]
-    d1 = np.take_along_axis(dist, nearest[..., None], -1)[..., 0]
-    d2 = np.take_along_axis(dist, second[..., None], -1)[..., 0]
+    dx = np.abs(xs[..., None] - centres[:, 0])
+    dy = np.abs(ys[..., None] - centres[:, 1])
+    dist = np.hypot(np.minimum(dx, size - dx), np.minimum(dy, size - dy))
+    nearest = dist.argmin(-1)
+    two = np.partition(dist, 1, axis=-1)  # the two smallest first, without a full sort
+    d1, d2 = two[..., 0], two[..., 1]
     edge = np.clip((d2 - d1) / (0.18 * cell), 0.0, 1.0) ** 0.5   # 0 on the mortar line
     shade = shades[nearest] * (0.35 + 0.65 * edge)
     tint = tints[nearest]
