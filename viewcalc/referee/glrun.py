@@ -31,14 +31,20 @@ _FLOATS_PER_POINT = 6
 
 
 class GLRunner:
-    """One context for a whole table; :meth:`run` one probe at a time."""
+    """One context for a whole table; :meth:`run` one probe at a time.
 
-    def __init__(self) -> None:
-        self._ctx = OffscreenContext(1, 1)
+    On a context of its own, or on the caller's ``ctx`` (the sheets' pictures): then
+    :meth:`close` gives back the GL state as it found it, and the context stays open.
+    """
+
+    def __init__(self, ctx: OffscreenContext | None = None) -> None:
+        self._own = ctx is None
+        self._ctx = OffscreenContext(1, 1) if self._own else ctx
         from OpenGL import GL, GLU
         from OpenGL.raw.GL.VERSION import GL_1_0  # the wrapped glRenderMode is broken in 3.1.10
 
         self._GL, self._GLU, self._raw = GL, GLU, GL_1_0
+        GL.glPushAttrib(GL.GL_ALL_ATTRIB_BITS)
         GL.glPointSize(1.0)
         GL.glDisable(GL.GL_POINT_SMOOTH)
         GL.glClearColor(0.0, 0.0, 0.0, 0.0)
@@ -56,7 +62,10 @@ class GLRunner:
         return self._ctx.version
 
     def close(self) -> None:
-        self._ctx.close()
+        if self._own:
+            self._ctx.close()
+        else:
+            self._GL.glPopAttrib()
 
     def run(self, probe: Probe) -> Reading:
         """All of OpenGL's numbers for one probe (see the module docstring)."""
@@ -141,14 +150,15 @@ def _parse_feedback(values: list, names: list, pass_token: int, point_token: int
     return out
 
 
-def run_probes(probes: list) -> Readings:
-    """Every probe on one context, in this process (PyOpenGL's platform becomes OSMesa).
+def run_probes(probes: list, ctx: OffscreenContext | None = None) -> Readings:
+    """Every probe on one context (``ctx``, or one of its own), in this process
+    (PyOpenGL's platform becomes OSMesa).
 
     A probe on which GL fails gets a :class:`Reading` with ``error`` set; the
     others go on.  Raises :class:`~viewcalc.glcontext.ContextError` when no
     context can be made.
     """
-    runner = GLRunner()
+    runner = GLRunner(ctx)
     try:
         readings = []
         for probe in probes:

@@ -89,8 +89,6 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
     :class:`~viewcalc.glcontext.ContextError` when pdflatex or OpenGL is missing;
     every other problem is a :class:`Failure` of one document in the result.
     """
-    from tqdm import tqdm
-
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     keep_tex = Path(keep_tex) if keep_tex is not None else None
@@ -126,8 +124,12 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
             for sol in solutions:
                 futures[pool.submit(sheet, sol)] = sol.student.label
             done = as_completed(futures)
-            for future in tqdm(done, total=len(futures), disable=not progress, unit="pdf",
-                               desc="viewcalc sheets", file=sys.stderr):
+            if progress:  # tqdm only then: even disabled it makes a multiprocessing lock
+                from tqdm import tqdm
+
+                done = tqdm(done, total=len(futures), unit="pdf", desc="viewcalc sheets",
+                            file=sys.stderr)
+            for future in done:
                 try:
                     outcome = future.result()
                 except (latex.LatexMissing, ContextError):

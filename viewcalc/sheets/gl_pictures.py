@@ -23,24 +23,24 @@ AXIS_COLOURS = ((0.8, 0.1, 0.1), (0.05, 0.55, 0.1), (0.1, 0.2, 0.85))
 
 
 class Painter:
-    """One OSMesa context for every picture of the run.
+    """One OSMesa context for every picture of the run (and for the referee's probes).
 
-    Its buffer is as large as the largest picture; each picture is drawn into
-    the bottom-left ``width × height`` of it (``glViewport``) and read from
-    there, so that the buffer is never reallocated.
+    Made before the work is known: :meth:`fit` then sizes its buffer to the largest
+    picture; each picture is drawn into the bottom-left ``width × height`` of it
+    (``glViewport``) and read from there, so that the buffer is never reallocated.
     """
 
-    def __init__(self, width: int, height: int):
+    def __init__(self):
         from ..glcontext import OffscreenContext
 
-        self.ctx = OffscreenContext(width, height)
+        self.ctx = OffscreenContext(1, 1)
         from OpenGL import GL, GLU
 
         from ..wheel.scene import Kermis  # imports OpenGL: only once the context exists
         from ..wheel.state import SceneState
 
         self.GL, self.GLU = GL, GLU
-        self.size = (width, height)
+        self.size = (1, 1)
         # lights a, b, c (white ambient, green-blue diffuse, red specular): a well-lit wheel;
         # glass discs (key f), so that spokes and cabins show from every side
         self.kermis = Kermis()
@@ -50,6 +50,10 @@ class Painter:
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
         GL.glEnable(GL.GL_LINE_SMOOTH)
         GL.glEnable(GL.GL_POINT_SMOOTH)
+
+    def fit(self, width: int, height: int) -> None:
+        """A buffer for pictures up to ``width × height``."""
+        self.ctx.resize(width, height)
 
     # ------------------------------------------------------------ frame
     def _begin(self, width: int, height: int) -> None:
@@ -201,28 +205,22 @@ class Painter:
 
 
 def main() -> int:
-    from ..glcontext import ContextError, claim_platform
+    from ..glcontext import ContextError
     from ..referee.glrun import run_probes
     from ..referee.probe import Probe
 
-    # OpenGL and the scene are imported while the caller still reads its table (the
-    # request comes after); where they fail, the context below says why, with the hint
-    try:
-        claim_platform()
-        from ..wheel import scene  # noqa: F401
-    except Exception:
-        pass
-    request = json.load(sys.stdin)
-    colours = {k: tuple(v) for k, v in request["colours"].items()}
-    jobs = request["jobs"]
-    pictures = [pic for job in jobs for pic in (job["camera"], *job["overviews"].values())]
-    try:
-        readings = run_probes([Probe.from_dict(d) for d in request["probes"]])
-        print(json.dumps(readings.to_dict()), flush=True)
-        painter = Painter(max(p["width"] for p in pictures), max(p["height"] for p in pictures))
+    try:  # OpenGL, the context and the wheel's display lists while the caller reads its table
+        painter = Painter()
     except ContextError as exc:
         print(exc, file=sys.stderr)
         return NO_CONTEXT
+    request = json.load(sys.stdin)
+    colours = {k: tuple(v) for k, v in request["colours"].items()}
+    jobs = request["jobs"]
+    readings = run_probes([Probe.from_dict(d) for d in request["probes"]], painter.ctx)
+    print(json.dumps(readings.to_dict()), flush=True)
+    pictures = [pic for job in jobs for pic in (job["camera"], *job["overviews"].values())]
+    painter.fit(max(p["width"] for p in pictures), max(p["height"] for p in pictures))
     for job in jobs:
         painter.camera(job["camera"], colours, os.path.join(job["dir"], "camera.png"))
         for name, ov in job["overviews"].items():
