@@ -266,7 +266,7 @@ def test_probes_on_a_callers_context_leave_its_state_as_it_was():
     is still open and current, with the caller's clear colour, depth test and point size."""
     code = (
         "import json\n"
-        "from viewcalc.glcontext import OffscreenContext, worker_env\n"
+        "from viewcalc.glcontext import OffscreenContext\n"
         "from viewcalc.referee.glrun import run_probes\n"
         "from viewcalc.referee.probe import probe_of\n"
         "from viewcalc.table import read_table\n"
@@ -274,7 +274,8 @@ def test_probes_on_a_callers_context_leave_its_state_as_it_was():
         "from OpenGL import GL\n"
         "def state():\n"
         "    return [list(map(float, GL.glGetFloatv(GL.GL_COLOR_CLEAR_VALUE))),\n"
-        "            int(GL.glGetIntegerv(GL.GL_DEPTH_FUNC)), float(GL.glGetFloatv(GL.GL_POINT_SIZE)),\n"
+        "            int(GL.glGetIntegerv(GL.GL_DEPTH_FUNC)),\n"
+        "            float(GL.glGetFloatv(GL.GL_POINT_SIZE)),\n"
         "            bool(GL.glIsEnabled(GL.GL_DEPTH_TEST)), bool(GL.glIsEnabled(GL.GL_BLEND))]\n"
         "GL.glClearColor(1, 1, 1, 1); GL.glDepthFunc(GL.GL_LESS); GL.glPointSize(8)\n"
         "GL.glEnable(GL.GL_BLEND)\n"
@@ -282,7 +283,8 @@ def test_probes_on_a_callers_context_leave_its_state_as_it_was():
         "readings = run_probes([probe_of(s) for s in read_table().students[:3]], ctx)\n"
         "after = state()\n"
         "ctx.resize(64, 48); GL.glClear(GL.GL_COLOR_BUFFER_BIT)\n"
-        "print(json.dumps([before, after, len(readings.readings), int(ctx.read_rgba()[0, 0, 0])]))\n")
+        "red = int(ctx.read_rgba()[0, 0, 0])\n"
+        "print(json.dumps([before, after, len(readings.readings), red]))\n")
     from viewcalc.glcontext import worker_env
 
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
