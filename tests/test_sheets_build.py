@@ -199,3 +199,22 @@ def test_exit_3_without_a_working_osmesa(tmp_path):
     assert done.returncode == 3, done.stderr
     assert "apt-get install libosmesa6" in done.stderr
     assert not out.exists() or not any(out.iterdir())
+
+
+def test_a_bug_while_writing_one_sheet_spoils_nothing_else(students, tmp_path, monkeypatch):
+    """An exception in the template step (not LaTeX) fails that student's sheet only."""
+    from viewcalc.sheets import content
+
+    real = content.sheet_context
+
+    def broken_for_bleyaert(sol, *args):
+        if sol.student.nr == 2:
+            raise KeyError("kapot")
+        return real(sol, *args)
+
+    monkeypatch.setattr(content, "sheet_context", broken_for_bleyaert)
+    chosen = [s for s in read_table().students if s.nr in (1, 2)]
+    result = build.build(chosen, tmp_path)
+    assert [f.label for f in result.failures] == [chosen[1].label]
+    assert "KeyError" in result.failures[0].lines[0]
+    assert sorted(p.name for p in result.written) == ["01-Beuselinck.pdf", "antwoordsleutel.pdf"]

@@ -8,9 +8,10 @@ The steps overlap so that the run costs little more than LaTeX itself:
    :func:`viewcalc.referee.verdicts`), then draws every student's
    pictures, one student after the other;
 2. meanwhile the exact solutions are computed (:func:`viewcalc.solution.solve`);
-3. ``jobs`` threads render and compile the documents, the answer key first (it
-   needs no pictures), each sheet as soon as its pictures exist; pdflatex runs
-   once per document, each in its own temporary directory (:mod:`.latex`);
+3. one thread renders the documents (jinja2), the answer key first (it needs no
+   pictures); ``jobs`` threads compile them, each sheet as soon as its text and
+   pictures exist; pdflatex runs once per document, each in its own temporary
+   directory (:mod:`.latex`);
 4. each finished PDF is moved into ``out_dir`` atomically.
 
 A student whose sheet fails is reported with LaTeX's error lines; the others
@@ -101,22 +102,30 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
         worker = worker or PictureWorker()
         worker.send([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
                     referee.probes_of(students))
-        with worker, ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
+        with worker, ThreadPoolExecutor(1) as writer, \
+                ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
             solutions = [solve(s, convention, exact=True) for s in students]
-            verified = pool.submit(lambda: referee.verdicts(students, worker.readings()))
+            # one thread renders the documents, in order, ahead of LaTeX: a lane goes
+            # straight from one pdflatex to the next
+            if key:
+                key_tex = writer.submit(
+                    lambda: render.render("key.tex.j2", content.key_context(solutions, lang)))
+            verified = writer.submit(lambda: referee.verdicts(students, worker.readings()))
+            sheet_tex = {sol.student.nr: writer.submit(
+                lambda sol=sol: render.render("sheet.tex.j2", content.sheet_context(
+                    sol, lang, verified.result()[sol.student.nr])))
+                for sol in solutions}
 
             def sheet(sol):
                 st = sol.student
-                ctx = content.sheet_context(sol, lang, verified.result()[st.nr])
-                tex = render.render("sheet.tex.j2", ctx)
+                tex = sheet_tex[st.nr].result()
                 worker.wait(st.nr)
                 return _compile(dirs[st.nr], stems[st.nr], tex, out_dir, keep_tex, st.label)
 
             def answer_key():
                 key_dir = Path(root, KEY_STEM)
                 key_dir.mkdir()
-                tex = render.render("key.tex.j2", content.key_context(solutions, lang))
-                return _compile(key_dir, KEY_STEM, tex, out_dir, keep_tex, KEY_STEM)
+                return _compile(key_dir, KEY_STEM, key_tex.result(), out_dir, keep_tex, KEY_STEM)
 
             futures = {}
             if key:
