@@ -3,7 +3,7 @@ pdflatex compilation of the very same ``.tex`` files, in the same run.
 
 Targets (issue 4, this 2-core machine): the whole class < 15 s, and viewcalc's total at
 most 1.3 × LaTeX's own time.  Both sides use the same number of parallel jobs (default:
-the cores), the same pdflatex command line and environment (viewcalc.sheets.latex).
+one more than the cores), the same pdflatex command line and environment (viewcalc.sheets.latex).
 Prints the best of ``--runs`` runs of each, and the ratio.
 """
 from __future__ import annotations

@@ -26,7 +26,7 @@ def png_bytes(rgb: np.ndarray, level: int = 1) -> bytes:
         raise ValueError(f"expected height × width × 3 uint8, got {rgb.shape} {rgb.dtype}")
     rows = np.empty((height, 1 + 3 * width), dtype=np.uint8)
     rows[:, 0] = 0  # filter type 0 (None) for every row
-    rows[:, 1:] = rgb.reshape(height, 3 * width)
+    rows[:, 1:].reshape(height, width, 3)[...] = rgb  # a view of rows: one copy, not two
     header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8 bit, RGB, no interlace
     return (SIGNATURE + _chunk(b"IHDR", header)
             + _chunk(b"IDAT", zlib.compress(rows.tobytes(), level)) + _chunk(b"IEND", b""))

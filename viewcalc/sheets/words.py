@@ -160,7 +160,7 @@ HELP = {
     "sheets": "antwoordbladen (PDF) per student en de antwoordsleutel / answer sheets and key",
     "sheet": "het antwoordblad (PDF) van één student / one student's answer sheet",
     "out": "map voor de PDF's / output directory",
-    "jobs": "aantal parallelle LaTeX-processen (standaard: aantal kernen) / parallel jobs",
+    "jobs": "aantal parallelle LaTeX-processen (standaard: kernen + 1) / parallel jobs",
     "keep_tex": "bewaar de .tex-bestanden en figuren in deze map / keep .tex and pictures here",
     "no_key": "geen antwoordsleutel maken / no answer key",
 }
