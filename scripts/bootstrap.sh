@@ -1,13 +1,10 @@
 #!/usr/bin/env bash
-# Sets viewcalc up on a fresh Debian 12 machine and runs one job:
-#   scripts/bootstrap.sh sheets   the whole class's answer sheets from students.csv (into out/)
-#   scripts/bootstrap.sh test     the test suite, real OSMesa, TeX Live and Xvfb included
+# Sets viewcalc up on a fresh Debian 12 machine: the Debian packages (TeX Live, OSMesa, GLU,
+# freeglut, Xvfb, poppler), a virtual environment in .venv/ and viewcalc in it, with its test
+# dependencies. The README's two commands run a job after it.
 # Safe to run twice: apt and pip skip what is already there.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-
-job=${1:-sheets}
-shift || true
 
 APT_PACKAGES=(
   python3 python3-venv python3-pip
@@ -32,9 +29,3 @@ fi
 [ -x .venv/bin/python ] || python3 -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip >/dev/null
 .venv/bin/python -m pip install -q -e '.[test]'
-
-case "$job" in
-  sheets) exec .venv/bin/viewcalc sheets --all --out out "$@" ;;
-  test)   exec .venv/bin/python -m pytest "$@" ;;
-  *)      echo "usage: scripts/bootstrap.sh sheets|test [args...]" >&2; exit 2 ;;
-esac
