@@ -1,5 +1,6 @@
 """Test-wide rules.  With VIEWCALC_REQUIRE_ALL=1 (set by .ci/run) a skipped test fails:
 OSMesa, TeX Live and the GLUT window under Xvfb must really run in CI."""
+import _ctypes
 import os
 import sys
 from pathlib import Path
@@ -18,3 +19,13 @@ def pytest_runtest_makereport(item, call):
     if REQUIRE_ALL and report.skipped:
         report.outcome = "failed"
         report.longrepr = f"skipped under VIEWCALC_REQUIRE_ALL=1 (CI): {report.longrepr}"
+
+
+@pytest.fixture
+def broken_osmesa_env(tmp_path):
+    """An environment where a real shared library that is no OSMesa comes first on the
+    loader's path (PyOpenGL tries libOSMesa.so before libOSMesa.so.8): no context."""
+    lib = tmp_path / "broken-osmesa"
+    lib.mkdir()
+    (lib / "libOSMesa.so").write_bytes(Path(_ctypes.__file__).read_bytes())
+    return dict(os.environ, LD_LIBRARY_PATH=str(lib))

@@ -6,13 +6,10 @@ this pytest process never fixes PyOpenGL's platform for the GLUT tests.
 import dataclasses
 import json
 import math
-import os
 import re
 import subprocess
 import sys
-from pathlib import Path
 
-import _ctypes
 import numpy as np
 import pytest
 
@@ -242,12 +239,9 @@ def test_exit_2_on_a_bad_table(tmp_path):
     assert done.stdout == "" and "rij 4" in done.stderr and "xwmin" in done.stderr
 
 
-def test_exit_3_without_a_working_osmesa(tmp_path):
-    """A real shared library that is no OSMesa comes first on the loader's path (PyOpenGL
-    tries libOSMesa.so before libOSMesa.so.8): no context, exit 3, and what to install."""
-    fake = tmp_path / "libOSMesa.so"
-    fake.write_bytes(Path(_ctypes.__file__).read_bytes())
-    env = dict(os.environ, LD_LIBRARY_PATH=str(tmp_path))
+def test_exit_3_without_a_working_osmesa(broken_osmesa_env):
+    """No OSMesa context (see the fixture): exit 3, and what to install."""
+    env = broken_osmesa_env
     done = run(["verify", "--student", "1"], env=env)
     assert done.returncode == 3, (done.stdout, done.stderr)
     assert done.stdout == ""

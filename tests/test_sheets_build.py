@@ -181,21 +181,15 @@ def test_bad_input_exits_2_and_writes_nothing(tmp_path, capsys):
     assert cli.main(["sheets", "--student", "Niemand", "--out", str(out)]) == 2
 
 
-def test_exit_3_without_a_working_osmesa(tmp_path):
-    """The GL worker starts first and imports OpenGL early; a broken OSMesa (a real shared
-    library that is no OSMesa, first on the loader's path) still means exit 3, the install
-    hint, and no PDF."""
-    import _ctypes
-    import os
+def test_exit_3_without_a_working_osmesa(tmp_path, broken_osmesa_env):
+    """The GL worker starts first and makes its context early; a broken OSMesa still
+    means exit 3, the install hint, and no PDF."""
     import sys
 
-    fake = tmp_path / "lib" / "libOSMesa.so"
-    fake.parent.mkdir()
-    fake.write_bytes(Path(_ctypes.__file__).read_bytes())
     out = tmp_path / "out"
     done = subprocess.run([sys.executable, "-m", "viewcalc", "sheet", "--student", "1",
                            "--out", str(out)], capture_output=True, text=True,
-                          env=dict(os.environ, LD_LIBRARY_PATH=str(fake.parent)))
+                          env=broken_osmesa_env)
     assert done.returncode == 3, done.stderr
     assert "apt-get install libosmesa6" in done.stderr
     assert not out.exists() or not any(out.iterdir())

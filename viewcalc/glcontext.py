@@ -35,8 +35,7 @@ def worker_env() -> dict:
     return env
 
 
-def claim_platform() -> None:
-    """Make OSMesa PyOpenGL's platform; call before the first ``import OpenGL`` of a process."""
+def _claim_platform() -> None:
     current = os.environ.get("PYOPENGL_PLATFORM")
     if "OpenGL" in sys.modules and current != _PLATFORM:
         raise ContextError(
@@ -55,7 +54,7 @@ class OffscreenContext:
     """
 
     def __init__(self, width: int, height: int):
-        claim_platform()
+        _claim_platform()
         try:
             from OpenGL import GL, arrays, osmesa
         except Exception as exc:  # the shared library is missing or broken

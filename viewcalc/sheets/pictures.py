@@ -90,14 +90,11 @@ class PictureWorker:
         """Stop the worker (if still running) and release its pipes."""
         if self._proc.poll() is None:
             self._proc.kill()
-        if self._reader.is_alive():
+        self._proc.wait()
+        if self._reader.ident is not None:  # started by send
             self._reader.join()
-        else:  # never sent any work
-            self._proc.wait()
-        if not self._proc.stdin.closed:
-            self._proc.stdin.close()
-        self._proc.stdout.close()
-        self._stderr.close()
+        for stream in (self._proc.stdin, self._proc.stdout, self._stderr):
+            stream.close()
 
     def __enter__(self) -> "PictureWorker":
         return self
