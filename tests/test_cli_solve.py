@@ -89,3 +89,24 @@ def test_python_dash_m_entry_point():
                            "--convention", "cursus"], capture_output=True, text=True)
     assert proc.returncode == 0
     assert "1.716" in proc.stdout and "buiten het zichtvolume" in proc.stdout
+    # the process leaves without the interpreter's teardown: its output and code still arrive
+    proc = subprocess.run([sys.executable, "-m", "viewcalc", "solve", "--student", "Niemand"],
+                          capture_output=True, text=True)
+    assert proc.returncode == 2 and "Niemand" in proc.stderr
+
+
+def test_the_parser_offers_the_registered_conventions_without_loading_the_engine():
+    """`viewcalc sheets` starts its GL worker right after parsing, so building the parser and
+    importing the worker's handle load neither numpy nor sympy; the parser still offers
+    exactly the conventions that viewcalc.conventions registers."""
+    from viewcalc import i18n
+    from viewcalc.conventions import CONVENTIONS
+
+    assert sorted(i18n.CONVENTION_NAMES) == sorted(CONVENTIONS)
+    code = ("import sys\n"
+            "from viewcalc import cli\n"
+            "cli.build_parser()\n"
+            "from viewcalc.sheets.pictures import PictureWorker\n"
+            "print(sorted(m for m in ('numpy', 'sympy') if m in sys.modules))\n")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert done.stdout.strip() == "[]"

@@ -3,7 +3,10 @@ import math
 
 import pytest
 import sympy as sp
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from strategies import any_sign_students
 from viewcalc import exact
 
 r34 = sp.sqrt(34)
@@ -44,3 +47,37 @@ def test_non_finite_values_are_refused(bad):
         exact.to_float(bad)
     with pytest.raises((ValueError, TypeError)):
         exact.decimal(bad)
+
+
+def _solution_values(sol):
+    for m in sol.matrices.values():
+        yield from m.flat
+    for p in sol.points.values():
+        for space in (p.vc, p.pc_h, p.pc, p.nc, p.dc):
+            if space is not None:
+                yield from space
+
+
+@settings(max_examples=40, deadline=None)
+@given(any_sign_students, st.sampled_from(["opengl", "cursus", "kijkrichting"]))
+def test_length_at_least_bounds_what_sympy_prints(student, convention):
+    """is_short skips the printer when the digits alone are too long: that needs a true
+    lower bound of the printed length for every value a solution holds."""
+    from sympy.printing.str import sstr
+
+    from viewcalc.solution import solve
+
+    for value in _solution_values(solve(student, convention, exact=True)):
+        if exact.is_exact(value):
+            assert exact.length_at_least(value) <= len(sstr(value, order="none")), value
+
+
+@pytest.mark.parametrize("value", [
+    sp.Integer(-1), sp.Rational(1, 2), -r34, r34 / 2, -5 * r34 / 34, 3 * sp.sqrt(6),
+    sp.Rational(17, 13) - 30 * r34 / 169, 1 / sp.sqrt(2 + sp.sqrt(3)),
+    sp.Integer(7) ** sp.Rational(1, 3),
+    sp.sqrt(2) * sp.sqrt(5) / 7 - sp.Rational(1, 3)])
+def test_length_at_least_table(value):
+    from sympy.printing.str import sstr
+
+    assert exact.length_at_least(value) <= len(sstr(value, order="none"))

@@ -161,3 +161,42 @@ def test_png_bytes_accepts_a_flipped_view_and_refuses_rgba():
     assert np.array_equal(np.array(Image.open(io.BytesIO(png_bytes(rgb[::-1])))), rgb[::-1])
     with pytest.raises(ValueError):
         png_bytes(np.zeros((2, 2, 4), dtype=np.uint8))
+
+
+# ------------------------------------------------------------------ the templates' cache
+def _fresh_environment():
+    from viewcalc.sheets import render
+
+    return render.environment.__wrapped__()  # not the process's cached one
+
+
+def test_templates_are_compiled_once_into_the_user_cache(tmp_path, monkeypatch):
+    import jinja2
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    first = _fresh_environment().get_template("key.tex.j2")
+    assert list(tmp_path.glob("viewcalc/jinja2-*/*.cache")), "no compiled template kept"
+
+    def no_compiling(*args, **kwargs):
+        raise AssertionError("compiled again instead of loaded from the cache")
+
+    monkeypatch.setattr(jinja2.Environment, "compile", no_compiling)
+    again = _fresh_environment().get_template("key.tex.j2")
+    assert again.filename == first.filename and again is not first
+
+
+def test_a_cache_that_cannot_be_made_or_written_is_not_used(tmp_path, monkeypatch):
+    import jinja2
+
+    blocker = tmp_path / "a-file"
+    blocker.write_text("")
+    monkeypatch.setenv("XDG_CACHE_HOME", str(blocker / "below"))
+    assert _fresh_environment().bytecode_cache is None
+    assert _fresh_environment().get_template("key.tex.j2")
+
+    def full_disk(self, bucket):
+        raise OSError(28, "No space left on device")
+
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    monkeypatch.setattr(jinja2.FileSystemBytecodeCache, "dump_bytecode", full_disk)
+    assert _fresh_environment().get_template("key.tex.j2")

@@ -344,36 +344,40 @@ def test_the_menu_callback_changes_the_materials(server):
 
 # --------------------------------------------------------------- the roof: tessellated once
 def probe_roof_callbacks(renderer, states, w, h):
-    """GLU's tessellator callbacks into a fresh Kermis: while it is built, then after ``states``."""
+    """GLU's tessellator callbacks into a fresh Kermis: when made, after drawing ``states``
+    once, and after drawing them all again."""
     from viewcalc.wheel.scene import NURBS_STEPS, Kermis
 
     kermis, app_kermis = Kermis(), renderer.app.kermis
-    built = dict(kermis.roof_tessellator.calls)
+    counts = [dict(kermis.roof_tessellator.calls)]
     renderer.app.kermis = kermis
     try:
-        for state in states:
-            renderer.frame(state, w, h)
+        for _ in range(2):
+            for state in states:
+                renderer.frame(state, w, h)
+            counts.append(dict(kermis.roof_tessellator.calls))
     finally:
         renderer.app.kermis = app_kermis
-    drawn = dict(kermis.roof_tessellator.calls)
     kermis.delete()
-    return NURBS_STEPS, built, drawn
+    return NURBS_STEPS, *counts
 
 
-def test_glu_tessellates_the_roof_while_the_kermis_is_built_never_while_drawing(server):
+def test_glu_tessellates_each_roof_style_once_the_first_time_it_is_drawn(server):
     states = [keymap.prepare(SceneState(), keymap.parse_keys(keys), 1.0)
               for keys in ("", "l", "t g G", "t l k", "z z f n")]
     states.append(replace(states[2], roof="kegel"))
-    steps, built, drawn = server.call("test_wheel_render:probe_roof_callbacks", states, W, H)
-    assert drawn == built, "drawing the roofs made GLU tessellate again"
+    steps, made, first, again = server.call("test_wheel_render:probe_roof_callbacks",
+                                            states, W, H)
+    assert made == {}, "a Kermis tessellates a roof style only once it is drawn"
+    assert again == first, "drawing the roofs again made GLU tessellate again"
     # GLU_DOMAIN_DISTANCE: `steps` samples per unit of u and v; the clamped knots cut
     # the quarter into spans × spans Bézier patches, each a quad strip per row of quads
     spans = len(np.unique(geo.clamped_knots())) - 1
     per_patch = steps / spans
     strips = 2 * 4 * spans ** 2 * per_patch          # fill and wire lists, 4 quarters each
-    assert built["begin"] == built["end"] == strips
-    assert built["vertex"] == strips * 2 * (per_patch + 1)
-    assert built["normal"] == built["texcoord"] == built["vertex"], "each vertex: a normal, (s, t)"
+    assert first["begin"] == first["end"] == strips
+    assert first["vertex"] == strips * 2 * (per_patch + 1)
+    assert first["normal"] == first["texcoord"] == first["vertex"], "each vertex: a normal, (s, t)"
 
 
 def _feedback_primitives(values, tokens):

@@ -8,6 +8,7 @@ output.  Exit codes: 0 fine, 1 a disagreement or failed item, 2 bad input,
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from . import i18n
@@ -31,11 +32,9 @@ def _load_students(args):
 
 # ---------------------------------------------------------------- solve
 def _add_solve(sub) -> None:
-    from .conventions import CONVENTIONS
-
     p = sub.add_parser("solve", help=i18n.HELP["solve"])
     _add_table_args(p)
-    p.add_argument("--convention", choices=sorted(CONVENTIONS), default="opengl",
+    p.add_argument("--convention", choices=i18n.CONVENTION_NAMES, default="opengl",
                    help=i18n.HELP["convention"])
     p.add_argument("--format", choices=("text", "json"), default="text")
     p.set_defaults(run=_run_solve)
@@ -109,11 +108,10 @@ def _run_wheel(args) -> int:
 
 # ---------------------------------------------------------------- sheets, sheet
 def _add_sheet_args(p: argparse.ArgumentParser, out_default: str) -> None:
-    from .conventions import CONVENTIONS
     from .sheets.words import HELP
 
     _add_table_args(p)
-    p.add_argument("--convention", choices=sorted(CONVENTIONS), default="opengl",
+    p.add_argument("--convention", choices=i18n.CONVENTION_NAMES, default="opengl",
                    help=i18n.HELP["convention"])
     p.add_argument("--out", default=out_default, metavar="DIR", help=HELP["out"])
     p.add_argument("--jobs", type=int, default=None, metavar="N", help=HELP["jobs"])
@@ -231,5 +229,21 @@ def main(argv: list[str] | None = None) -> int:
         return 2
 
 
+def run() -> None:
+    """The ``viewcalc`` process: :func:`main` with the process's own settings around it."""
+    # numpy's OpenBLAS starts a thread per core at import that spins for work: 0.1 CPU-s a
+    # process taken from pdflatex, and viewcalc's matrices are 4×4 (before numpy's import)
+    os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+    code = main()
+    try:
+        sys.stdout.flush()
+        sys.stderr.flush()
+    except BrokenPipeError:  # `viewcalc solve | head`
+        pass
+    # out without the interpreter's teardown: freeing sympy's module graph takes 0.1 s,
+    # and every file and child process is closed by now (the commands' with-blocks)
+    os._exit(code)
+
+
 if __name__ == "__main__":
-    sys.exit(main())
+    run()

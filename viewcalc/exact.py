@@ -52,9 +52,31 @@ def is_short(value) -> bool:
     """True when the exact form is worth showing: short and not a long decimal.
 
     Measured on sympy's text with the terms unordered: the same length as :func:`plain`,
-    without the cost of sorting them.
+    without the cost of sorting them.  Most long forms are known long from their
+    digits alone (:func:`length_at_least`), without printing them.
     """
-    return is_exact(value) and len(sstr(value, order="none")) <= SHORT
+    return (is_exact(value) and length_at_least(value) <= SHORT
+            and len(sstr(value, order="none")) <= SHORT)
+
+
+def _digits(n: int) -> int:
+    return 0 if abs(n) == 1 else len(str(abs(n)))  # a coefficient ±1 may not be printed
+
+
+def length_at_least(value) -> int:
+    """A lower bound of ``len(sstr(value))``, from the numbers in it: every digit of a
+    base or coefficient is printed (±1 perhaps not), ``/`` with each fraction,
+    ``sqrt(…)`` around a square root and `` + `` between terms.  Exponents count nothing."""
+    if value.is_Rational:
+        return _digits(value.p) + (_digits(value.q) + 1 if value.q != 1 else 0)
+    if value.is_Pow:
+        root = value.exp.is_Rational and abs(value.exp) == sp.S.Half
+        return length_at_least(value.base) + (6 if root else 0)
+    if value.is_Mul:
+        return sum(length_at_least(a) for a in value.args)
+    if value.is_Add:
+        return sum(length_at_least(a) for a in value.args) + 3 * (len(value.args) - 1)
+    return 0
 
 
 def text(value) -> str:

@@ -27,9 +27,10 @@ INSTALL_HINT = (
 def worker_env() -> dict:
     """The environment for ``python -m viewcalc.…`` GL worker processes.
 
-    OSMesa as the platform, and this very viewcalc on the path (installed or not).
+    OSMesa as the platform, this very viewcalc on the path (installed or not), and one
+    OpenBLAS thread: numpy's default of one per core spins for work the 4×4 matrices never give.
     """
-    env = dict(os.environ, PYOPENGL_PLATFORM=_PLATFORM)
+    env = dict(os.environ, PYOPENGL_PLATFORM=_PLATFORM, OPENBLAS_NUM_THREADS="1")
     package_parent = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_parent, env.get("PYTHONPATH")) if p)
     return env

@@ -8,6 +8,11 @@ from __future__ import annotations
 
 LANGS = ("nl", "en")
 
+#: The conventions' names, as the command line offers them (viewcalc.conventions registers
+#: one for each; a test keeps the two equal): the parser is built without the engine and
+#: numpy, so that `viewcalc sheets` starts its OpenGL worker 0.1 s sooner.
+CONVENTION_NAMES = ("cursus", "kijkrichting", "opengl")
+
 #: Command-line help (argparse reads it before --lang is known: both languages).
 HELP = {
     "prog": "viewcalc: uitgewerkte oplossingen, antwoordbladen, verbetering en een OpenGL-"

@@ -40,11 +40,17 @@ def simplify(value):
 
     sympy already rationalises ``5/sqrt(34)``; only a sum in a denominator (after the
     perspective divide, ``1/(a + b·√k)``) needs ``radsimp``, which is slow: skip it otherwise.
+    Without a sum below the top (``3 - 5·√34/34`` is one already), there is nothing to
+    distribute or rationalise and ``expand`` would return the value as it is: skip it too
+    (19 calls in 20 of a class's solutions).
     """
     if not is_exact(value) or value.is_Rational:
         return value
     import sympy as sp
-    if any(p.is_Pow and p.exp.is_negative and p.base.is_Add for p in sp.preorder_traversal(value)):
+    inner = list(sp.preorder_traversal(value))[1:]
+    if not any(node.is_Add for node in inner):
+        return value
+    if any(p.is_Pow and p.exp.is_negative and p.base.is_Add for p in inner):
         value = sp.radsimp(value)
     return sp.expand(value)
 

@@ -90,6 +90,8 @@ def violations(nc: np.ndarray) -> tuple:
     """The NC coordinates outside the cube ``[-1, 1]³`` (view volume after normalisation)."""
     out = []
     for axis, value in zip("xyz", nc[:3]):
+        if abs(float(value)) < 1 - 1e-9:  # well inside: no need for sympy's slower exact test
+            continue
         if value < -1 - _tolerance(value):
             out.append(Violation(axis, value, -1))
         elif value > 1 + _tolerance(value):
@@ -118,6 +120,9 @@ def closest_point(points: dict) -> str:
     if not p1.projected or not p2.projected:
         return "P1" if p1.projected else "P2" if p2.projected else "equal"
     z1, z2 = p1.nc[2], p2.nc[2]
+    f1, f2 = float(z1), float(z2)
+    if abs(f1 - f2) > 1e-9:  # far apart: floats decide (sympy's exact test is slow)
+        return "P1" if f1 < f2 else "P2"
     if abs(z1 - z2) <= _tolerance(z1):
         return "equal"
     return "P1" if z1 < z2 else "P2"

@@ -103,8 +103,8 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
         for d in dirs.values():
             d.mkdir()
         worker = worker or PictureWorker()
-        worker.send([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
-                    referee.probes_of(students))
+        worker.send(geometry.request([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
+                                     referee.probes_of(students)))
         with worker, ThreadPoolExecutor(1) as writer, \
                 ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
             solutions = [solve(s, convention, exact=True) for s in students]

@@ -53,7 +53,10 @@ class Painter:
 
     def fit(self, width: int, height: int) -> None:
         """A buffer for pictures up to ``width × height``."""
+        import numpy as np
+
         self.ctx.resize(width, height)
+        self._rgb = np.empty(width * height * 3, dtype=np.uint8)  # glReadPixels' rows
 
     # ------------------------------------------------------------ frame
     def _begin(self, width: int, height: int) -> None:
@@ -73,18 +76,17 @@ class Painter:
         GLU.gluLookAt(*eye, *target, 0.0, 1.0, 0.0)
 
     def _save(self, path: str) -> None:
-        import numpy as np
-
         from .png import png_bytes
 
-        self.GL.glFinish()
+        GL = self.GL
         width, height = self.size
-        # row 0 of the buffer is the bottom row (GL's window convention): flip for the PNG
-        rgb = np.asarray(self.ctx.pixels)[height - 1::-1, :width, :3]
-        tmp = path + ".part"
-        with open(tmp, "wb") as f:
-            f.write(png_bytes(rgb))
-        os.replace(tmp, path)
+        # RGB rows read by GL: 4× cheaper than dropping alpha from the RGBA buffer in numpy
+        GL.glPixelStorei(GL.GL_PACK_ALIGNMENT, 1)
+        rgb = self._rgb[:width * height * 3].reshape(height, width, 3)
+        GL.glReadPixels(0, 0, width, height, GL.GL_RGB, GL.GL_UNSIGNED_BYTE, rgb)
+        # no temporary file: LaTeX reads it only after this student's nr is printed
+        with open(path, "wb") as f:
+            f.write(png_bytes(rgb[::-1]))  # row 0 is the bottom row (window y): flip for PNG
 
     # ------------------------------------------------------------ pieces
     def _axes(self, length: float) -> None:
@@ -230,4 +232,6 @@ def main() -> int:
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    code = main()
+    sys.stdout.flush()
+    os._exit(code)  # without tearing down numpy and PyOpenGL: the CPU is LaTeX's by now

@@ -16,7 +16,6 @@ import threading
 
 from ..glcontext import ContextError, worker_env
 from ..referee.probe import Readings
-from . import geometry
 
 NO_CONTEXT = 3
 
@@ -43,12 +42,12 @@ class PictureWorker:
             env=dict(worker_env(), PYOPENGL_ERROR_CHECKING="0", LP_NUM_THREADS="0"))
         self._reader = threading.Thread(target=self._read, daemon=True)
 
-    def send(self, jobs: list, probes: list) -> None:
-        """The work: the pictures' ``jobs`` (:func:`geometry.job`) and the referee's
-        ``probes`` (:func:`viewcalc.referee.probes_of`); once per worker."""
-        self._done = {job["nr"]: threading.Event() for job in jobs}
+    def send(self, request: dict) -> None:
+        """The work, once per worker: :func:`viewcalc.sheets.geometry.request` of the
+        pictures' jobs and the referee's probes."""
+        self._done = {job["nr"]: threading.Event() for job in request["jobs"]}
         try:
-            self._proc.stdin.write(json.dumps(geometry.request(jobs, probes)))
+            self._proc.stdin.write(json.dumps(request))
             self._proc.stdin.close()
         except BrokenPipeError:  # the worker died at start-up: _read reports why
             pass

@@ -6,14 +6,42 @@ statement, ``%# …`` for a template comment.  Autoescape is off because the
 templates are LaTeX; every text from the table must go through the
 ``escape`` filter (:mod:`viewcalc.sheets.filters`), and StrictUndefined makes a
 misspelt variable an error instead of an empty string.
+
+The compiled templates are kept in the user's cache (``$XDG_CACHE_HOME/viewcalc``,
+by default ``~/.cache/viewcalc``), as Python keeps ``.pyc`` files: compiling
+``sheet.tex.j2`` costs 0.1 s of every run, loading it 2 ms.  jinja2 checks each
+entry against the template's source and its own version; a cache that cannot be
+made or written is simply not used.
 """
 from __future__ import annotations
 
+import os
 from functools import lru_cache
+from pathlib import Path
 
 import jinja2
 
 from . import filters
+
+
+class _TemplateCache(jinja2.FileSystemBytecodeCache):
+    """jinja2's file cache, but a failed write (disk full, no permission) is no error."""
+
+    def dump_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        try:
+            super().dump_bytecode(bucket)
+        except OSError:
+            pass
+
+
+def _template_cache() -> _TemplateCache | None:
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    directory = Path(base, "viewcalc", f"jinja2-{jinja2.__version__}")
+    try:
+        directory.mkdir(mode=0o700, parents=True, exist_ok=True)
+    except (OSError, RuntimeError):  # RuntimeError: no home directory
+        return None
+    return _TemplateCache(str(directory))
 
 
 @lru_cache(maxsize=1)
@@ -26,6 +54,7 @@ def environment() -> jinja2.Environment:
         line_comment_prefix="%#",
         trim_blocks=True, lstrip_blocks=True, keep_trailing_newline=True,
         autoescape=False, undefined=jinja2.StrictUndefined,
+        bytecode_cache=_template_cache(),
     )
     env.filters.update(filters.FILTERS)
     env.tests.update(filters.TESTS)

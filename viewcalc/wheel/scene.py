@@ -1,8 +1,9 @@
 """The kermis: every element of the Ferris wheel drawn with fixed-function OpenGL.
 
 :class:`Kermis` compiles the surfaces once into display lists (in the GL
-context that is current when it is made) and :meth:`Kermis.draw_kermis` draws
-the whole scene into the current context for a :class:`~.state.SceneState`.
+context that is current when it is made; each style, filled or wire, the
+first time it is drawn) and :meth:`Kermis.draw_kermis` draws the whole scene
+into the current context for a :class:`~.state.SceneState`.
 GLU tessellates the roof while its list is compiled (:mod:`.nurbs`), so the list
 holds plain vertices; the tub's list holds the evaluator commands themselves
 (``glMap2f``, ``glEvalMesh2``), which Mesa evaluates at every ``glCallList``.
@@ -54,23 +55,35 @@ class Kermis:
         glu.gluQuadricNormals(self._quadric, glu.GLU_SMOOTH)
         glu.gluQuadricTexture(self._quadric, gl.GL_TRUE)
         self.roof_tessellator = NurbsTessellator(NURBS_STEPS, NURBS_STEPS)
-        self._textures = dict(zip(("kuipje", "dak", "grond"), gl.glGenTextures(3)))
-        for name, texels in (("kuipje", textures.tub_stripes()), ("dak", textures.roof_tiles()),
-                             ("grond", textures.cobblestones())):
-            self._load_texture(self._textures[name], texels)
+        self._textures: dict[str, int] = {}
         self._lists: dict[tuple, int] = {}
-        for wire in (False, True):
+        self._compile(("ground",), self.build_ground)
+        self._compile(("cps", "kuipje"), self.build_control_points, "kuipje")
+        self._compile(("cps", "dak"), self.build_control_points, "dak")
+
+    # ------------------------------------------------------------ building
+    def _prepare(self, state: SceneState) -> None:
+        """What ``state`` draws with, made once, the first time it is needed: the surfaces'
+        lists in its style (filled or wire, key w), the frame for its cabins and, with
+        textures on (key t), the textures.  An answer sheet needs neither the wire lists
+        nor the textures: 0.05 s less start-up.  Never called inside glNewList (that
+        would be an error): :meth:`static_list` calls it before compiling."""
+        wire = state.wire
+        if ("axle", wire) not in self._lists:
             for name, build in (("axle", self.build_axle), ("connector", self.build_connector),
                                 ("spoke", self.build_spoke), ("disc", self.build_disc),
                                 ("supports", self.build_supports), ("rod", self.build_rod),
                                 ("tub", self.build_tub), ("bspline", self.build_roof),
                                 ("kegel", self.build_cone_roof)):
                 self._compile((name, wire), build, wire)
-        self._compile(("ground",), self.build_ground)
-        self._compile(("cps", "kuipje"), self.build_control_points, "kuipje")
-        self._compile(("cps", "dak"), self.build_control_points, "dak")
+        if state.textures and not self._textures:
+            self._textures = dict(zip(("kuipje", "dak", "grond"), gl.glGenTextures(3)))
+            for name, texels in (("kuipje", textures.tub_stripes()),
+                                 ("dak", textures.roof_tiles()),
+                                 ("grond", textures.cobblestones())):
+                self._load_texture(self._textures[name], texels)
+        self._frame_list(state.cabins, wire)
 
-    # ------------------------------------------------------------ building
     def _compile(self, key: tuple, build, *args) -> int:
         index = gl.glGenLists(1)
         gl.glNewList(index, gl.GL_COMPILE)
@@ -294,7 +307,7 @@ class Kermis:
             raise ValueError("fog is fitted to the camera: no static display list")
         key = ("static", state)
         if key not in self._lists:
-            self._frame_list(state.cabins, state.wire)  # no glNewList inside glNewList
+            self._prepare(state)  # no glNewList inside glNewList
             self._compile(key, self.draw_kermis, state)
         return self._lists[key]
 
@@ -318,6 +331,7 @@ class Kermis:
     def draw_kermis(self, state: SceneState) -> None:
         """Draw the whole scene for ``state`` into the current context (see the module's
         contract)."""
+        self._prepare(state)
         gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glPushMatrix()
@@ -554,7 +568,9 @@ class Kermis:
         """Free the display lists, textures, quadric and NURBS renderer (context still current)."""
         for index in self._lists.values():
             gl.glDeleteLists(index, 1)
-        gl.glDeleteTextures(list(self._textures.values()))
+        if self._textures:
+            gl.glDeleteTextures(list(self._textures.values()))
+        self._textures.clear()
         glu.gluDeleteQuadric(self._quadric)
         self.roof_tessellator.delete()
         self._lists.clear()
