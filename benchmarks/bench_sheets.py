@@ -4,11 +4,13 @@ pdflatex compilation of the very same ``.tex`` files, in the same run.
 Targets (issue 4, this 2-core machine): the whole class < 15 s, and viewcalc's total at
 most 1.3 × LaTeX's own time.  Both sides use the same number of parallel jobs (default:
 one more than the cores), the same pdflatex command line and environment (viewcalc.sheets.latex).
-Prints the best of ``--runs`` runs of each, and the ratio.
+Prints the best of ``--runs`` runs of each, their ratio, and the median of the runs' own
+ratios (each viewcalc run against the bare LaTeX run right after it).
 """
 from __future__ import annotations
 
 import argparse
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -54,12 +56,16 @@ def main() -> None:
             t_latex.append(time_bare_latex(keep, args.jobs))
             assert len(list(out.glob("*.pdf"))) == 25, "expected 24 sheets and the key"
     best_v, best_l = min(t_viewcalc), min(t_latex)
+    # each run's viewcalc against the bare LaTeX right after it: a shared machine's speed
+    # drifts between runs, and the pairs' median is steadier than the ratio of two minima
+    paired = statistics.median(v / lat for v, lat in zip(t_viewcalc, t_latex))
     print(f"jobs: {args.jobs}, runs: {args.runs} (best of each)")
     print(f"viewcalc sheets --all (24 sheets + key, with pictures): {best_v:.2f} s "
           f"(target < 15 s)")
     print(f"bare pdflatex on the same 25 .tex files:                {best_l:.2f} s")
-    print(f"ratio viewcalc / LaTeX:                                 {best_v / best_l:.2f} "
+    print(f"ratio viewcalc / LaTeX, best against best:              {best_v / best_l:.2f} "
           f"(target <= 1.3)")
+    print(f"ratio viewcalc / LaTeX, median of the runs' pairs:      {paired:.2f}")
 
 
 if __name__ == "__main__":

@@ -31,7 +31,7 @@ from pathlib import Path
 from ..glcontext import ContextError
 from .. import referee
 from ..solution import solve
-from . import content, geometry, latex, render
+from . import content, geometry, latex
 from .pictures import PictureWorker
 
 KEY_STEM = "antwoordsleutel"
@@ -105,6 +105,7 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
         worker = worker or PictureWorker()
         worker.send(geometry.request([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
                                      referee.probes_of(students)))
+        from . import render  # only now jinja2: the GL worker starts on its work 0.05 s sooner
         with worker, ThreadPoolExecutor(1) as writer, \
                 ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
             solutions = [solve(s, convention, exact=True) for s in students]

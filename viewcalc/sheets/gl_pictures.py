@@ -42,14 +42,19 @@ class Painter:
         self.GL, self.GLU = GL, GLU
         self.size = (1, 1)
         # lights a, b, c (white ambient, green-blue diffuse, red specular): a well-lit wheel;
-        # glass discs (key f), so that spokes and cabins show from every side
-        self.kermis = Kermis()
+        # glass discs (key f), so that spokes and cabins show from every side; the tubs and
+        # roofs half as finely evaluated as in the window (a cabin is some 20 pixels wide)
+        self.kermis = Kermis(detail=0.5)
         self.scene_state = SceneState(lights=(True, True, True, False), glass=True)
         GL.glClearColor(1.0, 1.0, 1.0, 1.0)
         GL.glEnable(GL.GL_BLEND)
         GL.glBlendFunc(GL.GL_SRC_ALPHA, GL.GL_ONE_MINUS_SRC_ALPHA)
         GL.glEnable(GL.GL_LINE_SMOOTH)
         GL.glEnable(GL.GL_POINT_SMOOTH)
+        # the wheel's list, and one draw of it (llvmpipe compiles its shaders at the first
+        # draw), while the caller is still importing sympy: 0.04 s off the first picture
+        self._scene()
+        GL.glFinish()
 
     def fit(self, width: int, height: int) -> None:
         """A buffer for pictures up to ``width × height``."""

@@ -48,13 +48,19 @@ FOG_FRONT_FACTOR = 0.75     # exponential fog: f = 0.75 at the front wheel's cen
 
 
 class Kermis:
-    """Display lists, textures, quadric and NURBS objects for the wheel, in the current context."""
+    """Display lists, textures, quadric and NURBS objects for the wheel, in the current context.
 
-    def __init__(self):
+    ``detail`` scales how finely the curved surfaces are evaluated: 1 (the window) puts
+    the tub on :data:`TUB_GRID` and samples the roof :data:`NURBS_STEPS` times per unit;
+    the answer sheets' pictures, where a cabin is some 20 pixels wide, use half of both.
+    """
+
+    def __init__(self, detail: float = 1.0):
         self._quadric = glu.gluNewQuadric()
         glu.gluQuadricNormals(self._quadric, glu.GLU_SMOOTH)
         glu.gluQuadricTexture(self._quadric, gl.GL_TRUE)
-        self.roof_tessellator = NurbsTessellator(NURBS_STEPS, NURBS_STEPS)
+        self.tub_grid = tuple(max(1, round(n * detail)) for n in TUB_GRID)
+        self.roof_tessellator = NurbsTessellator(NURBS_STEPS * detail, NURBS_STEPS * detail)
         self._textures: dict[str, int] = {}
         self._lists: dict[tuple, int] = {}
         self._compile(("ground",), self.build_ground)
@@ -197,7 +203,8 @@ class Kermis:
         _glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 2, 2, 0, 1, 4, 2, texcoords)
         gl.glEnable(gl.GL_MAP2_VERTEX_3)
         gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
-        gl.glMapGrid2f(TUB_GRID[0], 0.0, 1.0, TUB_GRID[1], 0.0, 1.0)
+        nu, nv = self.tub_grid
+        gl.glMapGrid2f(nu, 0.0, 1.0, nv, 0.0, 1.0)
         mode = gl.GL_LINE if wire else gl.GL_FILL
         for mirror in (False, True):
             gl.glPushMatrix()
@@ -207,7 +214,7 @@ class Kermis:
             gl.glTranslatef(0, geo.TUB_RIM_Y_MC, 0)
             gl.glRotatef(90, 0, 1, 0)
             gl.glScalef(geo.TUB_HALF_WIDTH_MC, geo.TUB_DEPTH_MC, geo.TUB_HALF_LENGTH_MC)
-            gl.glEvalMesh2(mode, 0, TUB_GRID[0], 0, TUB_GRID[1])
+            gl.glEvalMesh2(mode, 0, nu, 0, nv)
             gl.glFrontFace(gl.GL_CCW)
             gl.glPopMatrix()
         gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
