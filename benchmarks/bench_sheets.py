@@ -1,5 +1,6 @@
 """Times ``viewcalc sheets --all`` (24 sheets with pictures + the answer key) against the bare
-pdflatex compilation of the very same ``.tex`` files, in the same run.
+pdflatex compilation of the very same ``.tex`` files (kept by one untimed run beforehand;
+every timed run's PDFs are byte-identical to that run's), in the same run.
 
 Targets (issue 4, this 2-core machine): the whole class < 15 s, and viewcalc's total at
 most 1.3 × LaTeX's own time.  Both sides use the same number of parallel jobs (default:
@@ -22,10 +23,11 @@ from viewcalc.sheets import latex
 from viewcalc.sheets.build import default_jobs
 
 
-def time_viewcalc(out: Path, keep: Path, jobs: int) -> float:
+def viewcalc_sheets(out: Path, jobs: int, *extra: str) -> float:
+    """``viewcalc sheets --all`` as the README runs it (plus ``--jobs``); its wall time."""
     start = time.perf_counter()
     subprocess.run([sys.executable, "-m", "viewcalc", "sheets", "--all", "--out", str(out),
-                    "--keep-tex", str(keep), "--jobs", str(jobs)], check=True)
+                    "--jobs", str(jobs), *extra], check=True)
     return time.perf_counter() - start
 
 
@@ -50,11 +52,17 @@ def main() -> None:
     args = parser.parse_args()
     t_viewcalc, t_latex = [], []
     with tempfile.TemporaryDirectory() as tmp:
+        # the .tex files (and pictures) once, untimed: copying them out is not the user's work
+        reference, keep = Path(tmp, "reference"), Path(tmp, "tex")
+        viewcalc_sheets(reference, args.jobs, "--keep-tex", str(keep))
+        pdfs = sorted(p.name for p in reference.glob("*.pdf"))
+        assert len(pdfs) == 25, "expected 24 sheets and the key"
         for i in range(args.runs):
-            out, keep = Path(tmp, f"out{i}"), Path(tmp, f"tex{i}")
-            t_viewcalc.append(time_viewcalc(out, keep, args.jobs))
+            out = Path(tmp, f"out{i}")
+            t_viewcalc.append(viewcalc_sheets(out, args.jobs))
             t_latex.append(time_bare_latex(keep, args.jobs))
-            assert len(list(out.glob("*.pdf"))) == 25, "expected 24 sheets and the key"
+            # byte-identical PDFs: bare LaTeX compiled the very documents viewcalc made
+            assert all((out / p).read_bytes() == (reference / p).read_bytes() for p in pdfs)
     best_v, best_l = min(t_viewcalc), min(t_latex)
     # each run's viewcalc against the bare LaTeX right after it: a shared machine's speed
     # drifts between runs, and the pairs' median is steadier than the ratio of two minima

@@ -132,11 +132,15 @@ def test_pages_render_and_the_pictures_are_in_colour(built, tmp_path):
 
 
 def test_running_twice_gives_the_same_files(built, students, tmp_path):
+    """Byte for byte, every sheet, even with the students in another order (so that the
+    pictures are drawn and compressed in another order, by another GL process)."""
     _, out, _ = built
-    again = build.build(students[:1], tmp_path, key=False)
+    again = build.build(list(reversed(students)), tmp_path, key=False)
     assert again.ok
-    assert (tmp_path / "01-Beuselinck.pdf").read_bytes() == \
-        (out / "01-Beuselinck.pdf").read_bytes()
+    names = sorted(f"{stem}.pdf" for stem in STEMS)
+    assert sorted(p.name for p in tmp_path.iterdir()) == names
+    for name in names:
+        assert (tmp_path / name).read_bytes() == (out / name).read_bytes(), name
 
 
 def test_english_and_the_cursus_remarks(students, tmp_path):
@@ -212,3 +216,20 @@ def test_a_bug_while_writing_one_sheet_spoils_nothing_else(students, tmp_path, m
     assert [f.label for f in result.failures] == [chosen[1].label]
     assert "KeyError" in result.failures[0].lines[0]
     assert sorted(p.name for p in result.written) == ["01-Beuselinck.pdf", "antwoordsleutel.pdf"]
+
+
+def test_the_main_job_makes_the_whole_class_and_twice_the_same_files(tmp_path):
+    """The README's first command, for real: `viewcalc sheets --all` on the bundled class
+    writes 24 sheets and the key, and a second run writes the very same bytes."""
+    import sys
+
+    runs = []
+    for name in ("first", "second"):
+        out = tmp_path / name
+        done = subprocess.run([sys.executable, "-m", "viewcalc", "sheets", "--all", "--out",
+                               str(out)], capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        runs.append({p.name: p.read_bytes() for p in out.iterdir()})
+    assert len(runs[0]) == 25 and "antwoordsleutel.pdf" in runs[0]
+    assert runs[1].keys() == runs[0].keys()
+    assert [n for n in runs[0] if runs[0][n] != runs[1][n]] == []

@@ -2,9 +2,11 @@
 
 Mostly-white pictures compress well without PNG's row filters, and the encoder
 is several times faster than Pillow's adaptive filtering; pdfTeX copies the
-compressed data into the PDF as it is.  The deflate is ISA-L's (``isal``), whose
-level 1 is 4× faster than zlib's on the class's 72 pictures (0.03 s against 0.13 s)
-for 5 % more bytes; the stream is plain zlib format.  Pure: an array in, bytes out.
+compressed data into the PDF as it is.  The deflate is zlib-ng's (``zlib_ng``),
+whose level 1 is 2.7× faster than zlib's on the class's 72 pictures (0.047 s against
+0.127 s) for 17 % more bytes.  Not ISA-L's, though faster still: its hash table starts
+uninitialised, so the same picture compresses to different (valid) bytes from run to
+run, and running twice must give the same files.  Pure: an array in, bytes out.
 """
 from __future__ import annotations
 
@@ -12,7 +14,7 @@ import struct
 import zlib
 
 import numpy as np
-from isal import isal_zlib
+from zlib_ng import zlib_ng
 
 SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
@@ -32,4 +34,4 @@ def png_bytes(rgb: np.ndarray, level: int = 1) -> bytes:
     rows[:, 1:].reshape(height, width, 3)[...] = rgb  # a view of rows: one copy, not two
     header = struct.pack(">IIBBBBB", width, height, 8, 2, 0, 0, 0)  # 8 bit, RGB, no interlace
     return (SIGNATURE + _chunk(b"IHDR", header)
-            + _chunk(b"IDAT", isal_zlib.compress(rows, level)) + _chunk(b"IEND", b""))
+            + _chunk(b"IDAT", zlib_ng.compress(rows, level)) + _chunk(b"IEND", b""))
