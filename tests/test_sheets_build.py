@@ -171,6 +171,9 @@ def test_one_failing_sheet_spoils_nothing_else(students, tmp_path, monkeypatch, 
     assert "4 Colignon" in err and "! Undefined control sequence." in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["01-Beuselinck.pdf",
                                                          "antwoordsleutel.pdf"]
+    import gc
+
+    assert gc.isenabled(), "the run switches the cycle collector off only while it lasts"
 
 
 def test_bad_input_exits_2_and_writes_nothing(tmp_path, capsys):

@@ -8,6 +8,8 @@ output.  Exit codes: 0 fine, 1 a disagreement or failed item, 2 bad input,
 from __future__ import annotations
 
 import argparse
+import contextlib
+import gc
 import os
 import sys
 
@@ -135,6 +137,20 @@ def _add_sheet(sub) -> None:
     p.set_defaults(run=_run_sheets, no_key=True)
 
 
+@contextlib.contextmanager
+def _without_cycle_collector():
+    """For a run of seconds: the collector's passes over sympy's objects cost `sheets` 0.03 s
+    and would free some 7000 objects (2.5 MB). Switched back on after, for a caller in the
+    same process (the tests)."""
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if collecting:
+            gc.enable()
+
+
 def _run_sheets(args) -> int:
     from .glcontext import ContextError
     from .sheets import latex
@@ -144,7 +160,7 @@ def _run_sheets(args) -> int:
         print("viewcalc sheet: --student NAAM|NR is verplicht (required)", file=sys.stderr)
         return 2
     # first the GL worker: its OpenGL start-up overlaps sympy's import and the table
-    with PictureWorker() as worker:
+    with _without_cycle_collector(), PictureWorker() as worker:
         from .sheets import build
 
         students = _load_students(args)

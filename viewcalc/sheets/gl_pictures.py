@@ -14,6 +14,7 @@ Only numbers come in; the labels are LaTeX's business (:mod:`.geometry`).
 """
 from __future__ import annotations
 
+import gc
 import json
 import os
 import sys
@@ -237,6 +238,7 @@ def main() -> int:
 
 
 if __name__ == "__main__":
+    gc.disable()  # a process of a second: the collector's passes cost 0.04 s for 500 objects
     code = main()
     sys.stdout.flush()
     os._exit(code)  # without tearing down numpy and PyOpenGL: the CPU is LaTeX's by now
