@@ -29,3 +29,19 @@ def broken_osmesa_env(tmp_path):
     lib.mkdir()
     (lib / "libOSMesa.so").write_bytes(Path(_ctypes.__file__).read_bytes())
     return dict(os.environ, LD_LIBRARY_PATH=str(lib))
+
+
+@pytest.fixture
+def loaded_after():
+    """``loaded_after(code, names)``: which of the modules ``names`` a fresh Python process
+    has imported once it ran ``code``."""
+    import subprocess
+
+    def run(code: str, names: tuple) -> set:
+        probe = (f"{code}\nimport sys\n"
+                 f"print(' '.join(n for n in {tuple(names)!r} if n in sys.modules))\n")
+        done = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True,
+                              check=True)
+        return set(done.stdout.split())
+
+    return run

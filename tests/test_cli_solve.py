@@ -95,7 +95,7 @@ def test_python_dash_m_entry_point():
     assert proc.returncode == 2 and "Niemand" in proc.stderr
 
 
-def test_the_parser_offers_the_registered_conventions_without_loading_the_engine():
+def test_the_parser_offers_the_registered_conventions_without_loading_the_engine(loaded_after):
     """`viewcalc sheets` starts its GL worker right after parsing, so building the parser and
     importing the worker's handle load neither numpy nor sympy; the parser still offers
     exactly the conventions that viewcalc.conventions registers."""
@@ -103,10 +103,7 @@ def test_the_parser_offers_the_registered_conventions_without_loading_the_engine
     from viewcalc.conventions import CONVENTIONS
 
     assert sorted(i18n.CONVENTION_NAMES) == sorted(CONVENTIONS)
-    code = ("import sys\n"
-            "from viewcalc import cli\n"
+    code = ("from viewcalc import cli\n"
             "cli.build_parser()\n"
-            "from viewcalc.sheets.pictures import PictureWorker\n"
-            "print(sorted(m for m in ('numpy', 'sympy') if m in sys.modules))\n")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert done.stdout.strip() == "[]"
+            "from viewcalc.sheets.pictures import PictureWorker\n")
+    assert loaded_after(code, ("numpy", "sympy")) == set()

@@ -269,23 +269,17 @@ def test_symmetric_frustum_is_gluperspective():
     assert np.allclose(m, pl.frustum(-2.0, 2.0, -1.0, 1.0, 1.0, 10.0))
 
 
-def test_float_callers_never_import_sympy():
+def test_float_callers_never_import_sympy(loaded_after):
     """The wheel, the GL worker and the command line's parser use floats only: they are
     spared sympy's import (a fifth of a second), which the sheets' start-up overlaps."""
-    import subprocess
-    import sys
-
-    code = ("import sys\n"
-            "from viewcalc import cli, pipeline as pl\n"
+    code = ("from viewcalc import cli, pipeline as pl\n"
             "from viewcalc.wheel import transforms\n"
             "cli.build_parser()\n"
             "m = pl.product(pl.frustum(-1.0, 1.0, -1.0, 1.0, 1.0, 5.0), "
             "pl.look_at((1.0, 2.0, 3.0)),\n"
             "               pl.viewport_matrix(500.0, 400.0))\n"
-            "assert m.dtype == float and pl.sqrt(4.0) == 2.0 and not pl.is_exact(2.0)\n"
-            "print('sympy' in sys.modules)\n")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    assert done.stdout.strip() == "False"
+            "assert m.dtype == float and pl.sqrt(4.0) == 2.0 and not pl.is_exact(2.0)\n")
+    assert loaded_after(code, ("sympy",)) == set()
     # and once sympy is there, the same functions are exact
     assert pl.viewport_matrix(sp.Integer(500), sp.Integer(400))[0, 0] == 250
     assert pl.is_exact(pl.sqrt(sp.Integer(34)))

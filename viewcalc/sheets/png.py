@@ -4,9 +4,9 @@ Mostly-white pictures compress well without PNG's row filters, and the encoder
 is several times faster than Pillow's adaptive filtering; pdfTeX copies the
 compressed data into the PDF as it is.  The deflate is zlib-ng's (``zlib_ng``),
 whose level 1 is 2.7× faster than zlib's on the class's 72 pictures (0.047 s against
-0.127 s) for 17 % more bytes.  Not ISA-L's, though faster still: its hash table starts
-uninitialised, so the same picture compresses to different (valid) bytes from run to
-run, and running twice must give the same files.  Pure: an array in, bytes out.
+0.127 s) for 17 % more bytes.  Not ISA-L's, though faster still: in two runs of the
+class it gave one picture (the same pixels) different, valid bytes, and running twice
+must give the same files.  Pure: an array in, bytes out.
 """
 from __future__ import annotations
 
