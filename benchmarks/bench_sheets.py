@@ -47,7 +47,7 @@ def time_bare_latex(keep: Path, jobs: int) -> float:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--runs", type=int, default=3)
+    parser.add_argument("--runs", type=int, default=10)
     parser.add_argument("--jobs", type=int, default=default_jobs())
     args = parser.parse_args()
     t_viewcalc, t_latex = [], []
