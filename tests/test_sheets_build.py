@@ -5,9 +5,11 @@ far) are built once per module; the tests read the PDFs back with pdftotext and
 pdftoppm and compare with the engine's own numbers, and check in GL's picture that
 the dot lies where viewcalc's DC says.
 """
+import gc
 import re
 import shutil
 import subprocess
+import sys
 import unicodedata
 from pathlib import Path
 
@@ -171,8 +173,6 @@ def test_one_failing_sheet_spoils_nothing_else(students, tmp_path, monkeypatch, 
     assert "4 Colignon" in err and "! Undefined control sequence." in err
     assert sorted(p.name for p in tmp_path.iterdir()) == ["01-Beuselinck.pdf",
                                                          "antwoordsleutel.pdf"]
-    import gc
-
     assert gc.isenabled(), "the run switches the cycle collector off only while it lasts"
 
 
@@ -191,8 +191,6 @@ def test_bad_input_exits_2_and_writes_nothing(tmp_path, capsys):
 def test_exit_3_without_a_working_osmesa(tmp_path, broken_osmesa_env):
     """The GL worker starts first and makes its context early; a broken OSMesa still
     means exit 3, the install hint, and no PDF."""
-    import sys
-
     out = tmp_path / "out"
     done = subprocess.run([sys.executable, "-m", "viewcalc", "sheet", "--student", "1",
                            "--out", str(out)], capture_output=True, text=True,
@@ -224,8 +222,6 @@ def test_a_bug_while_writing_one_sheet_spoils_nothing_else(students, tmp_path, m
 def test_the_main_job_makes_the_whole_class_and_twice_the_same_files(tmp_path):
     """The README's first command, for real: `viewcalc sheets --all` on the bundled class
     writes 24 sheets and the key, and a second run writes the very same bytes."""
-    import sys
-
     runs = []
     for name in ("first", "second"):
         out = tmp_path / name

@@ -27,10 +27,11 @@ INSTALL_HINT = (
 def worker_env() -> dict:
     """The environment for ``python -m viewcalc.…`` GL worker processes.
 
-    OSMesa as the platform, this very viewcalc on the path (installed or not), and one
-    OpenBLAS thread: numpy's default of one per core spins for work the 4×4 matrices never give.
+    OSMesa as the platform, this very viewcalc on the path (installed or not), and, unless
+    the user chose otherwise, one OpenBLAS thread: numpy's default of one per core spins for
+    work the 4×4 matrices never give (the same default as :func:`viewcalc.cli.run`'s).
     """
-    env = dict(os.environ, PYOPENGL_PLATFORM=_PLATFORM, OPENBLAS_NUM_THREADS="1")
+    env = {"OPENBLAS_NUM_THREADS": "1", **os.environ, "PYOPENGL_PLATFORM": _PLATFORM}
     package_parent = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     env["PYTHONPATH"] = os.pathsep.join(p for p in (package_parent, env.get("PYTHONPATH")) if p)
     return env

@@ -9,7 +9,7 @@ misspelt variable an error instead of an empty string.
 
 The compiled templates are kept in the user's cache (``$XDG_CACHE_HOME/viewcalc``,
 by default ``~/.cache/viewcalc``), as Python keeps ``.pyc`` files: compiling
-``sheet.tex.j2`` costs 0.1 s of every run, loading it 2 ms.  jinja2 checks each
+the templates costs some 0.05 s of every run, loading them a few ms.  jinja2 checks each
 entry against the template's source and its own version; a cache that cannot be
 made or written is simply not used.
 """
@@ -35,11 +35,11 @@ class _TemplateCache(jinja2.FileSystemBytecodeCache):
 
 
 def _template_cache() -> _TemplateCache | None:
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    directory = Path(base, "viewcalc", f"jinja2-{jinja2.__version__}")
     try:
+        base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+        directory = Path(base, "viewcalc", f"jinja2-{jinja2.__version__}")
         directory.mkdir(mode=0o700, parents=True, exist_ok=True)
-    except (OSError, RuntimeError):  # RuntimeError: no home directory
+    except (OSError, RuntimeError):  # RuntimeError: Path.home() finds no home directory
         return None
     return _TemplateCache(str(directory))
 

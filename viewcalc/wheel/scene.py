@@ -70,7 +70,7 @@ class Kermis:
     # ------------------------------------------------------------ building
     def _prepare(self, state: SceneState) -> None:
         """What ``state`` draws with, made once, the first time it is needed: the surfaces'
-        lists in its style (filled or wire, key w), the frame for its cabins and, with
+        lists in its style (filled or wire, key l), the frame for its cabins and, with
         textures on (key t), the textures.  An answer sheet needs neither the wire lists
         nor the textures: 0.05 s less start-up.  Never called inside glNewList (that
         would be an error): :meth:`static_list` calls it before compiling."""
