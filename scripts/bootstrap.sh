@@ -13,6 +13,7 @@ APT_PACKAGES=(
   texlive-latex-recommended texlive-lang-european
   texlive-fonts-recommended lmodern latexmk  # the answer sheets
   poppler-utils imagemagick                  # pdftotext, pdftoppm; import (window screenshots in tests)
+  tesseract-ocr tesseract-ocr-nld tesseract-ocr-eng ocrmypdf   # scanned reports (OCR)
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
