@@ -14,6 +14,7 @@ import os
 import sys
 
 from . import i18n
+from .neutralise import visible
 
 
 def _add_table_args(p: argparse.ArgumentParser, *, selection: bool = True) -> None:
@@ -52,7 +53,7 @@ def _run_solve(args) -> int:
     if args.format == "json":
         sys.stdout.write(report_json.dumps(solutions, args.lang) + "\n")
     else:
-        sys.stdout.write(report_text.render_all(solutions, args.lang))
+        sys.stdout.write(visible(report_text.render_all(solutions, args.lang), keep="\n"))
     return 0
 
 
@@ -74,12 +75,13 @@ def _run_verify(args) -> int:
     try:  # in this process unless something here already imported OpenGL
         verifications = verify_students(students, isolated=None)
     except ContextError as exc:
-        print(report.no_context(exc, args.lang), file=sys.stderr)
+        print(visible(report.no_context(exc, args.lang), keep="\n"), file=sys.stderr)
         return 3
     if args.format == "json":
         sys.stdout.write(report.dumps(students, verifications, args.lang) + "\n")
     else:
-        sys.stdout.write(report.render_all(students, verifications, args.lang))
+        sys.stdout.write(visible(report.render_all(students, verifications, args.lang),
+                                 keep="\n"))
     return 0 if all(v.ok for v in verifications.values()) else 1
 
 
@@ -169,7 +171,7 @@ def _run_sheets(args) -> int:
                                  jobs=args.jobs, key=not args.no_key, keep_tex=args.keep_tex,
                                  progress=sys.stderr.isatty(), worker=worker)
         except (latex.LatexMissing, ContextError) as exc:
-            print(f"viewcalc: {exc}", file=sys.stderr)
+            print("viewcalc: " + visible(exc, keep="\n"), file=sys.stderr)
             return 3
     build.report(result, sys.stderr)
     return 0 if result.ok else 1
@@ -241,7 +243,7 @@ def main(argv: list[str] | None = None) -> int:
 
         if not isinstance(exc, TableError):
             raise
-        print(f"viewcalc: {exc}", file=sys.stderr)
+        print(f"viewcalc: {visible(exc)}", file=sys.stderr)
         return 2
 
 

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import csv
 import io
+import re
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
@@ -26,9 +27,24 @@ DEFAULT_P2 = {"xy": (2, 1, -1, 1), "yz": (2, -1, 1, 1), "xz": (2, 2, -1, 1)}
 
 PLANE_OF_ZERO_AXIS = {2: "xy", 0: "yz", 1: "xz"}
 
-#: The largest viewport OpenGL guarantees (GL_MAX_VIEWPORT_DIMS on Mesa): the referee must
-#: be able to draw every student's viewport.
-MAX_VIEWPORT = 16384
+#: The largest viewport side: the sheets draw "what the camera sees" at b × h pixels and
+#: typeset it in a picture environment measured in those pixels; at 4096 that is a 48 MB
+#: frame and a picture TeX can still measure (16384 fails with "Dimension too large"),
+#: and every GL (Mesa: GL_MAX_VIEWPORT_DIMS 16384) draws it. The course's viewports are 500.
+MAX_VIEWPORT = 4096
+#: The largest student number: it names the files (``01-Beuselinck.pdf``).
+MAX_NR = 99999
+#: Every number of the table is at most this many characters long, and its magnitude lies
+#: in [MIN_MAGNITUDE, MAX_MAGNITUDE] (or it is 0): checked on the text, before sympy makes
+#: it exact (``1e99999999`` would take sympy minutes) and before floats overflow to inf.
+MAX_NUMBER_CHARS = 32
+MAX_MAGNITUDE = 10 ** 6
+MIN_MAGNITUDE = sp.Rational(1, 10 ** 6)
+#: The longest name (the hostile corpus has one of 286 characters); a bigger field is
+#: refused before the csv module's own limit (128 kB) turns it into a crash.
+MAX_NAME_CHARS = 500
+#: A class table is a few kB; a bigger file (``/dev/zero``) is refused after this many bytes.
+MAX_TABLE_BYTES = 4 * 1024 * 1024
 
 
 class TableError(ValueError):
@@ -92,16 +108,32 @@ def camera_plane(camera) -> str | None:
     return PLANE_OF_ZERO_AXIS[zeros[0]] if len(zeros) == 1 else None
 
 
+#: A decimal (``-2.5``, ``1e-3``) or a fraction of integers (``5/2``), ASCII digits only.
+_NUMBER = re.compile(r"[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE](?P<exp>[-+]?[0-9]+))?"
+                     r"|[-+]?[0-9]+/[0-9]+")
+
+
+def _shown(text: str) -> str:
+    """A field as it goes into a message: at most 40 characters of it."""
+    return text if len(text) <= 40 else text[:40] + "…"
+
+
 def _number(text: str, source: str, row: int, column: str) -> sp.Rational:
     cleaned = text.strip().replace("\u2212", "-")
     if "," in cleaned and "." not in cleaned:
         cleaned = cleaned.replace(",", ".")  # Belgian decimal comma
-    try:
-        value = sp.Rational(cleaned)
-    except (TypeError, ValueError, SyntaxError):
-        value = None
-    if value is None or not cleaned or not value.is_finite:
-        raise TableError(source, f"'{text}' is geen getal (not a number)", row, column)
+    match = _NUMBER.fullmatch(cleaned) if len(cleaned) <= MAX_NUMBER_CHARS else None
+    if match is None:
+        raise TableError(source, f"'{_shown(text)}' is geen getal (not a number)", row, column)
+    _, slash, denominator = cleaned.partition("/")
+    if slash and int(denominator) == 0:
+        raise TableError(source, f"'{text}': deling door nul (division by zero)", row, column)
+    # sympy sees no exponent beyond ±40 (1e99999999 would take it minutes)
+    huge = match["exp"] is not None and abs(int(match["exp"])) > 40
+    value = None if huge else sp.Rational(cleaned)
+    if huge or value != 0 and not MIN_MAGNITUDE <= abs(value) <= MAX_MAGNITUDE:
+        raise TableError(source, f"'{text}' ligt buiten het bereik 1e-6 … 1e6 (outside the "
+                                 "range 1e-6 … 1e6)", row, column)
     return value
 
 
@@ -117,11 +149,21 @@ def _point(text: str, source: str, row: int, column: str) -> tuple:
     return tuple(values[:3]) + (sp.Integer(1),)
 
 
-def _positive_int(text: str, source: str, row: int, column: str) -> int:
+_LIMITS = {"nr": ("het grootste nr", "the largest nr"),
+           "b": ("de grootste viewport die de bladen kunnen zetten",
+                 "the largest viewport the sheets can typeset")}
+_LIMITS["h"] = _LIMITS["b"]
+
+
+def _positive_int(text: str, source: str, row: int, column: str, largest: int) -> int:
     value = _number(text, source, row, column)
     if not value.is_integer or value <= 0:
         raise TableError(source, f"'{text}' is geen positief geheel getal "
                                  "(not a positive integer)", row, column)
+    if value > largest:
+        nl, en = _LIMITS[column]
+        raise TableError(source, f"{column} = {value} is groter dan {nl}, {largest} "
+                                 f"(exceeds {en}, {largest})", row, column)
     return int(value)
 
 
@@ -133,17 +175,16 @@ def _sniff_delimiter(text: str) -> str:
 def parse_student(record: dict, source: str, row: int) -> Student:
     """One CSV record (column → text) to a validated :class:`Student`."""
     num = {c: _number(record[c], source, row, c) for c in COLUMNS[4:]}
-    nr = _positive_int(record["nr"], source, row, "nr")
+    nr = _positive_int(record["nr"], source, row, "nr", MAX_NR)
     naam = record["naam"].strip()
     if not naam:
         raise TableError(source, "lege naam (empty name)", row, "naam")
-    b = _positive_int(record["b"], source, row, "b")
-    h = _positive_int(record["h"], source, row, "h")
-    for column, size in (("b", b), ("h", h)):
-        if size > MAX_VIEWPORT:
-            raise TableError(source, f"{column} = {size} is groter dan de grootste viewport van "
-                                     f"OpenGL ({MAX_VIEWPORT}) (exceeds OpenGL's largest viewport)",
-                             row, column)
+    if len(naam) > MAX_NAME_CHARS:
+        raise TableError(source, f"naam van {len(naam)} tekens, hoogstens {MAX_NAME_CHARS} "
+                                 f"(name of {len(naam)} characters, at most {MAX_NAME_CHARS})",
+                         row, "naam")
+    b = _positive_int(record["b"], source, row, "b", MAX_VIEWPORT)
+    h = _positive_int(record["h"], source, row, "h", MAX_VIEWPORT)
     camera = (num["x"], num["y"], num["z"])
     plane = camera_plane(camera)
     if plane is None:
@@ -178,9 +219,17 @@ def parse_table(text: str, source: str = "<tabel>") -> Table:
     text = text.lstrip("\ufeff")
     if not text.strip():
         raise TableError(source, "de tabel is leeg (the table is empty)")
-    reader = csv.DictReader(io.StringIO(text), delimiter=_sniff_delimiter(text))
-    header = [(h or "").strip().lower() for h in reader.fieldnames or []]
+    # newline="": CR, LF and CRLF all end a row (a CR-only file from an old Mac included)
+    reader = csv.DictReader(io.StringIO(text, newline=""), delimiter=_sniff_delimiter(text))
+    try:
+        header = [(h or "").strip().lower() for h in reader.fieldnames or []]
+    except csv.Error as exc:
+        raise TableError(source, f"onleesbare kop (unreadable header): {exc}", 1) from None
     reader.fieldnames = header
+    twice = sorted({h for h in header if h and header.count(h) > 1})
+    if twice:
+        raise TableError(source, "kolom komt twee keer voor (duplicate column)", 1,
+                         ", ".join(twice))
     missing = [c for c in COLUMNS if c not in header]
     if missing:
         unknown = [h for h in header if h not in COLUMNS + OPTIONAL_COLUMNS]
@@ -188,7 +237,14 @@ def parse_table(text: str, source: str = "<tabel>") -> Table:
         raise TableError(source, f"ontbrekende kolom(men) (missing column(s)): "
                                  f"{', '.join(missing)}{hint}", 1)
     students, seen = [], {}
-    for record in reader:
+    while True:
+        try:
+            record = next(reader)
+        except StopIteration:
+            break
+        except csv.Error as exc:  # a field above csv's limit, a stray quote
+            raise TableError(source, f"onleesbare rij (unreadable row): {exc}",
+                             reader.line_num + 1) from None  # the row it was reading
         row = reader.line_num
         if not any((v or "").strip() for k, v in record.items() if k is not None):
             continue  # blank line
@@ -214,10 +270,14 @@ def read_table(path: str | Path | None = None) -> Table:
     """Read and validate a table file (default: the bundled ``students.csv``)."""
     path = Path(path) if path else bundled_table_path()
     try:
-        raw = path.read_bytes()
+        with open(path, "rb") as fh:  # bounded: /dev/zero ends here too
+            raw = fh.read(MAX_TABLE_BYTES + 1)
     except OSError as exc:
         raise TableError(str(path), f"kan het bestand niet lezen (cannot read the file): "
                                     f"{exc.strerror or exc}") from exc
+    if len(raw) > MAX_TABLE_BYTES:
+        raise TableError(str(path), f"groter dan {MAX_TABLE_BYTES // 2 ** 20} MB, geen klastabel "
+                                    f"(larger than {MAX_TABLE_BYTES // 2 ** 20} MB, not a class table)")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:
@@ -233,7 +293,8 @@ def select_students(table: Table, selectors: list[str]) -> list[Student]:
     for sel in selectors:
         key = sel.strip()
         match = [s for s in table.students
-                 if (key.isdigit() and s.nr == int(key)) or s.naam.casefold() == key.casefold()]
+                 if (key.isascii() and key.isdigit() and s.nr == int(key))
+                 or s.naam.casefold() == key.casefold()]
         if not match:
             raise TableError(table.source, f"onbekende student (unknown student) '{sel}'",
                              column="--student")

@@ -19,6 +19,7 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from ..neutralise import csv_cell
 from ..sheets import latex as latex_runner
 from ..sheets.content import file_stem
 from ..table import TableError, select_students
@@ -109,13 +110,15 @@ def write_atomic(path: Path, data: bytes) -> None:
 
 
 def class_csv(outcomes, lang: str = "nl") -> str:
-    """The gradebook CSV: one row per submission, graded or not (then the row says why)."""
+    """The gradebook CSV: one row per submission, graded or not (then the row says why);
+    no cell a spreadsheet would run as a formula (:func:`viewcalc.neutralise.csv_cell`)."""
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(report.class_header())
     for o in outcomes:
-        writer.writerow(report.class_row(o.grade) if o.grade else
-                        report.error_row(o.nr, o.naam, o.error, lang))
+        row = (report.class_row(o.grade) if o.grade else
+               report.error_row(o.nr, o.naam, o.error, lang))
+        writer.writerow([csv_cell(cell) for cell in row])
     return buf.getvalue()
 
 

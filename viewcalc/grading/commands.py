@@ -10,6 +10,7 @@ import json
 import sys
 from pathlib import Path
 
+from ..neutralise import visible
 from ..sheets.content import file_stem
 from ..sheets.latex import LatexMissing
 from . import batch, report
@@ -21,7 +22,7 @@ from .texts import label
 
 
 def _fail(message: str) -> int:
-    print(f"viewcalc: {message}", file=sys.stderr)
+    print(f"viewcalc: {visible(message)}", file=sys.stderr)
     return 2
 
 
@@ -69,16 +70,16 @@ def run_grade(args, table) -> int:
     outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
     for o in outcomes:
         if o.error:
-            print(f"viewcalc: {o.error}", file=sys.stderr)
+            print(f"viewcalc: {visible(o.error)}", file=sys.stderr)
     status = 2 if any(o.error for o in outcomes) else 0
     if args.out:
         try:
             for error in batch.write_outputs(outcomes, Path(args.out), args.lang,
                                              pdf=not args.no_pdf):
-                print(f"viewcalc: {error}", file=sys.stderr)
+                print(f"viewcalc: {visible(error)}", file=sys.stderr)
                 status = max(status, 1)
         except LatexMissing as exc:
-            print(f"viewcalc: {exc}", file=sys.stderr)
+            print(f"viewcalc: {visible(exc)}", file=sys.stderr)
             return 3
     if args.format == "json":
         data = [report.grade_dict(o.grade, args.lang) if o.grade else
@@ -90,12 +91,12 @@ def run_grade(args, table) -> int:
     else:
         for o in outcomes:
             sys.stdout.write(report.markdown(o.grade, args.lang) + "\n" if o.grade
-                             else f"{o.source}: {o.error}\n")
+                             else visible(f"{o.source}: {o.error}") + "\n")
     return status
 
 
 def _summary(o) -> str:
     if o.grade is None:
-        return f"{o.source}: {o.error}"
+        return visible(f"{o.source}: {o.error}")
     g = o.grade
-    return f"{report.student_label(g.student)}: {g.score:g}/{g.max:g} ({g.convention})"
+    return visible(f"{report.student_label(g.student)}: {g.score:g}/{g.max:g} ({g.convention})")

@@ -2,7 +2,9 @@
 
 :func:`form_text` writes every item, empty (``null``) or filled with the
 values of a draft, with comments that explain the format in the chosen
-language.  The text reads back with :func:`.submission.parse_form` (tested).
+language.  Values are emitted by PyYAML; the name appears only in comments, its line
+breaks and control characters escaped (:func:`viewcalc.neutralise.visible`), so no name
+can add a line to the form.  The text reads back with :func:`.submission.parse_form` (tested).
 :func:`class_sheet_text` is the same for a whole class: a CSV with ``nr``,
 ``naam`` and one empty column per item.  Pure: text in, text out.
 """
@@ -10,10 +12,12 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 import re
 
+import yaml
+
 from .. import exact
+from ..neutralise import csv_cell, visible
 from . import items as it
 from .texts import label
 
@@ -70,9 +74,13 @@ _PLAIN_NUMBER = re.compile(r"-?\d+(\.\d+)?([eE][-+]?\d+)?")
 
 
 def _scalar(raw) -> str:
-    """One number for YAML: plain when YAML reads it as a number, else quoted."""
+    """One number for YAML: plain when YAML reads it as a number, else a double-quoted
+    scalar from PyYAML's emitter (every line break and control character escaped)."""
     text = raw if isinstance(raw, str) else repr(float(raw))
-    return text if _PLAIN_NUMBER.fullmatch(text) else json.dumps(text, ensure_ascii=False)
+    if _PLAIN_NUMBER.fullmatch(text):
+        return text
+    return yaml.safe_dump(text, default_style='"', allow_unicode=True,
+                          width=float("inf")).rstrip("\n")
 
 
 def _flow(raw) -> str:
@@ -86,8 +94,8 @@ def _flow(raw) -> str:
 def _header(student, lang: str) -> str:
     num = exact.decimal
     return _HEAD[lang].format(
-        nr=student.nr, naam=student.naam, camera=", ".join(num(c) for c in student.camera),
-        plane=student.plane, b=student.b, h=student.h,
+        nr=student.nr, naam=visible(student.naam),
+        camera=", ".join(num(c) for c in student.camera), plane=student.plane, b=student.b, h=student.h,
         xwmin=num(student.xwmin), xwmax=num(student.xwmax), ywmin=num(student.ywmin),
         ywmax=num(student.ywmax), near=num(student.near), far=num(student.far))
 
@@ -105,7 +113,7 @@ def form_text(student, lang: str = "nl", values: dict | None = None,
         note = (label("not_found", lang, items=", ".join(not_found)) if not_found
                 else label("all_found", lang))
         out.append(f"# {note}\n")
-    out.append(f"student: {student.nr}   # {student.naam}\n")
+    out.append(f"student: {student.nr}   # {visible(student.naam)}\n")
     out.append("matrices:\n")
     for m in it.MATRICES:
         out.append(f"  {m}: {_flow(values.get(m))}   # {_COMMENTS[m][k]}\n")
@@ -119,10 +127,11 @@ def form_text(student, lang: str = "nl", values: dict | None = None,
 
 
 def class_sheet_text(students) -> str:
-    """A class sheet to type into: ``nr,naam`` filled in, one empty column per item."""
+    """A class sheet to type into: ``nr,naam`` filled in, one empty column per item; a name
+    a spreadsheet would run as a formula is neutralised (:func:`viewcalc.neutralise.csv_cell`)."""
     buf = io.StringIO()
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(["nr", "naam", *it.ITEMS])
     for st in students:
-        writer.writerow([st.nr, st.naam, *([""] * len(it.ITEMS))])
+        writer.writerow([st.nr, csv_cell(st.naam), *([""] * len(it.ITEMS))])
     return buf.getvalue()

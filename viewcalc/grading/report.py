@@ -14,6 +14,7 @@ import re
 import numpy as np
 
 from .. import exact
+from ..neutralise import markdown as md
 from ..sheets.filters import escape
 from . import items as it
 from .compare import shaped_expected
@@ -122,7 +123,7 @@ def _md_value(value, cells=None) -> str:
     if value is None:
         return "—"
     if isinstance(value, str):
-        return value
+        return md(value)
     marks = cells if cells is not None else np.zeros(value.shape, dtype=bool)
     fmt = lambda v, bad: f"**{_num(v)}**" if bad else _num(v)  # noqa: E731
     if value.ndim == 1:
@@ -152,12 +153,17 @@ def _basis(basis: str) -> str:
 
 
 def markdown(grade, lang: str = "nl") -> str:
-    """The feedback for one student: score, every item, named mistakes, unreadable fields."""
+    """The feedback for one student: score, every item, named mistakes, unreadable fields.
+
+    Every text from outside (the name, the file name, a field's name, what was written in
+    it) goes through :func:`viewcalc.neutralise.markdown`: it shows as typed and forges no
+    heading, table cell, link or HTML tag.
+    """
     st = grade.student
-    out = [f"# {label('title', lang, student=student_label(st))}", "",
+    out = [f"# {label('title', lang, student=md(student_label(st)))}", "",
            f"**{label('score', lang, score=_points(grade.score), max=_points(grade.max))}**  ",
            label("convention", lang, convention=CONVENTION_NAMES[grade.convention][lang]) + "  ",
-           label("source", lang, source=grade.source), "",
+           label("source", lang, source=md(grade.source)), "",
            f"## {label('items', lang)}", "",
            f"| {label('item', lang)} | {label('verdict', lang)} | {label('points', lang)} | "
            f"{label('given', lang)} | {label('expected', lang)} | |",
@@ -168,7 +174,7 @@ def markdown(grade, lang: str = "nl") -> str:
         expected = _md_value(_shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
         out.append(f"| {r.item} | {verdict(r.verdict, lang)} | {_points(r.points)}/"
                    f"{_points(r.weight)} | {given} | {expected} | "
-                   f"{_remark(r, grade.convention, lang)} |")
+                   f"{md(_remark(r, grade.convention, lang))} |")
     out += ["", f"## {label('mistakes', lang)}", ""]
     if not grade.diagnoses:
         out.append(label("no_mistakes", lang))
@@ -178,7 +184,7 @@ def markdown(grade, lang: str = "nl") -> str:
                    f"{text}")
     if grade.problems:
         out += ["", f"## {label('problems', lang)}", ""]
-        out += [f"- `{p.field}`: {p.message}" for p in grade.problems]
+        out += [f"- {md(p.field)}: {md(p.message)}" for p in grade.problems]
     return "\n".join(out) + "\n"
 
 

@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from ..glcontext import ContextError
+from ..neutralise import visible
 from .. import referee
 from ..solution import solve
 from . import content, geometry, latex
@@ -164,6 +165,6 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
 def report(result: BuildResult, stream) -> None:
     """Each failure with its LaTeX lines, for stderr."""
     for failure in result.failures:
-        print(f"viewcalc: {failure.label}: mislukt (failed):", file=stream)
+        print(f"viewcalc: {visible(failure.label)}: mislukt (failed):", file=stream)
         for line in failure.lines:
-            print(f"    {line}", file=stream)
+            print(f"    {visible(line)}", file=stream)

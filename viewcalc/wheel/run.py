@@ -8,6 +8,7 @@ from __future__ import annotations
 import sys
 from dataclasses import replace
 
+from ..neutralise import visible
 from . import keymap
 from .state import SceneState
 from .texts import message
@@ -43,7 +44,7 @@ def main(args) -> int:
         except keymap.UnknownKey as exc:
             raise UsageError(message("bad_key", lang, exc.args[0])) from None
     except UsageError as exc:
-        print(f"viewcalc wheel: {exc}", file=sys.stderr)
+        print(f"viewcalc wheel: {visible(exc)}", file=sys.stderr)
         return 2
     state = replace(SceneState(), cabins=args.cabins, projection=args.projection, roof=args.roof)
     if args.offscreen:

@@ -1,0 +1,69 @@
+"""Text from outside (the table, a submission, a file name) made harmless for where it goes.
+
+Each target has one function, pure, text in, text out:
+
+- :func:`visible` — a terminal or a YAML comment: control characters (ESC, NUL, DEL,
+  C1), line and paragraph separators (CR, U+2028), bidi overrides, lone surrogates and
+  noncharacters (U+FFFE) shown as ``\\x1b``, ``\\u2028``: nothing moves the cursor, starts
+  a new line, reorders the text or fails to encode;
+- :func:`csv_cell` — a spreadsheet cell: a text starting with ``= + - @`` TAB or CR
+  gets a leading ``'`` (OWASP's CSV-injection rule), so no formula runs; numbers stay
+  numbers;
+- :func:`markdown` — Markdown with HTML: every Markdown and HTML character escaped,
+  line breaks folded to spaces: no heading, table cell, link or tag can be forged.
+"""
+from __future__ import annotations
+
+import re
+import unicodedata
+
+#: Bidi embeddings, overrides and isolates, and the marks: they reorder what follows.
+_BIDI = frozenset("\u200e\u200f\u061c\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
+
+
+def _shown(char: str) -> str:
+    code = ord(char)
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}" if code < 0x10000 \
+        else f"\\U{code:08x}"
+
+
+def _hidden(char: str) -> bool:
+    code = ord(char)
+    return (unicodedata.category(char) in ("Cc", "Cs", "Zl", "Zp") or char in _BIDI
+            or 0xFDD0 <= code <= 0xFDEF or (code & 0xFFFE) == 0xFFFE)
+
+
+def visible(text: str, keep: str = "") -> str:
+    """``text`` with every character a terminal would act on shown as an escape; the
+    characters in ``keep`` (e.g. ``"\\n"`` for a multi-line report) pass unchanged."""
+    return "".join(_shown(c) if _hidden(c) and c not in keep else c for c in str(text))
+
+
+_FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
+_NUMBER = re.compile(r"[-+]?\d+(\.\d+)?([eE][-+]?\d+)?")
+
+
+def csv_cell(value) -> str:
+    """One cell for ``klas.csv``/the class sheet: ``'=HYPERLINK(…)`` instead of a formula.
+
+    A number (``-2``, ``-0.5``, ``1e-3``) is left alone so that the gradebook reads it
+    as a number; every other text starting with ``= + - @ \\t \\r`` is prefixed with
+    ``'``, which spreadsheets show as text and do not evaluate."""
+    text = "" if value is None else str(value)
+    if text.startswith(_FORMULA_START) and not _NUMBER.fullmatch(text):
+        return "'" + text
+    return text
+
+
+_MARKDOWN_SPECIAL = re.compile(r"([\\`*_{}\[\]()#+\-.!|~:\"'$])")
+_HTML = {"&": "&amp;", "<": "&lt;", ">": "&gt;"}
+_LINE_BREAKS = re.compile(r"[\r\n\x0b\x0c\x85\u2028\u2029]+")
+
+
+def markdown(text) -> str:
+    """``text`` as literal Markdown (CommonMark with inline HTML): one line, every
+    character that could start markup backslash-escaped, ``& < >`` as entities, other
+    control characters as :func:`visible` escapes."""
+    one_line = _LINE_BREAKS.sub(" ", str(text))
+    escaped = _MARKDOWN_SPECIAL.sub(r"\\\1", visible(one_line))
+    return "".join(_HTML.get(c, c) for c in escaped)
