@@ -58,7 +58,7 @@ def test_class_sheet_form_has_no_formula(tmp_path, capsys):
     assert main(["form", "--all", "--format", "csv", "--table", table(tmp_path / "t.csv", names),
                  "--out", str(out)]) == 0
     rows = list(csv.DictReader(io.StringIO(out.read_text(encoding="utf-8"), newline="")))
-    assert [r["naam"] for r in rows] == [csv_cell(n) for n in names]
+    assert [r["naam"] for r in rows] == [csv_cell(n.strip()) for n in names]  # the table strips
     for r in rows:
         assert not any(is_formula(v) for v in r.values()), r
     assert rows[-1]["naam"] == "Gewoon" and rows[0]["nr"] == "1"

@@ -27,10 +27,21 @@ def _shown(char: str) -> str:
         else f"\\U{code:08x}"
 
 
-def _hidden(char: str) -> bool:
+def _odd(char: str) -> bool:
     code = ord(char)
-    return (unicodedata.category(char) in ("Cc", "Cs", "Zl", "Zp") or char in _BIDI
-            or 0xFDD0 <= code <= 0xFDEF or (code & 0xFFFE) == 0xFFFE)
+    return ((code < 0x20 and char not in "\t\n\r") or 0x7F <= code <= 0x9F
+            or 0xD800 <= code <= 0xDFFF or 0xFDD0 <= code <= 0xFDEF or (code & 0xFFFE) == 0xFFFE)
+
+
+def odd_character(text: str) -> str | None:
+    """The first character no text from outside has a reason to hold: a control character
+    (but TAB, LF, CR), a lone surrogate or a noncharacter (U+FFFE); ``None`` if none."""
+    return next((c for c in text if _odd(c)), None)
+
+
+def _hidden(char: str) -> bool:
+    return (_odd(char) or char in "\t\n\r" or char in _BIDI
+            or unicodedata.category(char) in ("Zl", "Zp"))
 
 
 def visible(text: str, keep: str = "") -> str:

@@ -90,7 +90,25 @@ def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weigh
                 outcomes.append(Outcome(sub.source, nr=sub.student or "", naam=sub.naam or "",
                                         error=f"{sub.source}: interne fout (internal error): "
                                               f"{type(exc).__name__}: {exc}"))
-    return outcomes
+    return _flag_duplicates(outcomes, lang)
+
+
+def _flag_duplicates(outcomes: list[Outcome], lang: str) -> list[Outcome]:
+    """Every graded outcome of a student graded more than once says so (a problem, which
+    ``klas.csv`` shows, and :attr:`Grade.duplicates`); all are kept: the teacher decides."""
+    sources: dict = {}
+    for o in outcomes:
+        if o.grade is not None:
+            sources.setdefault(o.grade.student.nr, []).append(o.source)
+    out = []
+    for o in outcomes:
+        twice = tuple(sources[o.grade.student.nr]) if o.grade is not None else ()
+        if len(twice) > 1:
+            note = Problem("student", label("duplicate", lang, sources=", ".join(twice)))
+            o = replace(o, grade=replace(o.grade, duplicates=twice,
+                                         problems=o.grade.problems + (note,)))
+        out.append(o)
+    return out
 
 
 # ---------------------------------------------------------------- writing

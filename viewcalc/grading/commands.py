@@ -71,6 +71,10 @@ def run_grade(args, table) -> int:
     for o in outcomes:
         if o.error:
             print(f"viewcalc: {visible(o.error)}", file=sys.stderr)
+        elif o.grade.duplicates:
+            print(f"viewcalc: {visible(o.source)}: " +
+                  visible(label("duplicate", args.lang, sources=", ".join(o.grade.duplicates))),
+                  file=sys.stderr)
     status = 2 if any(o.error for o in outcomes) else 0
     if args.out:
         try:

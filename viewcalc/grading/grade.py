@@ -81,6 +81,7 @@ class Grade:
     matched: dict
     score: float
     max: float
+    duplicates: tuple = ()  # every source graded for this student, when more than one
 
     def item(self, name: str) -> ItemResult:
         return next(r for r in self.items if r.item == name)

@@ -97,6 +97,7 @@ def grade_dict(grade, lang: str = "nl") -> dict:
                        **dict(zip(("title", "text"), diagnosis_text(d, lang)))}
                       for d in grade.diagnoses],
         "problems": [{"field": p.field, "message": p.message} for p in grade.problems],
+        "duplicates": list(grade.duplicates),
     }
 
 

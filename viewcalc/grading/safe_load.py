@@ -9,16 +9,27 @@ A submission is written by a student, so its file is treated as hostile:
   nodes;
 - YAML and JSON numbers stay text (``"0.5571"``, ``"1e999999"``), so the one
   bounded number parser (:mod:`.numbers_text`) decides what a number is; JSON's
-  ``NaN``/``Infinity`` are refused.
+  ``NaN``/``Infinity`` are refused;
+- only a regular file is opened, never through a symbolic link (a student's zip may
+  hold a link to ``~/.ssh/id_rsa``), never a FIFO or a device (opened non-blocking, so a
+  FIFO cannot make it wait);
+- a key given twice (the last would silently win) is refused, naming the key;
+- a text with a control character (NUL, ESC, DEL, form feed …), a lone surrogate or a
+  noncharacter (U+FFFE), typed or escaped (``"\\ud800"``), is refused, naming the field.
 
 Every refusal is a :class:`LoadError` with a message in Dutch and English.
 """
 from __future__ import annotations
 
+import errno
 import json
+import os
+import stat
 from pathlib import Path
 
 import yaml
+
+from ..neutralise import odd_character, visible
 
 MAX_BYTES = 256 * 1024   # a filled-in form is about 4 kB
 MAX_DEPTH = 8            # form → points → P1 → NC → list: 5 levels
@@ -60,6 +71,17 @@ class _BoundedLoader(yaml.SafeLoader):
             self._depth -= 1
 
 
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if isinstance(key, str) and key in seen:
+                raise yaml.YAMLError(f"regel {key_node.start_mark.line + 1}: dubbele sleutel "
+                                     f"'{key}' (duplicate key)")
+            seen.add(key)
+        return super().construct_mapping(node, deep)
+
+
 def _scalar_text(loader, node):
     return loader.construct_scalar(node)
 
@@ -69,14 +91,33 @@ for _tag in ("tag:yaml.org,2002:int", "tag:yaml.org,2002:float",
     _BoundedLoader.add_constructor(_tag, _scalar_text)
 
 
+_KINDS = ((stat.S_ISDIR, "een map (a directory)"), (stat.S_ISFIFO, "een FIFO (a FIFO)"),
+          (stat.S_ISCHR, "een apparaat (a device)"), (stat.S_ISBLK, "een apparaat (a device)"),
+          (stat.S_ISSOCK, "een socket (a socket)"))
+
+
 def read_bounded(path: Path, limit: int = MAX_BYTES) -> str:
-    """The file's text (UTF-8, BOM dropped), refused above ``limit`` bytes."""
+    """The text (UTF-8, BOM dropped) of a regular file that is no symbolic link, refused
+    above ``limit`` bytes."""
     try:
-        with open(path, "rb") as fh:
-            raw = fh.read(limit + 1)
+        fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
     except OSError as exc:
+        if exc.errno == errno.ELOOP:
+            raise LoadError(str(path), "een symbolische koppeling, niet gevolgd "
+                                       "(a symbolic link, not followed)") from None
         raise LoadError(str(path), f"kan het bestand niet lezen (cannot read the file): "
                                    f"{exc.strerror or exc}") from exc
+    with os.fdopen(fd, "rb") as fh:
+        mode = os.fstat(fd).st_mode
+        if not stat.S_ISREG(mode):
+            kind = next((what for test, what in _KINDS if test(mode)), "?")
+            raise LoadError(str(path), f"geen gewoon bestand maar {kind} "
+                                       f"(not a regular file)")
+        try:
+            raw = fh.read(limit + 1)
+        except OSError as exc:
+            raise LoadError(str(path), f"kan het bestand niet lezen (cannot read the file): "
+                                       f"{exc.strerror or exc}") from exc
     if len(raw) > limit:
         raise LoadError(str(path), f"bestand groter dan {limit // 1024} kB "
                                    f"(file larger than {limit // 1024} kB)")
@@ -90,13 +131,42 @@ def load_yaml(text: str, source: str):
     """One YAML document, bounded as described above."""
     if len(text) > MAX_BYTES:
         raise LoadError(source, f"tekst groter dan {MAX_BYTES // 1024} kB (text too large)")
+    _typed_text(text, source)
     loader = _BoundedLoader(text)
     try:
-        return loader.get_single_data()
+        data = loader.get_single_data()
     except yaml.YAMLError as exc:
         raise LoadError(source, f"ongeldige YAML (invalid YAML): {_yaml_message(exc)}") from exc
     finally:
         loader.dispose()
+    return _plain_text(data, source)
+
+
+def _typed_text(text: str, source: str) -> None:
+    """Refuses a file that holds an :func:`~viewcalc.neutralise.odd_character` as typed,
+    naming its line (YAML's reader would fail with a traceback of its own)."""
+    odd = odd_character(text)
+    if odd is not None:
+        line = text.count("\n", 0, text.index(odd)) + 1
+        raise LoadError(source, f"regel {line}: teken {visible(odd)} is niet toegestaan "
+                                f"(line {line}: character not allowed)")
+
+
+def _plain_text(data, source: str, where: str = ""):
+    """``data`` unchanged when no key or text in it holds an
+    :func:`~viewcalc.neutralise.odd_character`; else the field is named."""
+    if isinstance(data, dict):
+        for key, value in data.items():
+            field = f"{where}.{key}" if where else str(key)
+            _plain_text(key, source, field)
+            _plain_text(value, source, field)
+    elif isinstance(data, list):
+        for i, value in enumerate(data):
+            _plain_text(value, source, f"{where}[{i + 1}]")
+    elif isinstance(data, str) and (odd := odd_character(data)) is not None:
+        raise LoadError(source, f"veld '{visible(where)}': teken {visible(odd)} is niet "
+                                f"toegestaan (character not allowed)")
+    return data
 
 
 def _yaml_message(exc: yaml.YAMLError) -> str:
@@ -139,10 +209,21 @@ def load_json(text: str, source: str):
     if json_depth(text) > MAX_DEPTH:
         raise LoadError(source, f"dieper genest dan {MAX_DEPTH} niveaus "
                                 f"(nested deeper than {MAX_DEPTH} levels)")
+    _typed_text(text, source)
     try:
-        return json.loads(text, parse_int=str, parse_float=str, parse_constant=_no_constant)
+        data = json.loads(text, parse_int=str, parse_float=str, parse_constant=_no_constant,
+                          object_pairs_hook=_unique_keys)
     except ValueError as exc:
         raise LoadError(source, f"ongeldige JSON (invalid JSON): {exc}") from exc
+    return _plain_text(data, source)
+
+
+def _unique_keys(pairs) -> dict:
+    keys = [k for k, _ in pairs]
+    twice = next((k for k in keys if keys.count(k) > 1), None)
+    if twice is not None:
+        raise ValueError(f"dubbele sleutel '{twice}' (duplicate key)")
+    return dict(pairs)
 
 
 def load_document(path: Path):

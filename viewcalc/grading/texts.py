@@ -53,6 +53,8 @@ LABELS = {
     "items_affected": {"nl": "bij: {items}", "en": "in: {items}"},
     "no_mistakes": {"nl": "Geen fouten gevonden.", "en": "No mistakes found."},
     "error_row": {"nl": "niet verbeterd: {message}", "en": "not graded: {message}"},
+    "duplicate": {"nl": "meer dan één inzending voor deze student: {sources}",
+                  "en": "more than one submission for this student: {sources}"},
     "naam_mismatch": {"nl": "naam '{given}' hoort niet bij nr {nr} ({naam})",
                       "en": "name '{given}' does not belong to nr {nr} ({naam})"},
     "not_found": {"nl": "Niet gevonden in het verslag (leeg gelaten): {items}",
