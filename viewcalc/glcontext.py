@@ -86,6 +86,15 @@ class OffscreenContext:
         self.width, self.height = width, height
 
     @property
+    def max_size(self) -> tuple[int, int]:
+        """The largest buffer this context draws whole: ``GL_MAX_VIEWPORT_DIMS`` and OSMesa's
+        ``OSMESA_MAX_WIDTH``/``HEIGHT``, the smaller of each (16384 × 16384 on Mesa 22)."""
+        gl, osmesa = self._GL, self._osmesa
+        viewport = gl.glGetIntegerv(gl.GL_MAX_VIEWPORT_DIMS)
+        return (min(int(viewport[0]), int(osmesa.OSMesaGetIntegerv(osmesa.OSMESA_MAX_WIDTH))),
+                min(int(viewport[1]), int(osmesa.OSMesaGetIntegerv(osmesa.OSMESA_MAX_HEIGHT))))
+
+    @property
     def renderer(self) -> str:
         """``GL_RENDERER``, e.g. ``llvmpipe (LLVM 15.0.6, 256 bits)``."""
         return self._GL.glGetString(self._GL.GL_RENDERER).decode()

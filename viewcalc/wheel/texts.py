@@ -23,14 +23,25 @@ MESSAGES = {
                  "en": "--size {value!r}: expected WxH with positive integers, e.g. 800x600"},
     "bad_key": {"nl": "--keys: onbekende toets {value!r} (zie --keys-help)",
                 "en": "--keys: unknown key {value!r} (see --keys-help)"},
-    "bad_cabins": {"nl": "-z/--cabins {value}: minstens 1 cabine",
-                   "en": "-z/--cabins {value}: at least 1 cabin"},
-    "bad_time": {"nl": "--time {value}: moet >= 0 zijn", "en": "--time {value}: must be >= 0"},
+    "size_memory": {"nl": "--size {value!r}: meer dan {limit} pixels (te veel geheugen)",
+                    "en": "--size {value!r}: more than {limit} pixels (too much memory)"},
+    "size_gl": {"nl": "--size {value!r}: groter dan wat de OpenGL-context tekent, {limit} "
+                      "(GL_MAX_VIEWPORT_DIMS, OSMESA_MAX_WIDTH/HEIGHT)",
+                "en": "--size {value!r}: larger than the OpenGL context draws, {limit} "
+                      "(GL_MAX_VIEWPORT_DIMS, OSMESA_MAX_WIDTH/HEIGHT)"},
+    "bad_cabins": {"nl": "-z/--cabins {value}: 1 tot {limit} cabines",
+                   "en": "-z/--cabins {value}: 1 to {limit} cabins"},
+    "bad_time": {"nl": "--time {value}: een getal van 0 tot {limit:g} seconden",
+                 "en": "--time {value}: a number from 0 to {limit:g} seconds"},
     "no_context": {"nl": "geen OpenGL-context: {value}", "en": "no OpenGL context: {value}"},
+    "no_display": {"nl": "geen beeldscherm voor het venster ({value}); zet DISPLAY, gebruik "
+                         "xvfb-run, of --offscreen BEELD.png",
+                   "en": "no display for the window ({value}); set DISPLAY, use xvfb-run, "
+                         "or --offscreen FRAME.png"},
     "written": {"nl": "geschreven: {value}", "en": "written: {value}"},
     "fps": {"nl": "{value:.1f} beelden per seconde", "en": "{value:.1f} frames per second"},
 }
 
 
-def message(code: str, lang: str, value) -> str:
-    return MESSAGES[code][lang].format(value=value)
+def message(code: str, lang: str, value, **more) -> str:
+    return MESSAGES[code][lang].format(value=value, **more)

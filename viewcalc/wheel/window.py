@@ -16,8 +16,36 @@ from .state import SceneState
 TIMER_MS = 16  # ≈ 60 frames per second
 
 
+class NoDisplay(RuntimeError):
+    """No X display to open a window on (freeglut would print and exit(1) by itself)."""
+
+
+def _check_display() -> None:
+    """Opens and closes the X display GLUT will use, so that a missing one is a message and
+    exit 3 instead of freeglut's own exit."""
+    import ctypes
+    import ctypes.util
+    import os
+
+    name = os.environ.get("DISPLAY")
+    if not name:
+        raise NoDisplay("DISPLAY is niet gezet (DISPLAY is not set)")
+    try:
+        xlib = ctypes.CDLL(ctypes.util.find_library("X11") or "libX11.so.6")
+    except OSError as exc:
+        raise NoDisplay(f"libX11: {exc}") from None
+    xlib.XOpenDisplay.restype = ctypes.c_void_p
+    xlib.XOpenDisplay.argtypes = [ctypes.c_char_p]
+    xlib.XCloseDisplay.argtypes = [ctypes.c_void_p]
+    display = xlib.XOpenDisplay(name.encode())
+    if not display:
+        raise NoDisplay(f"DISPLAY={name} kan niet geopend worden (cannot be opened)")
+    xlib.XCloseDisplay(display)
+
+
 def run_window(state: SceneState, *, size=(800, 600), lang: str = "nl", verbose: bool = False,
                show_fps: bool = False, title: str = "reuzenrad") -> int:
+    _check_display()
     from OpenGL import GLUT as glut
 
     from .app import WheelApp
