@@ -10,11 +10,43 @@ from __future__ import annotations
 import argparse
 import contextlib
 import gc
+import math
 import os
 import sys
 
 from . import i18n
 from .neutralise import visible
+
+
+# ---------------------------------------------------------------- option values
+#: More parallel pdflatex runs than this only thrash (a run needs some 60 MB).
+MAX_JOBS = 64
+
+
+def _jobs(text: str) -> int:
+    """``--jobs``: a whole number from 1 to :data:`MAX_JOBS`."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = 0
+    if not 1 <= value <= MAX_JOBS:
+        raise argparse.ArgumentTypeError(f"'{text}': een geheel getal van 1 tot {MAX_JOBS} "
+                                         f"(a whole number from 1 to {MAX_JOBS})")
+    return value
+
+
+def _tolerance(below: float):
+    """A tolerance: a finite number, at least 0 and less than ``below``."""
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            value = math.nan
+        if not (math.isfinite(value) and 0 <= value < below):
+            raise argparse.ArgumentTypeError(f"'{text}': een getal >= 0 en < {below:g} "
+                                             f"(a number >= 0 and < {below:g})")
+        return value
+    return parse
 
 
 def _add_table_args(p: argparse.ArgumentParser, *, selection: bool = True) -> None:
@@ -118,7 +150,7 @@ def _add_sheet_args(p: argparse.ArgumentParser, out_default: str) -> None:
     p.add_argument("--convention", choices=i18n.CONVENTION_NAMES, default="opengl",
                    help=i18n.HELP["convention"])
     p.add_argument("--out", default=out_default, metavar="DIR", help=HELP["out"])
-    p.add_argument("--jobs", type=int, default=None, metavar="N", help=HELP["jobs"])
+    p.add_argument("--jobs", type=_jobs, default=None, metavar="N", help=HELP["jobs"])
     p.add_argument("--keep-tex", metavar="DIR", help=HELP["keep_tex"])
 
 
@@ -205,9 +237,14 @@ def _add_grade(sub) -> None:
     p.add_argument("--out", metavar="DIR", help=HELP["grade_out"])
     p.add_argument("--format", choices=("text", "json"), default="text", help=HELP["grade_format"])
     p.add_argument("--weights", metavar="PATH", help=HELP["weights"])
-    p.add_argument("--rel-tol", type=float, default=1e-3, metavar="R", help=HELP["rel_tol"])
-    p.add_argument("--abs-tol", type=float, default=5e-4, metavar="A", help=HELP["abs_tol"])
-    p.add_argument("--pixel-tol", type=float, default=0.5, metavar="PX", help=HELP["pixel_tol"])
+    # a relative tolerance of 1 passes any value of the right sign; the absolute and pixel
+    # ones are bounded by the smallest numbers of the exercise (NC lies in [-1, 1])
+    p.add_argument("--rel-tol", type=_tolerance(1), default=1e-3, metavar="R",
+                   help=HELP["rel_tol"])
+    p.add_argument("--abs-tol", type=_tolerance(1), default=5e-4, metavar="A",
+                   help=HELP["abs_tol"])
+    p.add_argument("--pixel-tol", type=_tolerance(100), default=0.5, metavar="PX",
+                   help=HELP["pixel_tol"])
     p.add_argument("--no-pdf", action="store_true", help=HELP["no_pdf"])
     p.set_defaults(run=_run_grade)
 
