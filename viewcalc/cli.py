@@ -186,6 +186,7 @@ def _without_cycle_collector():
 
 
 def _run_sheets(args) -> int:
+    from . import files
     from .glcontext import ContextError
     from .sheets import latex
     from .sheets.pictures import PictureWorker
@@ -198,6 +199,9 @@ def _run_sheets(args) -> int:
         from .sheets import build
 
         students = _load_students(args)
+        files.out_dir(args.out)  # a file, a device or an unwritable place: refused first
+        if args.keep_tex:
+            files.out_dir(args.keep_tex)
         try:
             result = build.build(students, args.out, lang=args.lang, convention=args.convention,
                                  jobs=args.jobs, key=not args.no_key, keep_tex=args.keep_tex,
@@ -276,9 +280,10 @@ def main(argv: list[str] | None = None) -> int:
     except Exception as exc:
         # imported here, not at the top: the table needs sympy, and `sheets` starts its
         # OpenGL worker before sympy is loaded
+        from .files import OutputError
         from .table import TableError
 
-        if not isinstance(exc, TableError):
+        if not isinstance(exc, (TableError, OutputError)):
             raise
         print(f"viewcalc: {visible(exc)}", file=sys.stderr)
         return 2

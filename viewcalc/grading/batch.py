@@ -19,6 +19,7 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from .. import files
 from ..neutralise import csv_cell
 from ..sheets import latex as latex_runner
 from ..sheets.content import file_stem
@@ -112,21 +113,6 @@ def _flag_duplicates(outcomes: list[Outcome], lang: str) -> list[Outcome]:
 
 
 # ---------------------------------------------------------------- writing
-def write_atomic(path: Path, data: bytes) -> None:
-    """``data`` into ``path`` via a temporary file in the same directory and ``os.replace``."""
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".part")
-    try:
-        with os.fdopen(fd, "wb") as out:
-            out.write(data)
-        os.chmod(tmp, 0o644)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-
-
 def class_csv(outcomes, lang: str = "nl") -> str:
     """The gradebook CSV: one row per submission, graded or not (then the row says why);
     no cell a spreadsheet would run as a formula (:func:`viewcalc.neutralise.csv_cell`)."""
@@ -172,18 +158,18 @@ def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -
     Raises :class:`viewcalc.sheets.latex.LatexMissing` when PDFs are asked for
     and pdflatex is not installed (after the Markdown, JSON and CSV are written).
     """
-    out_dir = Path(out_dir)
+    out_dir = files.out_dir(out_dir)
     jobs = []
     for o, stem in zip(outcomes, _stems(outcomes)):
         if o.grade is None:
             continue
-        write_atomic(out_dir / f"{stem}.md", report.markdown(o.grade, lang).encode("utf-8"))
+        files.write_atomic(out_dir / f"{stem}.md", report.markdown(o.grade, lang).encode("utf-8"))
         data = json.dumps(report.grade_dict(o.grade, lang), ensure_ascii=False, indent=1,
                           allow_nan=False)
-        write_atomic(out_dir / f"{stem}.json", (data + "\n").encode("utf-8"))
+        files.write_atomic(out_dir / f"{stem}.json", (data + "\n").encode("utf-8"))
         if pdf:
             jobs.append((report.latex(o.grade, lang), out_dir / f"{stem}.pdf"))
-    write_atomic(out_dir / CLASS_CSV, class_csv(outcomes, lang).encode("utf-8"))
+    files.write_atomic(out_dir / CLASS_CSV, class_csv(outcomes, lang).encode("utf-8"))
     if not jobs:
         return []
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:

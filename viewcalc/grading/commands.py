@@ -7,9 +7,11 @@ read) — the other submissions are still graded and written; 3 pdflatex missing
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 
+from .. import files
 from ..neutralise import visible
 from ..sheets.content import file_stem
 from ..sheets.latex import LatexMissing
@@ -42,19 +44,22 @@ def run_form(args, students) -> int:
         print(label("not_found", args.lang, items=", ".join(missing)) if missing
               else label("all_found", args.lang), file=sys.stderr)
         return _emit(form_text(students[0], args.lang, found, missing), args.out)
-    if len(students) == 1:
-        return _emit(form_text(students[0], args.lang), args.out)
-    if not args.out:
-        return _fail("meerdere studenten: geef --out MAP (several students: give --out DIR)")
+    # --out is a directory with --all, for several students, or when it is one (``forms/``)
+    to_dir = args.out and (args.all or len(students) > 1 or args.out.endswith(os.sep)
+                           or os.path.isdir(args.out))
+    if not to_dir:
+        return _emit(form_text(students[0], args.lang), args.out) if len(students) == 1 else \
+            _fail("meerdere studenten: geef --out MAP (several students: give --out DIR)")
+    forms = files.out_dir(args.out)
     for st in students:
-        batch.write_atomic(Path(args.out) / f"{file_stem(st.nr, st.naam)}.yaml",
+        files.write_atomic(forms / f"{file_stem(st.nr, st.naam)}.yaml",
                            form_text(st, args.lang).encode("utf-8"))
     return 0
 
 
 def _emit(text: str, out: str | None) -> int:
     if out:
-        batch.write_atomic(Path(out), text.encode("utf-8"))
+        files.write_atomic(Path(out), text.encode("utf-8"))
     else:
         sys.stdout.write(text)
     return 0

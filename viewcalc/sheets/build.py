@@ -28,6 +28,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from ..files import OutputError
 from ..glcontext import ContextError
 from ..neutralise import visible
 from .. import referee
@@ -78,7 +79,11 @@ def _compile(workdir: Path, stem: str, tex: str, out_dir: Path, keep_tex: Path |
     if not result.ok:
         return Failure(label, result.log_lines)
     target = out_dir / f"{stem}.pdf"
-    latex.publish(result.pdf, target)
+    try:
+        latex.publish(result.pdf, target)
+    except OSError as exc:  # a full disk, a read-only one: the same for every sheet
+        raise OutputError(target, f"kan niet schrijven (cannot write): "
+                                  f"{exc.strerror or exc}") from None
     return target
 
 
@@ -91,7 +96,8 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
     here); by default one is started now.
 
     Raises :class:`~viewcalc.sheets.latex.LatexMissing` or
-    :class:`~viewcalc.glcontext.ContextError` when pdflatex or OpenGL is missing;
+    :class:`~viewcalc.glcontext.ContextError` when pdflatex or OpenGL is missing,
+    :class:`~viewcalc.files.OutputError` when a PDF cannot be written (a full disk);
     every other problem is a :class:`Failure` of one document in the result.
     """
     out_dir = Path(out_dir)
@@ -146,7 +152,7 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
             for future in done:
                 try:
                     outcome = future.result()
-                except (latex.LatexMissing, ContextError):
+                except (latex.LatexMissing, ContextError, OutputError):
                     for f in futures:
                         f.cancel()
                     raise
@@ -167,4 +173,4 @@ def report(result: BuildResult, stream) -> None:
     for failure in result.failures:
         print(f"viewcalc: {visible(failure.label)}: mislukt (failed):", file=stream)
         for line in failure.lines:
-            print(f"    {visible(line)}", file=stream)
+            print(f"    {visible(line.rstrip())}", file=stream)

@@ -12,7 +12,6 @@ import os
 import pickle
 import subprocess
 import sys
-import tempfile
 import time
 
 import numpy as np
@@ -63,21 +62,16 @@ class Renderer:
 
 
 def write_png(rgba: np.ndarray, path: str) -> None:
-    """Write the frame as PNG atomically (temp file in the same directory, then os.replace)."""
+    """Write the frame as PNG atomically (:func:`viewcalc.files.write_atomic`)."""
+    import io
+
     from PIL import Image
 
-    directory = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=directory)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            Image.fromarray(rgba[..., :3]).save(fh, format="PNG")
-        umask = os.umask(0)
-        os.umask(umask)
-        os.chmod(tmp, 0o666 & ~umask)  # mkstemp makes 0600; a PNG is an ordinary file
-        os.replace(tmp, path)
-    except BaseException:
-        os.unlink(tmp)
-        raise
+    from ..files import write_atomic
+
+    png = io.BytesIO()
+    Image.fromarray(rgba[..., :3]).save(png, format="PNG")
+    write_atomic(path, png.getvalue())
 
 
 def _handle(renderer_box: list, target: str, args: tuple):

@@ -15,6 +15,7 @@ import re
 import sys
 from dataclasses import replace
 
+from ..files import OutputError, check_target
 from ..neutralise import visible
 from . import keymap
 from .state import SceneState
@@ -65,7 +66,9 @@ def main(args) -> int:
             keys = keymap.parse_keys(args.keys)
         except keymap.UnknownKey as exc:
             raise UsageError(message("bad_key", lang, exc.args[0])) from None
-    except UsageError as exc:
+        if args.offscreen:  # before any drawing: a device or a link as the PNG is refused
+            check_target(args.offscreen)
+    except (UsageError, OutputError) as exc:
         print(f"viewcalc wheel: {visible(exc)}", file=sys.stderr)
         return 2
     state = replace(SceneState(), cabins=args.cabins, projection=args.projection, roof=args.roof)
@@ -94,10 +97,10 @@ def _offscreen(state: SceneState, keys: list[str], args, size, lang: str) -> int
     try:
         try:
             check_size(size, renderer.ctx.max_size, args.size, lang)
-        except UsageError as exc:
+            write_png(renderer.frame(state, *size), args.offscreen)
+        except (UsageError, OutputError) as exc:
             print(f"viewcalc wheel: {visible(exc)}", file=sys.stderr)
             return 2
-        write_png(renderer.frame(state, *size), args.offscreen)
         print(message("written", lang, args.offscreen))
         if args.fps:
             print(message("fps", lang, renderer.fps(state, *size)))
