@@ -37,6 +37,21 @@ def worker_env() -> dict:
     return env
 
 
+def check_glu() -> str:
+    """GLU's version (``1.3``), with any context current; raises :class:`ContextError` when
+    libGLU.so.1 is missing or broken: PyOpenGL would then call nothing (``gluLookAt`` leaves
+    the matrix as it was, a false disagreement) or fail at the first quadric."""
+    try:
+        from OpenGL import GLU
+
+        version = GLU.gluGetString(GLU.GLU_VERSION)
+    except Exception as exc:
+        raise ContextError(f"GLU: {exc}; {INSTALL_HINT}") from exc
+    if not version:
+        raise ContextError(f"libGLU.so.1 ontbreekt of is kapot (missing or broken); {INSTALL_HINT}")
+    return version.decode()
+
+
 def _claim_platform() -> None:
     current = os.environ.get("PYOPENGL_PLATFORM")
     if "OpenGL" in sys.modules and current != _PLATFORM:
@@ -72,6 +87,7 @@ class OffscreenContext:
             raise ContextError(f"OSMesaCreateContextExt failed; {INSTALL_HINT}")
         self.width = self.height = 0
         self.resize(width, height)
+        check_glu()  # every user of a context draws with GLU too (gluLookAt, quadrics)
 
     def resize(self, width: int, height: int) -> None:
         """Make a ``width × height`` buffer current (reusing the context)."""

@@ -66,7 +66,7 @@ def default_jobs() -> int:
 
 
 def _compile(workdir: Path, stem: str, tex: str, out_dir: Path, keep_tex: Path | None,
-             label: str) -> Path | Failure:
+             label: str, ready=lambda: None) -> Path | Failure:
     path = workdir / f"{stem}.tex"
     path.write_text(tex, encoding="utf-8")
     if keep_tex is not None:
@@ -79,6 +79,7 @@ def _compile(workdir: Path, stem: str, tex: str, out_dir: Path, keep_tex: Path |
     if not result.ok:
         return Failure(label, result.log_lines)
     target = out_dir / f"{stem}.pdf"
+    ready()  # raises when the run cannot be whole (no OpenGL): then nothing is published
     try:
         latex.publish(result.pdf, target)
     except OSError as exc:  # a full disk, a read-only one: the same for every sheet
@@ -136,7 +137,9 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
             def answer_key():
                 key_dir = Path(root, KEY_STEM)
                 key_dir.mkdir()
-                return _compile(key_dir, KEY_STEM, key_tex.result(), out_dir, keep_tex, KEY_STEM)
+                # compiled at once, published only once GL has answered
+                return _compile(key_dir, KEY_STEM, key_tex.result(), out_dir, keep_tex, KEY_STEM,
+                                ready=worker.readings)
 
             futures = {}
             if key:

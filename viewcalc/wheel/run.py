@@ -16,6 +16,7 @@ import sys
 from dataclasses import replace
 
 from ..files import OutputError, check_target
+from ..glcontext import ContextError
 from ..neutralise import visible
 from . import keymap
 from .state import SceneState
@@ -82,10 +83,12 @@ def main(args) -> int:
     except NoDisplay as exc:
         print(f"viewcalc wheel: {message('no_display', lang, visible(exc))}", file=sys.stderr)
         return 3
+    except ContextError as exc:
+        print(f"viewcalc wheel: {message('no_context', lang, visible(exc))}", file=sys.stderr)
+        return 3
 
 
 def _offscreen(state: SceneState, keys: list[str], args, size, lang: str) -> int:
-    from ..glcontext import ContextError
     from .offscreen import Renderer, write_png
 
     state = keymap.prepare(state, keys, args.time)

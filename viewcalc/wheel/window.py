@@ -10,6 +10,7 @@ from __future__ import annotations
 import sys
 import time
 
+from ..glcontext import check_glu
 from .materials import menu_items
 from .state import SceneState
 
@@ -54,6 +55,7 @@ def run_window(state: SceneState, *, size=(800, 600), lang: str = "nl", verbose:
     glut.glutInitDisplayMode(glut.GLUT_DOUBLE | glut.GLUT_RGBA | glut.GLUT_DEPTH)
     glut.glutInitWindowSize(*size)
     glut.glutCreateWindow(title.encode())
+    check_glu()
     glut.glutSetOption(glut.GLUT_ACTION_ON_WINDOW_CLOSE, glut.GLUT_ACTION_GLUTMAINLOOP_RETURNS)
     log = (lambda line: print(line, flush=True)) if verbose else None
     app = WheelApp(state, log=log, lang=lang)
