@@ -77,6 +77,7 @@ ODD = {
     "fffe": "student: 2\nclosest: \"P1\ufffe\"\n",
     "fffe-escaped": "student: 2\nclosest: \"\\uFFFE\"\n",
     "nul-escaped": "student: 2\nclosest: \"\\0\"\n",
+    "esc-csv": "nr,closest\n2,P1\x1b[2J\n",
 }
 
 
@@ -84,7 +85,8 @@ ODD = {
 def test_odd_characters_cost_that_submission_only(tmp_path, capsys, fmt):
     paths = []
     for name, text in ODD.items():
-        path = tmp_path / (f"{name}.json" if name.endswith("json") else f"{name}.yaml")
+        suffix = name.rpartition("-")[2] if name.endswith(("json", "csv")) else "yaml"
+        path = tmp_path / f"{name}.{suffix}"
         path.write_text(text, encoding="utf-8", errors="surrogatepass")
         paths.append(path)
     outdir = tmp_path / "out"

@@ -131,7 +131,7 @@ def load_yaml(text: str, source: str):
     """One YAML document, bounded as described above."""
     if len(text) > MAX_BYTES:
         raise LoadError(source, f"tekst groter dan {MAX_BYTES // 1024} kB (text too large)")
-    _typed_text(text, source)
+    check_characters(text, source)
     loader = _BoundedLoader(text)
     try:
         data = loader.get_single_data()
@@ -142,8 +142,8 @@ def load_yaml(text: str, source: str):
     return _plain_text(data, source)
 
 
-def _typed_text(text: str, source: str) -> None:
-    """Refuses a file that holds an :func:`~viewcalc.neutralise.odd_character` as typed,
+def check_characters(text: str, source: str) -> None:
+    """Refuses a text that holds an :func:`~viewcalc.neutralise.odd_character` as typed,
     naming its line (YAML's reader would fail with a traceback of its own)."""
     odd = odd_character(text)
     if odd is not None:
@@ -209,7 +209,7 @@ def load_json(text: str, source: str):
     if json_depth(text) > MAX_DEPTH:
         raise LoadError(source, f"dieper genest dan {MAX_DEPTH} niveaus "
                                 f"(nested deeper than {MAX_DEPTH} levels)")
-    _typed_text(text, source)
+    check_characters(text, source)
     try:
         data = json.loads(text, parse_int=str, parse_float=str, parse_constant=_no_constant,
                           object_pairs_hook=_unique_keys)

@@ -29,7 +29,7 @@ import numpy as np
 
 from . import items as it
 from .numbers_text import NumberError, parse_number, split_numbers
-from .safe_load import LoadError, load_document, read_bounded
+from .safe_load import LoadError, check_characters, load_document, read_bounded
 
 
 class SubmissionError(ValueError):
@@ -264,7 +264,9 @@ def read_submissions(path: Path) -> list[Submission]:
     path = Path(path)
     if path.suffix.lower() in (".csv", ".tsv"):
         try:
-            return parse_class_sheet(read_bounded(path, limit=CLASS_SHEET_BYTES), str(path))
+            text = read_bounded(path, limit=CLASS_SHEET_BYTES)
+            check_characters(text, str(path))
+            return parse_class_sheet(text, str(path))
         except LoadError as exc:
             raise SubmissionError(str(exc)) from exc
     return [read_form(path)]
