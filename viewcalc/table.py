@@ -276,8 +276,9 @@ def read_table(path: str | Path | None = None) -> Table:
         raise TableError(str(path), f"kan het bestand niet lezen (cannot read the file): "
                                     f"{exc.strerror or exc}") from exc
     if len(raw) > MAX_TABLE_BYTES:
-        raise TableError(str(path), f"groter dan {MAX_TABLE_BYTES // 2 ** 20} MB, geen klastabel "
-                                    f"(larger than {MAX_TABLE_BYTES // 2 ** 20} MB, not a class table)")
+        mb = MAX_TABLE_BYTES // 2 ** 20
+        raise TableError(str(path), f"groter dan {mb} MB, geen klastabel "
+                                    f"(larger than {mb} MB, not a class table)")
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError:

@@ -95,7 +95,8 @@ def _header(student, lang: str) -> str:
     num = exact.decimal
     return _HEAD[lang].format(
         nr=student.nr, naam=visible(student.naam),
-        camera=", ".join(num(c) for c in student.camera), plane=student.plane, b=student.b, h=student.h,
+        camera=", ".join(num(c) for c in student.camera), plane=student.plane,
+        b=student.b, h=student.h,
         xwmin=num(student.xwmin), xwmax=num(student.xwmax), ywmin=num(student.ywmin),
         ywmax=num(student.ywmax), near=num(student.near), far=num(student.far))
 
