@@ -14,6 +14,14 @@ ABSURD = [
 ]
 
 
+def test_option_values_are_shown_escaped(capsys):
+    for argv in (["sheets", "--jobs=\x1b[2J"], ["grade", "x.yaml", "--rel-tol=\x1b[2J"]):
+        with pytest.raises(SystemExit):
+            main(argv)
+        err = capsys.readouterr().err
+        assert "\x1b" not in err and "\\x1b[2J" in err
+
+
 @pytest.mark.parametrize("command,option,value", ABSURD)
 def test_absurd_option_is_refused(tmp_path, capsys, command, option, value):
     out = tmp_path / "out"

@@ -30,8 +30,8 @@ def _jobs(text: str) -> int:
     except ValueError:
         value = 0
     if not 1 <= value <= MAX_JOBS:
-        raise argparse.ArgumentTypeError(f"'{text}': een geheel getal van 1 tot {MAX_JOBS} "
-                                         f"(a whole number from 1 to {MAX_JOBS})")
+        raise argparse.ArgumentTypeError(f"'{visible(text)}': een geheel getal van 1 tot "
+                                         f"{MAX_JOBS} (a whole number from 1 to {MAX_JOBS})")
     return value
 
 
@@ -43,7 +43,7 @@ def _tolerance(below: float):
         except ValueError:
             value = math.nan
         if not (math.isfinite(value) and 0 <= value < below):
-            raise argparse.ArgumentTypeError(f"'{text}': een getal >= 0 en < {below:g} "
+            raise argparse.ArgumentTypeError(f"'{visible(text)}': een getal >= 0 en < {below:g} "
                                              f"(a number >= 0 and < {below:g})")
         return value
     return parse
