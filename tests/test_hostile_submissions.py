@@ -114,14 +114,17 @@ def test_duplicate_keys_are_refused_naming_the_field(tmp_path, capsys):
     js.write_text('{"student": 1, "closest": "P1", "closest": "P2"}')
     top = tmp_path / "dup2.yaml"
     top.write_text("student: 1\nstudent: 2\n")
-    code, out, err = grade(capsys, yml, js, top, good_form(tmp_path / "01.yaml"),
+    sheet = tmp_path / "dup.csv"
+    sheet.write_text("nr,closest,P1.NC,Closest\n1,P1,,P2\n")
+    code, out, err = grade(capsys, yml, js, top, sheet, good_form(tmp_path / "01.yaml"),
                            "--out", tmp_path / "out")
     assert code == 2
+    assert "kolom 'Closest' komt twee keer voor" in err
     assert "dubbele sleutel 'T'" in err and "regel 4" in err
     assert "dubbele sleutel 'closest'" in err
     assert "dubbele sleutel 'student'" in err
     rows = gradebook(tmp_path / "out")
-    assert [r["score"] for r in rows] == ["", "", "", "25"]
+    assert [r["score"] for r in rows] == ["", "", "", "", "25"]
 
 
 def test_two_submissions_for_one_student_are_flagged(tmp_path, capsys):

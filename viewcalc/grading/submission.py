@@ -226,6 +226,11 @@ def parse_class_sheet(text: str, source: str) -> list[Submission]:
             columns.append(("unknown", name))
             if name:
                 unknown.append(name)
+    known = [c if c[0] != "unknown" else None for c in columns]
+    twice = next((header[i] for i, c in enumerate(known) if c and c in known[:i]), None)
+    if twice is not None:
+        raise SubmissionError(f"{source}, rij 1: kolom '{twice}' komt twee keer voor "
+                              "(duplicate column)")
     if not any(kind == "student" for kind, _ in columns):
         raise SubmissionError(f"{source}, rij 1: kolom 'nr' of 'naam' ontbreekt "
                               "(column 'nr' or 'naam' missing)")
