@@ -160,7 +160,7 @@ def test_draft_values_are_emitted_by_the_serializer():
     from viewcalc.table import read_table
 
     st = read_table().students[0]
-    odd = "1\n  closest: P2\u2028\x1b"
+    odd = "1\n  closest: P2\u2028\"x"
     text = form_text(st, "nl", {"T": [[odd, "0,5"], ["5√34/34", 2.5]], "closest": "P1"}, [])
     data = load_yaml(text, "draft")
     assert data["matrices"]["T"] == [[odd, "0,5"], ["5√34/34", "2.5"]]

@@ -241,8 +241,8 @@ def _add_grade(sub) -> None:
     p.add_argument("--out", metavar="DIR", help=HELP["grade_out"])
     p.add_argument("--format", choices=("text", "json"), default="text", help=HELP["grade_format"])
     p.add_argument("--weights", metavar="PATH", help=HELP["weights"])
-    # a relative tolerance of 1 passes any value of the right sign; the absolute and pixel
-    # ones are bounded by the smallest numbers of the exercise (NC lies in [-1, 1])
+    # a relative tolerance of 1 passes any value of the right sign, an absolute one of 1
+    # every NC (the cube is [-1, 1]); 100 pixels is a fifth of the course's viewports
     p.add_argument("--rel-tol", type=_tolerance(1), default=1e-3, metavar="R",
                    help=HELP["rel_tol"])
     p.add_argument("--abs-tol", type=_tolerance(1), default=5e-4, metavar="A",

@@ -15,10 +15,16 @@ Each target has one function, pure, text in, text out:
 from __future__ import annotations
 
 import re
-import unicodedata
 
-#: Bidi embeddings, overrides and isolates, and the marks: they reorder what follows.
-_BIDI = frozenset("\u200e\u200f\u061c\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069")
+#: Control characters but TAB, LF, CR; lone surrogates; noncharacters (U+FDD0…U+FDEF and
+#: the last two code points of every plane, U+FFFE, U+FFFF …).
+_ODD = ("\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\ud800-\udfff\ufdd0-\ufdef"
+        + "".join(chr(plane << 16 | 0xFFFE) + chr(plane << 16 | 0xFFFF) for plane in range(17)))
+#: What else a terminal acts on: TAB, LF, CR, the line and paragraph separators, and the
+#: bidi marks, embeddings, overrides and isolates (they reorder what follows).
+_ACTIVE = "\t\n\r\u2028\u2029\u200e\u200f\u061c\u202a-\u202e\u2066-\u2069"
+_ODD_RE = re.compile(f"[{_ODD}]")
+_HIDDEN_RE = re.compile(f"[{_ODD}{_ACTIVE}]")
 
 
 def _shown(char: str) -> str:
@@ -27,31 +33,21 @@ def _shown(char: str) -> str:
         else f"\\U{code:08x}"
 
 
-def _odd(char: str) -> bool:
-    code = ord(char)
-    return ((code < 0x20 and char not in "\t\n\r") or 0x7F <= code <= 0x9F
-            or 0xD800 <= code <= 0xDFFF or 0xFDD0 <= code <= 0xFDEF or (code & 0xFFFE) == 0xFFFE)
-
-
 def odd_character(text: str) -> str | None:
     """The first character no text from outside has a reason to hold: a control character
     (but TAB, LF, CR), a lone surrogate or a noncharacter (U+FFFE); ``None`` if none."""
-    return next((c for c in text if _odd(c)), None)
-
-
-def _hidden(char: str) -> bool:
-    return (_odd(char) or char in "\t\n\r" or char in _BIDI
-            or unicodedata.category(char) in ("Zl", "Zp"))
+    match = _ODD_RE.search(text)
+    return match[0] if match else None
 
 
 def visible(text: str, keep: str = "") -> str:
     """``text`` with every character a terminal would act on shown as an escape; the
     characters in ``keep`` (e.g. ``"\\n"`` for a multi-line report) pass unchanged."""
-    return "".join(_shown(c) if _hidden(c) and c not in keep else c for c in str(text))
+    return _HIDDEN_RE.sub(lambda m: m[0] if m[0] in keep else _shown(m[0]), str(text))
 
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
-_NUMBER = re.compile(r"[-+]?\d+(\.\d+)?([eE][-+]?\d+)?")
+_NUMBER = re.compile(r"[-+]?[0-9]+(\.[0-9]+)?([eE][-+]?[0-9]+)?")
 
 
 def csv_cell(value) -> str:

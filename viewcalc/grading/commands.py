@@ -48,8 +48,9 @@ def run_form(args, students) -> int:
     to_dir = args.out and (args.all or len(students) > 1 or args.out.endswith(os.sep)
                            or os.path.isdir(args.out))
     if not to_dir:
-        return _emit(form_text(students[0], args.lang), args.out) if len(students) == 1 else \
-            _fail("meerdere studenten: geef --out MAP (several students: give --out DIR)")
+        if len(students) > 1:
+            return _fail("meerdere studenten: geef --out MAP (several students: give --out DIR)")
+        return _emit(form_text(students[0], args.lang), args.out)
     forms = files.out_dir(args.out)
     for st in students:
         files.write_atomic(forms / f"{file_stem(st.nr, st.naam)}.yaml",

@@ -70,14 +70,15 @@ class _BoundedLoader(yaml.SafeLoader):
         finally:
             self._depth -= 1
 
-
     def construct_mapping(self, node, deep=False):
         seen = set()
         for key_node, _ in node.value:
             key = self.construct_object(key_node, deep=True)
-            if isinstance(key, str) and key in seen:
+            if not isinstance(key, str):
+                continue  # an unhashable key is refused by SafeConstructor itself
+            if key in seen:
                 raise yaml.YAMLError(f"regel {key_node.start_mark.line + 1}: dubbele sleutel "
-                                     f"'{key}' (duplicate key)")
+                                     f"'{visible(key)}' (duplicate key)")
             seen.add(key)
         return super().construct_mapping(node, deep)
 
