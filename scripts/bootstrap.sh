@@ -14,6 +14,7 @@ APT_PACKAGES=(
   texlive-fonts-recommended lmodern latexmk  # the answer sheets
   poppler-utils imagemagick                  # pdftotext, pdftoppm; import (window screenshots in tests)
   tesseract-ocr tesseract-ocr-nld tesseract-ocr-eng ocrmypdf   # scanned reports (OCR)
+  util-linux mount                           # unshare, mount: broken-library and full-disk tests
 )
 
 as_root() { if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi; }
