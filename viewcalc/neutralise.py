@@ -17,14 +17,23 @@ from __future__ import annotations
 import re
 
 #: Control characters but TAB, LF, CR; lone surrogates; noncharacters (U+FDD0…U+FDEF and
-#: the last two code points of every plane, U+FFFE, U+FFFF …).
-_ODD = ("\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\ud800-\udfff\ufdd0-\ufdef"
-        + "".join(chr(plane << 16 | 0xFFFE) + chr(plane << 16 | 0xFFFF) for plane in range(17)))
+#: the last two code points of every plane: U+FFFE, U+FFFF, U+1FFFE …).
+_ODD = "\x00-\x08\x0b\x0c\x0e-\x1f\x7f-\x9f\ud800-\udfff\ufdd0-\ufdef\ufffe\uffff"
+_ODD_ASTRAL = "".join(chr(plane << 16 | 0xFFFE) + chr(plane << 16 | 0xFFFF)
+                      for plane in range(1, 17))
 #: What else a terminal acts on: TAB, LF, CR, the line and paragraph separators, and the
 #: bidi marks, embeddings, overrides and isolates (they reorder what follows).
 _ACTIVE = "\t\n\r\u2028\u2029\u200e\u200f\u061c\u202a-\u202e\u2066-\u2069"
-_ODD_RE = re.compile(f"[{_ODD}]")
-_HIDDEN_RE = re.compile(f"[{_ODD}{_ACTIVE}]")
+#: (BMP-only text, nearly all of it, is searched without the astral code points: 12× faster)
+_ODD_RE = (re.compile(f"[{_ODD}]"), re.compile(f"[{_ODD}{_ODD_ASTRAL}]"))
+_HIDDEN_RE = (re.compile(f"[{_ODD}{_ACTIVE}]"), re.compile(f"[{_ODD}{_ACTIVE}{_ODD_ASTRAL}]"))
+
+
+_ASTRAL_RE = re.compile("[\U00010000-\U0010ffff]")
+
+
+def _pick(patterns: tuple, text: str) -> re.Pattern:
+    return patterns[_ASTRAL_RE.search(text) is not None]
 
 
 def _shown(char: str) -> str:
@@ -36,14 +45,17 @@ def _shown(char: str) -> str:
 def odd_character(text: str) -> str | None:
     """The first character no text from outside has a reason to hold: a control character
     (but TAB, LF, CR), a lone surrogate or a noncharacter (U+FFFE); ``None`` if none."""
-    match = _ODD_RE.search(text)
+    match = _pick(_ODD_RE, text).search(text)
     return match[0] if match else None
 
 
 def visible(text: str, keep: str = "") -> str:
     """``text`` with every character a terminal would act on shown as an escape; the
     characters in ``keep`` (e.g. ``"\\n"`` for a multi-line report) pass unchanged."""
-    return _HIDDEN_RE.sub(lambda m: m[0] if m[0] in keep else _shown(m[0]), str(text))
+    text = str(text)
+    if keep:  # split on what is kept: no callback for each of a report's line ends
+        return keep[0].join(visible(part, keep[1:]) for part in text.split(keep[0]))
+    return _pick(_HIDDEN_RE, text).sub(lambda m: _shown(m[0]), text)
 
 
 _FORMULA_START = ("=", "+", "-", "@", "\t", "\r")
