@@ -217,7 +217,34 @@ def _run_grade(args) -> int:
     return run_grade(args, read_table(args.table))
 
 
-_COMMANDS = [_add_solve, _add_verify, _add_wheel, _add_sheets, _add_sheet, _add_form, _add_grade]
+# ---------------------------------------------------------------- table new
+def _add_table(sub) -> None:
+    from .newtable.texts import HELP
+
+    p = sub.add_parser("table", help=HELP["table"])
+    actions = p.add_subparsers(dest="action", required=True)
+    new = actions.add_parser("new", help=HELP["new"])
+    who = new.add_mutually_exclusive_group(required=True)
+    who.add_argument("--names", metavar="FILE", help=HELP["names"])
+    who.add_argument("--count", type=int, metavar="N", help=HELP["count"])
+    new.add_argument("--seed", type=int, metavar="S", help=HELP["seed"])
+    new.add_argument("--out", required=True, metavar="FILE", help=HELP["out"])
+    new.add_argument("--avoid", action="append", default=[], metavar="TABLE", help=HELP["avoid"])
+    new.add_argument("--planes", default="1:1:1", metavar="XY:XZ:YZ", help=HELP["planes"])
+    new.add_argument("--outside", type=float, default=0.0, metavar="F", help=HELP["outside"])
+    new.add_argument("--allow-ties", action="store_true", help=HELP["allow_ties"])
+    new.add_argument("--lang", choices=("nl", "en"), default="nl", help=i18n.HELP["lang"])
+    new.set_defaults(run=_run_table_new)
+
+
+def _run_table_new(args) -> int:
+    from .newtable.command import run_new
+
+    return run_new(args)
+
+
+_COMMANDS = [_add_solve, _add_verify, _add_wheel, _add_sheets, _add_sheet, _add_form, _add_grade,
+             _add_table]
 
 
 def build_parser() -> argparse.ArgumentParser:

@@ -18,7 +18,9 @@ import sympy as sp
 
 COLUMNS = ("nr", "naam", "b", "h", "x", "y", "z",
            "xwmin", "xwmax", "ywmin", "ywmax", "near", "far")
-OPTIONAL_COLUMNS = ("p1", "p2")
+#: ``p1``/``p2`` override the points; ``student_id`` and ``username`` (Toledo's) let the grades
+#: find the student's row of the gradebook (viewcalc.gradebook) without going by the name.
+OPTIONAL_COLUMNS = ("p1", "p2", "student_id", "username")
 
 #: P1 for every camera; P2 by the camera's plane (assignment, Deel 1).
 DEFAULT_P1 = (1, 1, 1, 1)
@@ -70,6 +72,8 @@ class Student:
     p2: tuple
     plane: str
     row: int = 0
+    student_id: str = ""
+    username: str = ""
 
     @property
     def points(self) -> dict:
@@ -170,7 +174,9 @@ def parse_student(record: dict, source: str, row: int) -> Student:
     return Student(nr=nr, naam=naam, b=b, h=h, camera=camera,
                    xwmin=num["xwmin"], xwmax=num["xwmax"], ywmin=num["ywmin"],
                    ywmax=num["ywmax"], near=num["near"], far=num["far"],
-                   p1=p1, p2=p2, plane=plane, row=row)
+                   p1=p1, p2=p2, plane=plane, row=row,
+                   student_id=(record.get("student_id") or "").strip(),
+                   username=(record.get("username") or "").strip())
 
 
 def parse_table(text: str, source: str = "<tabel>") -> Table:
