@@ -104,7 +104,8 @@ def decode(raw: bytes, source: str) -> tuple[str, str, bytes]:
         # UTF-16 without a mark: every other byte of ASCII text is zero
         used = ("utf-16-le" if body[1:200:2].count(0) > len(body[1:200:2]) // 2 else
                 "utf-16-be" if body[0:200:2].count(0) > len(body[0:200:2]) // 2 else "utf-8")
-    for encoding in dict.fromkeys((used, "cp1252")):
+    # a re-saved file without a mark may be Excel's cp1252; a marked one is what it says
+    for encoding in (used,) if bom else dict.fromkeys((used, "cp1252")):
         try:
             text = body.decode(encoding)
         except UnicodeDecodeError:

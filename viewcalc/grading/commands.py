@@ -10,6 +10,8 @@ import json
 import sys
 from pathlib import Path
 
+from .. import gradebook
+from ..gradebook import GradebookError
 from ..sheets.content import file_stem
 from ..sheets.latex import LatexMissing
 from . import batch, report
@@ -65,6 +67,10 @@ def run_grade(args, table) -> int:
         weights = read_weights(Path(args.weights)) if args.weights else Weights()
     except WeightsError as exc:
         return _fail(str(exc))
+    try:
+        book = _open_gradebook(args)
+    except GradebookError as exc:
+        return _fail(str(exc))
     tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
     outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
     for o in outcomes:
@@ -80,6 +86,8 @@ def run_grade(args, table) -> int:
         except LatexMissing as exc:
             print(f"viewcalc: {exc}", file=sys.stderr)
             return 3
+    if book:
+        status = max(status, _fill_gradebook(args, *book, outcomes))
     if args.format == "json":
         data = [report.grade_dict(o.grade, args.lang) if o.grade else
                 {"source": o.source, "error": o.error} for o in outcomes]
@@ -92,6 +100,45 @@ def run_grade(args, table) -> int:
             sys.stdout.write(report.markdown(o.grade, args.lang) + "\n" if o.grade
                              else f"{o.source}: {o.error}\n")
     return status
+
+
+def _open_gradebook(args):
+    """``(export, column)`` when ``--gradebook`` is given, checked before anything is graded."""
+    given = [args.gradebook, args.column, args.gradebook_out]
+    if not any(given):
+        return None
+    if not all(given):
+        raise GradebookError("--gradebook, --column en --gradebook-out horen samen "
+                             "(go together)")
+    export = gradebook.read_export(args.gradebook)
+    out = Path(args.gradebook_out)
+    if out.resolve() == Path(args.gradebook).resolve() or (
+            out.exists() and out.samefile(args.gradebook)):
+        raise GradebookError(f"--gradebook-out {out}: dat is de export zelf; die wordt nooit "
+                             "overschreven (that is the export; it is never written over)")
+    return export, gradebook.find_column(export, args.column)
+
+
+def _fill_gradebook(args, export, column, outcomes) -> int:
+    """The scores into the upload file; 1 when a graded student could not be placed."""
+    scores = [(o.grade.student, gradebook.score_text(o.grade.score)) for o in outcomes
+              if o.grade]
+    found = gradebook.match(scores, export)
+    batch.write_atomic(Path(args.gradebook_out),
+                       gradebook.filled(export, column, {row: value for row, (_, value)
+                                                         in found.placed.items()}))
+    lang = args.lang
+    print(label("gradebook_done", lang, n=len(found.placed), column=export.header[column],
+                out=args.gradebook_out), file=sys.stderr)
+    if found.unmatched:
+        print(label("gradebook_unmatched", lang,
+                    students=", ".join(report.student_label(s) for s in found.unmatched)),
+              file=sys.stderr)
+    if found.ambiguous:
+        print(label("gradebook_ambiguous", lang, students="; ".join(
+            f"{report.student_label(s)} → " + (", ".join(p.label for p in people) or "?")
+            for s, people in found.ambiguous)), file=sys.stderr)
+    return 1 if found.unmatched or found.ambiguous else 0
 
 
 def _summary(o) -> str:

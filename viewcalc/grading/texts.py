@@ -21,6 +21,11 @@ HELP = {
     "abs_tol": "absolute tolerantie (standaard 5e-4) / absolute tolerance",
     "pixel_tol": "tolerantie op DC x en y in pixels (standaard 0.5) / DC tolerance in pixels",
     "no_pdf": "geen PDF-feedback maken / do not typeset PDF feedback",
+    "gradebook": "Toledo-cijferlijst (export, .csv of .xls) om in te vullen / Toledo gradebook "
+                 "export to fill",
+    "column": "kolom van de cijferlijst, bv. 'Deel 1' / gradebook column, e.g. 'Deel 1'",
+    "gradebook_out": "het in te laden bestand (nooit de export zelf) / the file to upload "
+                     "(never the export itself)",
 }
 
 VERDICTS = {
@@ -58,6 +63,13 @@ LABELS = {
     "not_found": {"nl": "Niet gevonden in het verslag (leeg gelaten): {items}",
                   "en": "Not found in the report (left empty): {items}"},
     "all_found": {"nl": "Alle items gevonden.", "en": "All items found."},
+    "gradebook_done": {"nl": "Toledo: {n} score(s) ingevuld in '{column}' → {out}",
+                       "en": "Toledo: {n} score(s) filled in '{column}' → {out}"},
+    "gradebook_unmatched": {"nl": "Toledo: niet gevonden in de cijferlijst (niet ingevuld): "
+                                  "{students}",
+                            "en": "Toledo: not found in the gradebook (left out): {students}"},
+    "gradebook_ambiguous": {"nl": "Toledo: dubbelzinnig (niet ingevuld): {students}",
+                            "en": "Toledo: ambiguous (left out): {students}"},
 }
 
 CONVENTION_NAMES = {
