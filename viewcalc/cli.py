@@ -207,6 +207,8 @@ def _add_grade(sub) -> None:
     p.add_argument("--abs-tol", type=float, default=5e-4, metavar="A", help=HELP["abs_tol"])
     p.add_argument("--pixel-tol", type=float, default=0.5, metavar="PX", help=HELP["pixel_tol"])
     p.add_argument("--no-pdf", action="store_true", help=HELP["no_pdf"])
+    p.add_argument("--copies-from", action="append", default=[], metavar="TABLE",
+                   help=HELP["copies_from"])
     p.add_argument("--gradebook", metavar="EXPORT", help=HELP["gradebook"])
     p.add_argument("--column", metavar="NAAM", help=HELP["column"])
     p.add_argument("--gradebook-out", metavar="UPLOAD", help=HELP["gradebook_out"])

@@ -24,6 +24,7 @@ from ..sheets.content import file_stem
 from ..table import TableError, select_students
 from . import report
 from .compare import DEFAULT_TOLERANCE, Tolerance
+from .copies import CopyCheck
 from .grade import Grade, grade
 from .score import Weights
 from .submission import Problem, SubmissionError, read_submissions
@@ -63,10 +64,14 @@ def _resolve(sub, table, lang: str):
 
 
 def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weights | None = None,
-                lang: str = "nl") -> list[Outcome]:
-    """Every submission in ``paths`` (forms and class sheets) graded against ``table``."""
+                lang: str = "nl", copies_from: tuple = ()) -> list[Outcome]:
+    """Every submission in ``paths`` (forms and class sheets) graded against ``table``, and
+    checked for numbers of another row of it or of the tables ``copies_from``
+    (:mod:`.copies`)."""
     if weights is None:
         weights = Weights()
+    copies = CopyCheck([(s, "") for s in table.students]
+                       + [(s, Path(t.source).name) for t in copies_from for s in t.students], tol)
     outcomes = []
     for path in paths:
         try:
@@ -77,9 +82,12 @@ def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weigh
         for sub in subs:
             try:
                 student, problems = _resolve(sub, table, lang)
-                result = grade(sub, student, tol, weights)
+                result = grade(sub, student, tol, weights, copies.answers_of(student))
                 if problems != sub.problems:
                     result = replace(result, problems=problems)
+                copied = copies.check(sub.values, student)
+                if copied:
+                    result = replace(result, diagnoses=result.diagnoses + (copied,))
                 outcomes.append(Outcome(sub.source, grade=result, nr=str(student.nr),
                                         naam=student.naam))
             except SubmissionError as exc:
@@ -114,7 +122,7 @@ def class_csv(outcomes, lang: str = "nl") -> str:
     writer = csv.writer(buf, lineterminator="\n")
     writer.writerow(report.class_header())
     for o in outcomes:
-        writer.writerow(report.class_row(o.grade) if o.grade else
+        writer.writerow(report.class_row(o.grade, lang) if o.grade else
                         report.error_row(o.nr, o.naam, o.error, lang))
     return buf.getvalue()
 

@@ -14,6 +14,7 @@ from .. import gradebook
 from ..gradebook import GradebookError
 from ..sheets.content import file_stem
 from ..sheets.latex import LatexMissing
+from ..table import read_table
 from . import batch, report
 from .compare import Tolerance
 from .extract import ExtractError, find_answers, pdf_text
@@ -72,7 +73,8 @@ def run_grade(args, table) -> int:
     except GradebookError as exc:
         return _fail(str(exc))
     tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
-    outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
+    copies_from = tuple(read_table(p) for p in args.copies_from)
+    outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang, copies_from)
     for o in outcomes:
         if o.error:
             print(f"viewcalc: {o.error}", file=sys.stderr)

@@ -27,10 +27,11 @@ DEFAULT_TOLERANCE = Tolerance()
 
 
 def allowed(item: str, expected: np.ndarray, tol: Tolerance) -> np.ndarray:
-    """The allowed deviation per entry of ``expected`` (same shape)."""
+    """The allowed deviation per entry of ``expected`` (same shape; also a stack of values
+    along the leading axes, as :mod:`.copies` compares a given value with many rows at once)."""
     out = np.maximum(tol.relative * np.abs(expected), tol.absolute)
-    if it.stage(item) == "DC" and expected.ndim == 1:
-        out[:2] = np.maximum(out[:2], tol.pixels)
+    if it.stage(item) == "DC":
+        out[..., :2] = np.maximum(out[..., :2], tol.pixels)
     return out
 
 

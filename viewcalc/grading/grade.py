@@ -110,11 +110,13 @@ def choose_convention(given: dict, right: dict, tol: Tolerance) -> tuple[str, di
 
 
 def grade(sub, student, tol: Tolerance = DEFAULT_TOLERANCE,
-          weights: Weights | None = None) -> Grade:
-    """Grade ``sub`` (a Submission) for ``student`` (see the module text for the rules)."""
+          weights: Weights | None = None, right: dict | None = None) -> Grade:
+    """Grade ``sub`` (a Submission) for ``student`` (see the module text for the rules);
+    ``right``: :func:`answers` of ``student`` when the caller has them already."""
     if weights is None:
         weights = Weights()
-    right = answers(student)
+    if right is None:
+        right = answers(student)
     given = sub.values
     chosen, counts = choose_convention(given, right, tol)
     ordered = {chosen: right[chosen]} | {c: v for c, v in right.items() if c != chosen}

@@ -64,7 +64,24 @@ def diagnosis_text(d, lang: str) -> tuple[str, str]:
         params = {"mix": UNIT_MIXES[params["mix"]][lang]}
     elif d.code == "mixed_conventions":
         params = {"chosen": params["chosen"], "others": ", ".join(params["others"])}
+    elif d.code == "copied":
+        params = {**params, "who": copied_who(params, lang)}
     return title, text.format(**params)
+
+
+def copied_who(params: dict, lang: str) -> str:
+    """``7 DeSmedt`` (``7 DeSmedt uit students-2018.csv`` for another year's table)."""
+    who = f"{params['nr']} {params['naam']}"
+    return label("other_table", lang, who=who, table=params["table"]) if params["table"] else who
+
+
+def copied_text(grade, lang: str = "nl") -> str:
+    """The ``kopie`` cell of the class CSV: whose numbers, how many items; empty if none."""
+    d = next((d for d in grade.diagnoses if d.code == "copied"), None)
+    if d is None:
+        return ""
+    return label("copied_from", lang, who=copied_who(d.params, lang), fit=d.params["fit"],
+                 given=d.params["given"])
 
 
 def grade_dict(grade, lang: str = "nl") -> dict:
@@ -101,20 +118,22 @@ def grade_dict(grade, lang: str = "nl") -> dict:
 
 # ---------------------------------------------------------------- class CSV
 def class_header() -> list[str]:
-    return ["nr", "naam", "score", "max", *it.ITEMS, "conventie", "opmerking"]
+    return ["nr", "naam", "score", "max", *it.ITEMS, "conventie", "opmerking", "kopie"]
 
 
-def class_row(grade) -> list[str]:
-    """``nr, naam, score, max``, the points per item, the convention and the problems."""
+def class_row(grade, lang: str = "nl") -> list[str]:
+    """``nr, naam, score, max``, the points per item, the convention, the problems and the
+    copied-numbers flag."""
     remarks = "; ".join(f"{p.field}: {p.message}" for p in grade.problems)
     return [str(grade.student.nr), grade.student.naam, _points(grade.score), _points(grade.max),
-            *(_points(r.points) for r in grade.items), grade.convention, remarks]
+            *(_points(r.points) for r in grade.items), grade.convention, remarks,
+            copied_text(grade, lang)]
 
 
 def error_row(nr: str, naam: str, message: str, lang: str = "nl") -> list[str]:
     """The row of a submission that could not be graded: it says why."""
     return [nr, naam, "", "", *([""] * len(it.ITEMS)), "",
-            label("error_row", lang, message=message)]
+            label("error_row", lang, message=message), ""]
 
 
 # ---------------------------------------------------------------- Markdown

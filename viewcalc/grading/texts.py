@@ -21,6 +21,8 @@ HELP = {
     "abs_tol": "absolute tolerantie (standaard 5e-4) / absolute tolerance",
     "pixel_tol": "tolerantie op DC x en y in pixels (standaard 0.5) / DC tolerance in pixels",
     "no_pdf": "geen PDF-feedback maken / do not typeset PDF feedback",
+    "copies_from": "tabel van een ander jaar om kopieën tegen te controleren, herhaalbaar / "
+                   "another year's table to check for copied numbers, repeatable",
     "gradebook": "Toledo-cijferlijst (export, .csv of .xls) om in te vullen / Toledo gradebook "
                  "export to fill",
     "column": "kolom van de cijferlijst, bv. 'Deel 1' / gradebook column, e.g. 'Deel 1'",
@@ -58,6 +60,8 @@ LABELS = {
     "items_affected": {"nl": "bij: {items}", "en": "in: {items}"},
     "no_mistakes": {"nl": "Geen fouten gevonden.", "en": "No mistakes found."},
     "error_row": {"nl": "niet verbeterd: {message}", "en": "not graded: {message}"},
+    "copied_from": {"nl": "{who}: {fit} van {given} items", "en": "{who}: {fit} of {given} items"},
+    "other_table": {"nl": "{who} uit {table}", "en": "{who} of {table}"},
     "naam_mismatch": {"nl": "naam '{given}' hoort niet bij nr {nr} ({naam})",
                       "en": "name '{given}' does not belong to nr {nr} ({naam})"},
     "not_found": {"nl": "Niet gevonden in het verslag (leeg gelaten): {items}",
@@ -190,6 +194,17 @@ MISTAKES = {
                "outside [−1, 1] and the points would be clipped. Negate R's third row "
                "([0, −sin θ, −cos θ]) and NC and DC become OpenGL's."),
     },
+}
+
+MISTAKES["copied"] = {
+    "nl": ("Getallen van een andere student",
+           "Deze getallen horen bij de gegevens van {who}: {fit} van {given} items (bij je eigen "
+           "gegevens: {own}). Reken met de gegevens van je eigen rij in de tabel; de score is "
+           "berekend met je eigen gegevens."),
+    "en": ("Another student's numbers",
+           "These numbers belong to the data of {who}: {fit} of {given} items (to your own "
+           "data: {own}). Work with your own row of the table; the score is computed with your "
+           "own data."),
 }
 
 UNIT_MIXES = {
