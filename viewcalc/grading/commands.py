@@ -19,6 +19,7 @@ from . import batch, report
 from .compare import Tolerance
 from .extract import ExtractError, find_answers, pdf_text
 from .form import class_sheet_text, form_text
+from .overview_pdf import write_overview
 from .score import Weights, WeightsError, read_weights
 from .texts import label
 
@@ -81,8 +82,11 @@ def run_grade(args, table) -> int:
     status = 2 if any(o.error for o in outcomes) else 0
     if args.out:
         try:
-            for error in batch.write_outputs(outcomes, Path(args.out), args.lang,
-                                             pdf=not args.no_pdf):
+            errors = batch.write_outputs(outcomes, Path(args.out), args.lang,
+                                         pdf=not args.no_pdf)
+            errors.append(write_overview(outcomes, Path(args.out), args.lang,
+                                         pdf=not args.no_pdf))
+            for error in filter(None, errors):
                 print(f"viewcalc: {error}", file=sys.stderr)
                 status = max(status, 1)
         except LatexMissing as exc:
