@@ -106,8 +106,9 @@ def latex_context(data: dict, lang: str) -> dict:
     return {"babel": BABEL[lang], "colours": POINT_COLOURS, "w": lambda k, **p: word(k, lang, **p),
             "summary": summary_line(data, lang), "mistakes": mistakes, "flagged": flagged,
             "group_heads": [h for h, _ in cols[1:]], "not_graded": data["not_graded"],
-            "heat_heads": [{"head": h, "n": g["n"], "mean": f"{g['mean']:.1f}"} for h, g in cols
-                           if g["mean"] is not None], "heat": heat}
+            "heat_heads": [{"head": h, "n": g["n"],
+                            "mean": "---" if g["mean"] is None else f"{g['mean']:.1f}"}
+                           for h, g in cols], "heat": heat}
 
 
 def write_overview(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -> str | None:
