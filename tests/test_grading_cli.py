@@ -55,7 +55,8 @@ def test_grade_writes_feedback_json_gradebook_and_pdf(tmp_path, capsys):
     assert "1 Beuselinck: 25/25 (opengl)" in summary and "12 Kindt: 23/25 (cursus)" in summary
     assert sorted(p.name for p in out.iterdir()) == sorted(
         ["01-Beuselinck.md", "01-Beuselinck.json", "01-Beuselinck.pdf", "12-Kindt.md",
-         "12-Kindt.json", "12-Kindt.pdf", "klas.csv"])
+         "12-Kindt.json", "12-Kindt.pdf", "klas.csv", "klasoverzicht.json",
+         "klasoverzicht.md", "klasoverzicht.pdf"])
     data = json.loads((out / "12-Kindt.json").read_text())
     assert data["student"] == {"nr": 12, "naam": "Kindt"} and data["convention"] == "cursus"
     assert (data["score"], data["max"]) == (23, 25)
@@ -131,7 +132,7 @@ def test_one_bad_submission_never_stops_the_batch(tmp_path, capsys):
     assert any("bomb.yaml" in m for m in unnamed) and any("garbage.json" in m for m in unnamed)
     assert any("does-not-exist.yaml" in m for m in unnamed)
     assert sorted(p.name for p in out.glob("*.md")) == ["07-DeSmedt.md", "08-DeSmet.md",
-                                                         "09-DeWit.md"]
+                                                         "09-DeWit.md", "klasoverzicht.md"]
     assert not list(out.glob(".*"))  # no temporary files left behind
 
 

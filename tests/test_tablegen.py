@@ -50,8 +50,8 @@ def test_rules_catch_faces_depth_and_conditioning():
     e = rules.evaluate(base)
     nc_x = e.nc["P1"][0]
     # move the window's right edge onto P1: NC x = 1 exactly
-    l, r = base.window[0], base.window[1]
-    on_face = rules.Row(**{**base.__dict__, "window": (l, l + (nc_x + 1) * (r - l) / 2,
+    left, right = base.window[0], base.window[1]
+    on_face = rules.Row(**{**base.__dict__, "window": (left, left + (nc_x + 1) * (right - left) / 2,
                                                        *base.window[2:])})
     assert abs(rules.evaluate(on_face).nc["P1"][0] - 1) < 1e-12
     assert "face" in rules.problems(on_face, rules.evaluate(on_face))
@@ -88,24 +88,17 @@ def test_planes_and_outside_points_get_exactly_their_share():
     assert sum(plane_counts(7, {"xy": 1, "xz": 0, "yz": 2}).values()) == 7
 
 
-def test_the_engine_agrees_with_the_generators_floats():
+def test_the_engine_agrees_with_the_generators_floats(tmp_path):
+    from viewcalc.newtable.command import table_csv
+
     for m in made_rows(30, seed=11, outside=0.3):
-        st = next(s for s in read_table(_write(m)).students)
+        path = tmp_path / f"{m.nr}.csv"
+        path.write_text(table_csv([m]))
+        st = read_table(path).students[0]
         sol = solve(st, "opengl", exact=False)
         for p in ("P1", "P2"):
             assert sol.points[p].inside == m.evaluation.inside(p)
             assert abs(float(sol.points[p].dc[0]) - m.evaluation.dc[p][0]) < 1e-9
-
-
-def _write(m, folder=[]):
-    import tempfile
-
-    from viewcalc.newtable.command import table_csv
-    if not folder:
-        folder.append(Path(tempfile.mkdtemp()))
-    path = folder[0] / f"{m.nr}.csv"
-    path.write_text(table_csv([m]))
-    return path
 
 
 def test_ties_only_when_asked():

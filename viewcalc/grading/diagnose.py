@@ -29,8 +29,8 @@ PREDICTED = ("forgot_divide", "viewport_homogeneous", "tr_order", "transposed",
              "degrees_radians", "closest_inverted")
 #: Mistakes read from the given value alone; they earn partial credit (see :mod:`.score`).
 VALUE_MISTAKES = ("coarse_rounding", "single_entry")
-#: Remarks on the whole submission.
-SUBMISSION_REMARKS = ("mixed_conventions", "yz_literal_near")
+#: Remarks on the whole submission (``copied``: :mod:`.copies`).
+SUBMISSION_REMARKS = ("mixed_conventions", "yz_literal_near", "copied")
 ALL = PREDICTED + VALUE_MISTAKES + SUBMISSION_REMARKS
 
 

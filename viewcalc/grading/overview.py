@@ -22,9 +22,9 @@ import statistics
 from collections import Counter
 
 from . import items as it
-from .overview_words import VERDICT_NAMES, word
+from .overview_words import word
 from .report import copied_who
-from .texts import MISTAKES
+from .texts import MISTAKES, verdict
 
 VERDICTS = ("correct", "follow_through", "wrong", "missing")
 PLANES = ("xy", "xz", "yz")
@@ -154,7 +154,7 @@ def markdown(data: dict, lang: str = "nl") -> str:
     for k in range(used[0], used[-1] + 1) if used else ():  # from the lowest score to the top
         out.append(f"| {k}–{k + 1} | {counts[k]} |")
     out += ["", f"## {word('items', lang)}", "",
-            "| item | " + " | ".join(VERDICT_NAMES[v][lang] for v in VERDICTS) + " |",
+            "| item | " + " | ".join(verdict(v, lang) for v in VERDICTS) + " |",
             "|---|" + "---|" * len(VERDICTS)]
     for item, counts in data["items"].items():
         out.append(f"| {item} | " + " | ".join(str(counts[v]) for v in VERDICTS) + " |")

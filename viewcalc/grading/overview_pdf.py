@@ -21,8 +21,9 @@ from . import items as it
 from .batch import write_atomic
 from .overview import (VERDICTS, class_overview, flag_text, group_columns, markdown,
                        mistake_title, right_share, summary_line)
-from .overview_words import VERDICT_NAMES, word
+from .overview_words import word
 from .report import BABEL
+from .texts import verdict as verdict_name
 
 NAME = "klasoverzicht"
 #: right, follow-through, wrong, missing (as the annotated reports colour them)
@@ -69,7 +70,7 @@ def plot_items(data: dict, path: Path, lang: str) -> None:
     for verdict in VERDICTS:
         shares = [data["items"][i][verdict] / max(1, data["graded"]) for i in items]
         ax.barh(items, shares, left=left, color=COLOURS[verdict], height=0.75,
-                label=VERDICT_NAMES[verdict][lang])
+                label=verdict_name(verdict, lang))
         left = [a + b for a, b in zip(left, shares)]
     ax.set_xlim(0, 1)
     ax.xaxis.set_major_formatter(lambda x, _: f"{100 * x:.0f} %")

@@ -35,13 +35,5 @@ WORDS = {
                     "en": "numbers of {who}: {fit} of {given} items (own data: {own})"},
 }
 
-VERDICT_NAMES = {
-    "correct": {"nl": "juist", "en": "right"},
-    "follow_through": {"nl": "doorgerekend", "en": "follow-through"},
-    "wrong": {"nl": "fout", "en": "wrong"},
-    "missing": {"nl": "ontbreekt", "en": "missing"},
-}
-
-
 def word(key: str, lang: str, **params) -> str:
     return WORDS[key][lang].format(**params)

@@ -194,17 +194,16 @@ MISTAKES = {
                "outside [−1, 1] and the points would be clipped. Negate R's third row "
                "([0, −sin θ, −cos θ]) and NC and DC become OpenGL's."),
     },
-}
-
-MISTAKES["copied"] = {
-    "nl": ("Getallen van een andere student",
-           "Deze getallen horen bij de gegevens van {who}: {fit} van {given} items (bij je eigen "
-           "gegevens: {own}). Reken met de gegevens van je eigen rij in de tabel; de score is "
-           "berekend met je eigen gegevens."),
-    "en": ("Another student's numbers",
-           "These numbers belong to the data of {who}: {fit} of {given} items (to your own "
-           "data: {own}). Work with your own row of the table; the score is computed with your "
-           "own data."),
+    "copied": {
+        "nl": ("Getallen van een andere student",
+               "Deze getallen horen bij de gegevens van {who}: {fit} van {given} items (bij je "
+               "eigen gegevens: {own}). Reken met de gegevens van je eigen rij in de tabel; de "
+               "score is berekend met je eigen gegevens."),
+        "en": ("Another student's numbers",
+               "These numbers belong to the data of {who}: {fit} of {given} items (to your own "
+               "data: {own}). Work with your own row of the table; the score is computed with "
+               "your own data."),
+    },
 }
 
 UNIT_MIXES = {

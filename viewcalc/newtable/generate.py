@@ -1,10 +1,10 @@
 """Drawing a class table: rows by the rules of :mod:`.rules`, unique, reproducible from a seed.
 
 :func:`generate` gives every entrant a plane (the shares asked for, largest remainder, in an
-order shuffled by the seed) and a wanted inside/outside pattern for P1 and P2 (exactly the asked
-share of points outside, spread by the seed: each row gets 0, 1 or 2 points outside), then draws rows from the assignment's ranges until
-one fits: all rules, the pattern, and no row or answers equal to an earlier row or to a row of
-the tables to avoid. One :class:`random.Random` drives it all: the same seed and options give
+order shuffled by the seed) and a number of points outside the view volume (0, 1 or 2: exactly
+the asked share of all points, spread by the seed), then draws rows from the assignment's ranges
+until one fits: all rules, that number, and no row or answers equal to an earlier row or to a
+row of the tables to avoid. One :class:`random.Random` drives it all: the same seed and options give
 the same table.
 """
 from __future__ import annotations
