@@ -173,6 +173,18 @@ def test_table_new_from_a_toledo_export_carries_ids_for_the_gradebook(tmp_path, 
     students = read_table(out).students
     assert [(s.naam, s.student_id, s.username) for s in students] == [
         ("Lefèvre", "r0800001", "r0800001"), ("Kindt", "r0800002", "r0800002")]
+    # a year later: the grades go back into the same export, found by student ID
+    import yaml
+
+    from grading_support import right_values
+    from viewcalc.grading.submission import to_form
+    sub = tmp_path / "1.yaml"
+    sub.write_text(yaml.safe_dump(to_form(right_values(students[0]), 1)))
+    upload = tmp_path / "upload.csv"
+    assert main(["grade", str(sub), "--table", str(out), "--gradebook", str(export),
+                 "--column", "Deel 1", "--gradebook-out", str(upload)]) == 0
+    assert upload.read_bytes() == export.read_bytes().replace(
+        '"r0800001","r0800001",""'.encode(), '"r0800001","r0800001","25"'.encode())
 
 
 @pytest.mark.parametrize("args, message", [
