@@ -64,11 +64,13 @@ class Row:
     near: float
     far: float
     plane: str
+    p1: tuple | None = None  # None: the assignment's points (a table of another year may differ)
+    p2: tuple | None = None
 
     @property
     def points(self) -> dict:
-        return {"P1": np.array(DEFAULT_P1, dtype=float),
-                "P2": np.array(DEFAULT_P2[self.plane], dtype=float)}
+        return {"P1": np.array(self.p1 or DEFAULT_P1, dtype=float),
+                "P2": np.array(self.p2 or DEFAULT_P2[self.plane], dtype=float)}
 
     @property
     def kappa(self) -> float:
@@ -156,7 +158,8 @@ def row_of_student(student) -> Row:
     """A class table's :class:`~viewcalc.table.Student` as a float :class:`Row` (for --avoid)."""
     window = tuple(float(getattr(student, k)) for k in ("xwmin", "xwmax", "ywmin", "ywmax"))
     return Row(student.b, student.h, tuple(float(c) for c in student.camera), window,
-               float(student.near), float(student.far), student.plane)
+               float(student.near), float(student.far), student.plane,
+               tuple(float(c) for c in student.p1), tuple(float(c) for c in student.p2))
 
 
 def number_text(x: float) -> str:
