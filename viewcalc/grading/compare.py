@@ -65,9 +65,12 @@ def is_trivial(value) -> bool:
     """All zeros, or an identity matrix: a value that carries nothing forward."""
     if not isinstance(value, np.ndarray):
         return False
+    # np.allclose's test (atol 1e-8, rtol 1e-5) written out: allclose costs 30 µs a call
     if value.ndim == 2:
-        return bool(np.allclose(value, 0) or np.allclose(value, np.eye(len(value))))
-    return bool(np.allclose(value[:3], 0))
+        eye = np.eye(len(value))
+        return bool((np.abs(value) <= 1e-8).all()
+                    or (np.abs(value - eye) <= 1e-8 + 1e-5 * eye).all())
+    return bool((np.abs(value[:3]) <= 1e-8).all())
 
 
 def round_significant(x: float, digits: int) -> float:

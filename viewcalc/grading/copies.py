@@ -20,14 +20,15 @@ compared, and how many items fit the own row. A row with the very same numbers a
 nothing: the score is the one computed with the own row.
 
 Pure: per (item, shape) the answers of every row are stacked once (NaN where a convention or a
-value is missing), so a submission costs one vectorised comparison per item.
+value is missing), and per set of items given (most reports give the same) laid side by side
+with their tolerances, so a submission costs a few vectorised operations.
 """
 from __future__ import annotations
 
 import numpy as np
 
 from . import items as it
-from .compare import DEFAULT_TOLERANCE, Tolerance, is_trivial, wrong_cells
+from .compare import DEFAULT_TOLERANCE, Tolerance, allowed, is_trivial
 from .grade import CONVENTION_ORDER, Diagnosis, answers
 
 #: Items that fit another row and not one's own, from which a submission is flagged.
@@ -53,6 +54,7 @@ class CopyCheck:
         self._numbers = [_numbers(st) for st, _ in self.rows]
         self._answers: list = [None] * len(self.rows)
         self._stacks: dict = {}
+        self._layouts: dict = {}
 
     def _answers_of(self, i: int) -> dict:
         if self._answers[i] is None:
@@ -78,29 +80,38 @@ class CopyCheck:
             self._stacks[key] = out
         return self._stacks[key]
 
-    def _fits(self, item: str, given: np.ndarray) -> np.ndarray:
-        """Per row: does ``given`` equal its answer in some convention?"""
-        stack = self._stack(item, given.shape)
-        axes = tuple(range(2, stack.ndim))
-        ok = ~np.isnan(stack).any(axis=axes) & ~wrong_cells(item, given, stack, self.tol).any(
-            axis=axes)
-        return ok.any(axis=1)
+    def _layout(self, key: tuple) -> tuple:
+        """For the items and shapes ``key`` of a submission: every row's answers side by side
+        (rows, conventions, entries), their allowed deviations, which (row, convention, item)
+        have an answer, and where each item's entries start."""
+        if key not in self._layouts:
+            stacks = [self._stack(item, shape) for item, shape in key]
+            flat = [st.reshape(len(self.rows), len(CONVENTION_ORDER), -1) for st in stacks]
+            tol = [allowed(item, st, self.tol).reshape(f.shape)
+                   for (item, _), st, f in zip(key, stacks, flat)]
+            valid = np.stack([~np.isnan(f).any(axis=2) for f in flat], axis=2)
+            starts = np.cumsum([0] + [f.shape[2] for f in flat[:-1]])
+            self._layouts[key] = (np.concatenate(flat, axis=2), np.concatenate(tol, axis=2),
+                                  valid, starts)
+        return self._layouts[key]
+
+    def _fits(self, compared: list, given: dict) -> np.ndarray:
+        """items × rows: does the given value equal the row's answer in some convention?"""
+        values, tol, valid, starts = self._layout(tuple((i, given[i].shape) for i in compared))
+        flat = np.concatenate([given[i].ravel() for i in compared])
+        bad = np.logical_or.reduceat(np.abs(flat - values) > tol, starts, axis=2)
+        return (valid & ~bad).any(axis=1).T
 
     def check(self, given: dict, student) -> Diagnosis | None:
         """The ``copied`` diagnosis of a submission's ``given`` values for ``student``, or None."""
         own = self._index.get((student.nr, ""))
         if own is None:
             return None
-        compared, fits = [], []
-        for item in it.ITEMS:
-            value = given.get(item)
-            if item == "closest" or not isinstance(value, np.ndarray) or is_trivial(value):
-                continue
-            compared.append(item)
-            fits.append(self._fits(item, value))
+        compared = [item for item in it.ITEMS if item != "closest"
+                    and isinstance(given.get(item), np.ndarray) and not is_trivial(given[item])]
         if not compared:
             return None
-        fits = np.array(fits)  # items × rows
+        fits = self._fits(compared, given)
         evidence = (fits & ~fits[:, own:own + 1]).sum(axis=0)
         total = fits.sum(axis=0)
         candidates = [i for i in range(len(self.rows))
