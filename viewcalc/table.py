@@ -54,7 +54,8 @@ class Student:
     ``camera`` is ``(x, y, z)`` in world coordinates (WC); the clipping window
     ``xwmin … ywmax`` lies on the near plane; ``near`` and ``far`` are positive
     distances; ``b × h`` is the viewport in pixels.  ``p1``/``p2`` are the WC
-    points, homogeneous ``(x, y, z, 1)``.  ``row`` is the line in the file.
+    points, homogeneous ``(x, y, z, 1)``.  ``row`` is the line in the file; ``student_id`` and
+    ``username`` are Toledo's (empty when the table has no such columns).
     """
 
     nr: int
