@@ -5,6 +5,7 @@ import json
 import re
 import subprocess
 from collections import Counter
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -147,3 +148,21 @@ def test_the_pdf_bars_are_coloured_by_verdict(tmp_path):
     red = (page[..., 0] > 180) & (page[..., 1] < 90) & (page[..., 2] < 90)
     green = (page[..., 1] > 130) & (page[..., 0] < 80) & (page[..., 2] < 100)
     assert red.sum() > 20 and green.sum() > 2000
+
+
+def test_hostile_names_print_as_typed_in_the_overview(tmp_path):
+    lines = Path(read_table().source).read_text().splitlines()
+    hostile = {"7": r"\input{/etc/passwd}", "8": "Ünïcødé & $x$ #_%"}
+    rows = [lines[0]] + [",".join([r.split(",")[0], hostile.get(r.split(",")[0],
+                                                                 r.split(",")[1])]
+                                  + r.split(",")[2:]) for r in lines[1:]]
+    table = tmp_path / "t.csv"
+    table.write_text("\n".join(rows) + "\n")
+    sub = tmp_path / "8.yaml"
+    st7 = read_table(table).students[6]
+    sub.write_text(yaml.safe_dump(to_form(right_values(st7), 8)))
+    out = tmp_path / "out"
+    assert main(["grade", str(sub), "--table", str(table), "--out", str(out)]) == 0
+    text = subprocess.run(["pdftotext", "-layout", str(out / "klasoverzicht.pdf"), "-"],
+                          capture_output=True, text=True).stdout
+    assert r"\input{/etc/passwd}" in text and "Ünïcødé & $x$ #_%" in text
