@@ -155,7 +155,8 @@ def test_names_from_a_list_a_class_table_and_a_toledo_export(tmp_path):
     text = ('"Last Name"\t"First Name"\t"Username"\t"Student ID"\t"Deel 1 |1"\r\n'
             '"Huybrechts"\t"Clara"\t"r1"\t"r1"\t""\r\n"Huybrechts"\t"Jan"\t"r2"\t"r2"\t""\r\n'
             '"Peeters"\t"An"\t"r3"\t"r3"\t""\r\n"Peeters"\t"Ann"\t"r4"\t"r4"\t""\r\n'
-            '"Kindt"\t"Jörg"\t"r5"\t"r5"\t""\r\n')
+            '"Kindt"\t"Jörg"\t"r5"\t"r5"\t""\r\n'
+            '"Docent"\t"Preview"\t"u0012345_previewuser"\t""\t""\r\n')
     export.write_bytes(b"\xff\xfe" + text.encode("utf-16-le"))
     got = read_names(export)
     assert [e.naam for e in got] == ["CHuybrechts", "JHuybrechts", "An Peeters",

@@ -4,7 +4,7 @@ or Toledo's gradebook export (:mod:`viewcalc.gradebook`, then with usernames and
 - a gradebook export (``Last Name``, ``First Name``, …): the last name is the table's ``naam``,
   as in the assignment's table; students who share a last name get their first name's initial
   in front (the assignment's ``CHuybrechts``, ``JHuybrechts``), or their whole first name when
-  that is not enough;
+  that is not enough; Blackboard's student-preview account is left out;
 - a CSV whose header has ``naam`` (a class table of any year): that column, and ``student_id``
   and ``username`` if present;
 - otherwise one name per line; empty lines and lines starting with ``#`` are skipped.
@@ -56,7 +56,9 @@ def read_names(path: str | Path) -> list[Entrant]:
 
 def from_gradebook(persons) -> list[Entrant]:
     """Entrants from gradebook rows, named as the assignment names its students."""
-    persons = [p for p in persons if p.last or p.first]
+    # Blackboard's "student preview" account (username ending in _previewuser) is no student
+    persons = [p for p in persons if (p.last or p.first)
+               and not p.username.casefold().endswith("_previewuser")]
     last = Counter(p.last.casefold() for p in persons)
     initial = Counter((p.first[:1] + p.last).casefold() for p in persons)
 
