@@ -220,3 +220,36 @@ def test_no_opengl_exits_3_and_writes_nothing(tmp_path, broken_osmesa_env):
                           env=broken_osmesa_env)
     assert done.returncode == 3 and "libosmesa6" in done.stderr, done.stderr
     assert not out.exists()
+
+
+def _doubted(verification):
+    """``verification`` with one failed check more: OpenGL "disagrees"."""
+    from dataclasses import replace
+    return replace(verification, checks=verification.checks + (
+        replace(verification.checks[0], ok=False),))
+
+
+def test_a_row_opengl_disagrees_with_is_drawn_again(tmp_path, monkeypatch, capsys):
+    import viewcalc.referee as referee
+    real, calls = referee.verify_students, []
+
+    def doubting(students, **kw):  # GL "disagrees" with row 2 of the first table
+        found = real(students, **kw)
+        calls.append([rules.row_of_student(s) for s in students])
+        if len(calls) == 1:
+            found[2] = _doubted(found[2])
+        return found
+
+    monkeypatch.setattr(referee, "verify_students", doubting)
+    out = tmp_path / "t.csv"
+    assert main(["table", "new", "--count", "4", "--seed", "1", "--out", str(out)]) == 0
+    assert len(calls) == 2 and calls[0][1].key() not in {r.key() for r in calls[1]}
+    assert [rules.row_of_student(s).key() for s in read_table(out).students] == [
+        r.key() for r in calls[1]]
+    capsys.readouterr()
+    monkeypatch.setattr(referee, "verify_students", lambda students, **kw: {
+        nr: _doubted(v) for nr, v in real(students, **kw).items()})
+    never = tmp_path / "never.csv"
+    assert main(["table", "new", "--count", "4", "--seed", "1", "--out", str(never)]) == 1
+    assert "OpenGL is het niet eens met rij 1, 2, 3, 4" in capsys.readouterr().err
+    assert not never.exists()

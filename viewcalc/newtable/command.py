@@ -1,7 +1,8 @@
 """``viewcalc table new``: options in, a checked and verified class table out, a summary printed.
 
-Exit codes (as :mod:`viewcalc.cli`): 0 written; 1 OpenGL disagrees with a row (nothing written);
-2 bad options or input files; 3 no OpenGL context.
+A row that OpenGL disagrees with is avoided and the table drawn again from the same seed (at
+most :data:`VERIFY_ROUNDS` tables). Exit codes (as :mod:`viewcalc.cli`): 0 written; 1 OpenGL
+still disagrees (nothing written); 2 bad options or input files; 3 no OpenGL context.
 """
 from __future__ import annotations
 
@@ -18,6 +19,8 @@ from .names import NamesError, read_names
 from .texts import word
 
 MAX_COUNT = 10000
+#: Tables drawn at most: a row OpenGL disagrees with (never seen) is avoided in the next one.
+VERIFY_ROUNDS = 3
 
 
 class OptionError(ValueError):
@@ -103,21 +106,28 @@ def run_new(args) -> int:
     avoid_tables += [read_table(p) for p in args.avoid]
     avoid = tuple(rules.row_of_student(s) for t in avoid_tables for s in t.students)
     seed = args.seed if args.seed is not None else random.SystemRandom().randrange(2**31)
-    try:
-        made = generate(entrants, seed, shares, args.outside, args.allow_ties, avoid)
-    except GenerationError as exc:
-        print(f"viewcalc: {exc}", file=sys.stderr)
-        return 2
-    text = table_csv(made)
-    students = parse_table(text, args.out).students  # the rows as every command will read them
-    try:
-        verifications = verify_students(students, isolated=None)
-    except ContextError as exc:
-        print(no_context(exc, args.lang), file=sys.stderr)
-        return 3
-    bad = [str(nr) for nr, v in verifications.items() if not v.ok]
-    if bad:
-        print(f"viewcalc: {word('disagree', args.lang, rows=', '.join(bad))}", file=sys.stderr)
+    rejected: tuple = ()
+    for _ in range(VERIFY_ROUNDS):
+        try:
+            made = generate(entrants, seed, shares, args.outside, args.allow_ties,
+                            avoid + rejected)
+        except GenerationError as exc:
+            print(f"viewcalc: {exc}", file=sys.stderr)
+            return 2
+        text = table_csv(made)
+        students = parse_table(text, args.out).students  # as every command will read them
+        try:
+            verifications = verify_students(students, isolated=None)
+        except ContextError as exc:
+            print(no_context(exc, args.lang), file=sys.stderr)
+            return 3
+        bad = [m for m in made if not verifications[m.nr].ok]
+        if not bad:
+            break
+        rejected += tuple(m.row for m in bad)  # drawn again, from the same seed
+    else:
+        print(f"viewcalc: {word('disagree', args.lang, rows=', '.join(str(m.nr) for m in bad))}",
+              file=sys.stderr)
         return 1
     write_atomic(Path(args.out), text.encode("utf-8"))
     sys.stdout.write(summary(made, seed, args.out, [t.source for t in avoid_tables],
