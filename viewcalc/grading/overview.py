@@ -9,7 +9,8 @@ plain, JSON-ready numbers (the ``klasoverzicht.json``):
   (the response analysis STACK, Numbas and PrairieLearn show per question);
 - ``mistakes``: the named mistakes (:data:`.texts.MISTAKES`) by the number of students who made
   them, with the items where they were seen;
-- ``groups``: the same per camera plane (xy, xz, yz) and per convention recognised;
+- ``groups``: the same per camera plane (xy, xz, yz) and per convention recognised (each with
+  its own histogram, on the same bins);
 - ``flagged``: students whose numbers belong to another row (``copied``, :mod:`.copies`) or who
   mixed conventions (``mixed_conventions``); ``not_graded``: what could not be graded, and why.
 
@@ -54,9 +55,9 @@ def _mistakes(grades) -> list:
             for code, k in sorted(students.items(), key=lambda kv: (-kv[1], kv[0]))]
 
 
-def _summary(grades) -> dict:
+def _summary(grades, top: float) -> dict:
     scores = [g.score for g in grades]
-    return {"n": len(grades),
+    return {"n": len(grades), "histogram": histogram(scores, top),
             "mean": statistics.fmean(scores) if scores else None,
             "median": statistics.median(scores) if scores else None,
             "min": min(scores, default=None), "max": max(scores, default=None),
@@ -82,12 +83,12 @@ def class_overview(outcomes) -> dict:
     grades = [o.grade for o in outcomes if o.grade is not None]
     top = max((g.max for g in grades), default=0.0)
     out = {"version": JSON_VERSION, "graded": len(grades), "max": top,
-           "scores": {k: v for k, v in _summary(grades).items() if k not in ("items", "mistakes")}
-           | {"histogram": histogram([g.score for g in grades], top)},
+           "scores": {k: v for k, v in _summary(grades, top).items()
+                      if k not in ("items", "mistakes")},
            "items": _item_counts(grades), "mistakes": _mistakes(grades),
-           "groups": {"plane": {p: _summary([g for g in grades if g.student.plane == p])
+           "groups": {"plane": {p: _summary([g for g in grades if g.student.plane == p], top)
                                 for p in PLANES},
-                      "convention": {c: _summary([g for g in grades if g.convention == c])
+                      "convention": {c: _summary([g for g in grades if g.convention == c], top)
                                      for c in CONVENTIONS}},
            "flagged": [{"nr": g.student.nr, "naam": g.student.naam, "source": g.source,
                         "score": g.score, "flags": _flags(g)} for g in grades if _flags(g)],

@@ -1,11 +1,11 @@
 """The class overview as files: ``klasoverzicht.json``, ``.md`` and ``.pdf`` in the output folder.
 
 The PDF (one A4 page) has two plots drawn with matplotlib (Agg, PDF figures without dates:
-running twice gives the same bytes) — the score histogram, and per item the shares right /
-follow-through / wrong / missing as stacked bars — and, typeset by the sheets' locked-down
-LaTeX runner (``templates/latex/overview.tex.j2``), the flagged students, the named mistakes
-per plane and convention, and per item the share right per plane and convention as a table
-coloured from red (0 %) to green (100 %). Every file is written
+running twice gives the same bytes) — the score histogram (stacked by camera plane), and per
+item the shares right / follow-through / wrong / missing as stacked bars — and, typeset by the
+sheets' locked-down LaTeX runner (``templates/latex/overview.tex.j2``), the flagged students,
+the named mistakes per plane and convention, and per item the share right per plane and
+convention as a table coloured from red (0 %) to green (100 %). Every file is written
 atomically.
 """
 from __future__ import annotations
@@ -31,6 +31,9 @@ COLOURS = {"correct": "#2e9d4a", "follow_through": "#f0a030", "wrong": "#d43d33"
            "missing": "#b8b8b8"}
 
 
+PLANE_COLOURS = {"xy": "#4a78b5", "xz": "#8c6bb1", "yz": "#41a6a6"}
+
+
 def _pyplot():
     import matplotlib
 
@@ -51,8 +54,14 @@ def plot_histogram(data: dict, path: Path, lang: str) -> None:
     plt = _pyplot()
     hist = data["scores"]["histogram"]
     fig, ax = plt.subplots(figsize=(3.3, 1.9))
-    ax.bar(hist["edges"][:-1], hist["counts"], width=1.0, align="edge", color="#4a78b5",
-           edgecolor="white", linewidth=0.6)
+    bottom = [0] * len(hist["counts"])
+    for plane, group in data["groups"]["plane"].items():  # stacked: the same per plane
+        counts = group["histogram"]["counts"]
+        ax.bar(hist["edges"][:-1], counts, bottom=bottom, width=1.0, align="edge",
+               color=PLANE_COLOURS[plane], edgecolor="white", linewidth=0.5,
+               label=word("plane", lang, plane=plane))
+        bottom = [a + b for a, b in zip(bottom, counts)]
+    ax.legend(loc="upper left", frameon=False, fontsize=7, handlelength=1.0)
     ax.set_xlim(0, max(1, hist["edges"][-1]))
     ax.set_xlabel(word("score_axis", lang))
     ax.set_ylabel(word("students_axis", lang))
