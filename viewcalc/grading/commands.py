@@ -13,12 +13,16 @@ from pathlib import Path
 
 from .. import files
 from ..neutralise import visible
+from .. import gradebook
+from ..gradebook import GradebookError
 from ..sheets.content import file_stem
 from ..sheets.latex import LatexMissing
+from ..table import read_table
 from . import batch, report
 from .compare import Tolerance
 from .extract import ExtractError, find_answers, pdf_text
 from .form import class_sheet_text, form_text
+from .overview_pdf import write_overview
 from .score import Weights, WeightsError, read_weights
 from .texts import label
 
@@ -72,8 +76,13 @@ def run_grade(args, table) -> int:
         weights = read_weights(Path(args.weights)) if args.weights else Weights()
     except WeightsError as exc:
         return _fail(str(exc))
+    try:
+        book = _open_gradebook(args)
+    except GradebookError as exc:
+        return _fail(str(exc))
     tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
-    outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
+    copies_from = tuple(read_table(p) for p in args.copies_from)
+    outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang, copies_from)
     for o in outcomes:
         if o.error:
             print(f"viewcalc: {visible(o.error)}", file=sys.stderr)
@@ -84,13 +93,18 @@ def run_grade(args, table) -> int:
     status = 2 if any(o.error for o in outcomes) else 0
     if args.out:
         try:
-            for error in batch.write_outputs(outcomes, Path(args.out), args.lang,
-                                             pdf=not args.no_pdf):
+            errors = batch.write_outputs(outcomes, Path(args.out), args.lang,
+                                         pdf=not args.no_pdf)
+            errors.append(write_overview(outcomes, Path(args.out), args.lang,
+                                         pdf=not args.no_pdf))
+            for error in filter(None, errors):
                 print(f"viewcalc: {visible(error)}", file=sys.stderr)
                 status = max(status, 1)
         except LatexMissing as exc:
             print(f"viewcalc: {visible(exc)}", file=sys.stderr)
             return 3
+    if book:
+        status = max(status, _fill_gradebook(args, *book, outcomes))
     if args.format == "json":
         data = [report.grade_dict(o.grade, args.lang) if o.grade else
                 {"source": o.source, "error": o.error} for o in outcomes]
@@ -103,6 +117,45 @@ def run_grade(args, table) -> int:
             sys.stdout.write(report.markdown(o.grade, args.lang) + "\n" if o.grade
                              else visible(f"{o.source}: {o.error}") + "\n")
     return status
+
+
+def _open_gradebook(args):
+    """``(export, column)`` when ``--gradebook`` is given, checked before anything is graded."""
+    given = [args.gradebook, args.column, args.gradebook_out]
+    if not any(given):
+        return None
+    if not all(given):
+        raise GradebookError("--gradebook, --column en --gradebook-out horen samen "
+                             "(go together)")
+    export = gradebook.read_export(args.gradebook)
+    out = Path(args.gradebook_out)
+    if out.resolve() == Path(args.gradebook).resolve() or (
+            out.exists() and out.samefile(args.gradebook)):
+        raise GradebookError(f"--gradebook-out {out}: dat is de export zelf; die wordt nooit "
+                             "overschreven (that is the export; it is never written over)")
+    return export, gradebook.find_column(export, args.column)
+
+
+def _fill_gradebook(args, export, column, outcomes) -> int:
+    """The scores into the upload file; 1 when a graded student could not be placed."""
+    scores = [(o.grade.student, gradebook.score_text(o.grade.score)) for o in outcomes
+              if o.grade]
+    found = gradebook.match(scores, export)
+    files.write_atomic(Path(args.gradebook_out),
+                       gradebook.filled(export, column, {row: value for row, (_, value)
+                                                         in found.placed.items()}))
+    lang = args.lang
+    print(label("gradebook_done", lang, n=len(found.placed), column=export.header[column],
+                out=args.gradebook_out), file=sys.stderr)
+    if found.unmatched:
+        print(label("gradebook_unmatched", lang,
+                    students=", ".join(report.student_label(s) for s in found.unmatched)),
+              file=sys.stderr)
+    if found.ambiguous:
+        print(label("gradebook_ambiguous", lang, students="; ".join(
+            f"{report.student_label(s)} → " + (", ".join(p.label for p in people) or "?")
+            for s, people in found.ambiguous)), file=sys.stderr)
+    return 1 if found.unmatched or found.ambiguous else 0
 
 
 def _summary(o) -> str:

@@ -21,6 +21,13 @@ HELP = {
     "abs_tol": "absolute tolerantie (standaard 5e-4) / absolute tolerance",
     "pixel_tol": "tolerantie op DC x en y in pixels (standaard 0.5) / DC tolerance in pixels",
     "no_pdf": "geen PDF-feedback maken / do not typeset PDF feedback",
+    "copies_from": "tabel van een ander jaar om kopieën tegen te controleren, herhaalbaar / "
+                   "another year's table to check for copied numbers, repeatable",
+    "gradebook": "Toledo-cijferlijst (export, .csv of .xls) om in te vullen / Toledo gradebook "
+                 "export to fill",
+    "column": "kolom van de cijferlijst, bv. 'Deel 1' / gradebook column, e.g. 'Deel 1'",
+    "gradebook_out": "het in te laden bestand (nooit de export zelf) / the file to upload "
+                     "(never the export itself)",
 }
 
 VERDICTS = {
@@ -55,11 +62,20 @@ LABELS = {
     "error_row": {"nl": "niet verbeterd: {message}", "en": "not graded: {message}"},
     "duplicate": {"nl": "meer dan één inzending voor deze student: {sources}",
                   "en": "more than one submission for this student: {sources}"},
+    "copied_from": {"nl": "{who}: {fit} van {given} items", "en": "{who}: {fit} of {given} items"},
+    "other_table": {"nl": "{who} uit {table}", "en": "{who} of {table}"},
     "naam_mismatch": {"nl": "naam '{given}' hoort niet bij nr {nr} ({naam})",
                       "en": "name '{given}' does not belong to nr {nr} ({naam})"},
     "not_found": {"nl": "Niet gevonden in het verslag (leeg gelaten): {items}",
                   "en": "Not found in the report (left empty): {items}"},
     "all_found": {"nl": "Alle items gevonden.", "en": "All items found."},
+    "gradebook_done": {"nl": "Toledo: {n} score(s) ingevuld in '{column}' → {out}",
+                       "en": "Toledo: {n} score(s) filled in '{column}' → {out}"},
+    "gradebook_unmatched": {"nl": "Toledo: niet gevonden in de cijferlijst (niet ingevuld): "
+                                  "{students}",
+                            "en": "Toledo: not found in the gradebook (left out): {students}"},
+    "gradebook_ambiguous": {"nl": "Toledo: dubbelzinnig (niet ingevuld): {students}",
+                            "en": "Toledo: ambiguous (left out): {students}"},
 }
 
 CONVENTION_NAMES = {
@@ -179,6 +195,16 @@ MISTAKES = {
                "§5.5.2's M_p (with −near) expects n along the viewing direction. So NC z falls "
                "outside [−1, 1] and the points would be clipped. Negate R's third row "
                "([0, −sin θ, −cos θ]) and NC and DC become OpenGL's."),
+    },
+    "copied": {
+        "nl": ("Getallen van een andere student",
+               "Deze getallen horen bij de gegevens van {who}: {fit} van {given} items (bij je "
+               "eigen gegevens: {own}). Reken met de gegevens van je eigen rij in de tabel; de "
+               "score is berekend met je eigen gegevens."),
+        "en": ("Another student's numbers",
+               "These numbers belong to the data of {who}: {fit} of {given} items (to your own "
+               "data: {own}). Work with your own row of the table; the score is computed with "
+               "your own data."),
     },
 }
 
