@@ -12,7 +12,9 @@ import numpy as np
 import pytest
 
 from viewcalc.wheel import geometry as geo, keymap
-from viewcalc.wheel.camera import project_dc, projection_mat, view_mat
+from viewcalc.wheel.camera import (project_dc, projection_call, projection_mat, scene_box_wc,
+                                   target_wc, view_mat)
+from viewcalc.wheel.lights import lights
 from viewcalc.wheel.state import SceneState
 from viewcalc.wheel.transforms import control_points_wc
 
@@ -118,6 +120,23 @@ def probe_static_list(renderer, state, cameras, w, h):
     return worst, False
 
 
+def probe_spot_direction(renderer, state):
+    """GL_SPOT_DIRECTION of light 3 after a frame: in eye coordinates (GL keeps it so)."""
+    import OpenGL.GL as gl
+
+    renderer.frame(state, 32, 32)
+    gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glPushMatrix()
+    gl.glScalef(state.radius, state.radius, state.radius)
+    renderer.app.kermis.set_lights(state)
+    direction = gl.glGetLightfv(gl.GL_LIGHT3, gl.GL_SPOT_DIRECTION)
+    gl.glPopMatrix()
+    gl.glPopAttrib()
+    d = np.asarray(direction, dtype=float)
+    return (d / np.linalg.norm(d)).tolist()
+
+
 def probe_menu(renderer, item_ids, w, h):
     """Choose menu items through the app's menu callback, then draw."""
     renderer.app.state = SceneState()
@@ -171,7 +190,7 @@ def test_gl_matrices_are_the_pure_ones(server, kind, size):
     state = replace(SceneState(), projection=kind)
     proj, model = server.call("test_wheel_render:probe_matrices", state, *size)
     assert np.allclose(proj, projection_mat(state, size[0] / size[1]), rtol=1e-6, atol=1e-7)
-    assert np.allclose(model, view_mat(state.eye_wc), rtol=1e-6, atol=1e-6)
+    assert np.allclose(model, view_mat(state.eye_wc, target_wc(state)), rtol=1e-6, atol=1e-6)
 
 
 # --------------------------------------------------------------- the contract for the answer sheets
@@ -239,45 +258,62 @@ def test_each_light_changes_the_image_as_its_colour_predicts(server):
     assert lit.sum() > 300 and r > 3 * b and g > 3 * b
 
 
-def _spot_centre(server, keys):
+def _spot_patch(server, keys):
+    """The yellow spot's light alone: its weight per pixel (red + green it adds)."""
     base = _lit(server, "a " + keys)
     img = _lit(server, "a d " + keys)
-    weight = np.clip((img - base)[..., :2].sum(-1) - 40, 0, None).astype(float)
-    rows = np.arange(img.shape[0])[:, None]
-    return (weight * rows).sum() / weight.sum(), weight.sum()
+    return np.clip((img - base)[..., :2].sum(-1) - 40, 0, None).astype(float)
 
 
-def test_the_spot_moves_with_h_and_H(server):
-    middle, w0 = _spot_centre(server, "")
-    higher, w1 = _spot_centre(server, "H " * 6)
-    lower, w2 = _spot_centre(server, "h " * 6)
-    assert min(w0, w1, w2) > 0
-    assert higher < middle - 5 and lower > middle + 5  # rows count downwards
-    # it moves about as far as the spot's aim point on the front disc
+def test_the_spot_stays_on_the_wheel_at_every_height(server):
     s = SceneState()
-    aims = project_dc(s, mc_to_wc(s, [(0, 0.6, geo.DISC_Z_MC), (0, -0.6, geo.DISC_Z_MC)]), W, H)
-    expected = aims[1, 1] - aims[0, 1]
-    assert 0.4 * expected < lower - higher < 1.6 * expected
+    rows, cols = np.mgrid[:H, :W]
+    on_wheel = np.zeros((H, W), bool)
+    for z in (geo.DISC_Z_MC, -geo.DISC_Z_MC):   # within the outline of either disc on screen
+        centre = project_dc(s, mc_to_wc(s, [(0, 0, z)]), W, H)[0]
+        rim = project_dc(s, mc_to_wc(s, [(np.cos(a), np.sin(a), z)
+                                         for a in np.linspace(0, 2 * np.pi, 48)]), W, H)
+        on_wheel |= (np.hypot(cols + 0.5 - centre[0], rows + 0.5 - centre[1])
+                     < np.hypot(*(rim - centre).T).mean())
+    patches, on = {}, {}
+    # the spot's whole range: 20× H goes to the highest (2 mc above the axle), 40× h the lowest
+    for key, presses in (("H", 0), ("H", 6), ("H", 20), ("h", 8), ("h", 40)):
+        weight = _spot_patch(server, f"{key} " * presses)
+        patches[key, presses], on[key, presses] = weight, weight[on_wheel].sum()
+    # a fixed (0, 0, -1) would pass above the wheel after some 16× H: nothing on it
+    assert min(on.values()) > 0.25 * max(on.values()) and min(on.values()) > 3000, on
+    # the height changes what the spot lights (it is aimed, not fixed)
+    assert np.abs(patches["H", 20] - patches["h", 40]).sum() > 0.3 * patches["H", 0].sum()
+    # light 3's direction in GL is the one lights.py computes, towards the centre
+    assert server.call("test_wheel_render:probe_spot_direction", keymap.prepare(
+        s, ["d"] + ["H"] * 20, 0.0)) == pytest.approx(
+        (view_mat(s.eye_wc, target_wc(s))[:3, :3]
+         @ lights(keymap.prepare(s, ["H"] * 20, 0.0))[3].spot_direction).tolist(), abs=1e-5)
 
 
 # --------------------------------------------------------------- glass
-def test_glass_shows_the_spokes_behind_a_disc(server):
+def test_the_discs_are_rings_and_glass_shows_what_lies_behind_them(server):
     state = replace(FRONT, cabins=6)
     w = h = 400
+    # a spoke shows through the ring's hole, opaque or glass
     spoke = [(r, 0.0, geo.SPOKE_Z_MC) for r in np.linspace(0.2, 0.4, 5)]      # spoke at 0°
     gap = [(r * np.cos(np.radians(30)), r * np.sin(np.radians(30)), geo.SPOKE_Z_MC)
            for r in np.linspace(0.2, 0.4, 5)]                                  # between spokes
-    p_spoke = project_dc(state, mc_to_wc(state, spoke), w, h)
-    p_gap = project_dc(state, mc_to_wc(state, gap), w, h)
+    # behind the ring: the connecting cylinder at 0° (a cabin's pivot), and the ring at 30°
+    ring = (geo.DISC_INNER_RADIUS_MC + 1.0) / 2
+    connector = [(geo.PIVOT_RADIUS_MC, dy, geo.DISC_Z_MC) for dy in (-0.01, 0.0, 0.01)]
+    ring_gap = [(ring * np.cos(np.radians(a)), ring * np.sin(np.radians(a)), geo.DISC_Z_MC)
+                for a in (28, 30, 32)]
 
-    def contrast(img):
-        a = np.median([at(img, p) for p in p_spoke], axis=0)
-        b = np.median([at(img, p) for p in p_gap], axis=0)
-        return np.abs(a - b).sum()
+    def contrast(img, a, b):
+        pa, pb = (project_dc(state, mc_to_wc(state, p), w, h) for p in (a, b))
+        return np.abs(np.median([at(img, p) for p in pa], axis=0)
+                      - np.median([at(img, p) for p in pb], axis=0)).sum()
 
     opaque, clear = frame(server, state, "", w, h), frame(server, state, "f", w, h)
-    assert contrast(opaque) < 12, "an opaque disc hides the spokes"
-    assert contrast(clear) > 40, "through the glass the spokes show"
+    assert contrast(opaque, spoke, gap) > 40, "the spokes show through the ring"
+    assert contrast(opaque, connector, ring_gap) < 12, "an opaque ring hides what is behind it"
+    assert contrast(clear, connector, ring_gap) > 25, "through the glass the connector shows"
 
 
 # --------------------------------------------------------------- n and fog
@@ -285,23 +321,75 @@ def _haze(img, mask, fog_colour):
     return np.abs(img[mask] - fog_colour).sum(-1).mean()
 
 
+def probe_fixed_camera(renderer, state, camera_wheels, w, h):
+    """draw_kermis(state) under the app's camera for ``camera_wheels`` wheels, whatever the
+    number ``state`` draws (the app's window widens with the number of wheels)."""
+    import OpenGL.GL as gl
+    import OpenGL.GLU as glu
+
+    camera = replace(state, wheels=camera_wheels)
+    renderer.ctx.resize(w, h)
+    gl.glViewport(0, 0, w, h)
+    gl.glMatrixMode(gl.GL_PROJECTION)
+    gl.glLoadIdentity()
+    name, args = projection_call(camera, w / h)
+    (getattr(glu, name, None) or getattr(gl, name))(*args)
+    gl.glMatrixMode(gl.GL_MODELVIEW)
+    gl.glLoadIdentity()
+    glu.gluLookAt(*camera.eye_wc, *target_wc(camera), 0, 1, 0)
+    gl.glClearColor(*state.background, 1)
+    gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+    renderer.app.kermis.draw_kermis(state)
+    return renderer.ctx.read_rgba()[..., :3].astype(int)
+
+
 def test_n_adds_wheels_and_fog_hazes_the_rear_one(server):
     s = SceneState()
-    one, two, three = (frame(server, s, "n " * k) for k in range(3))
-    for before, after, wheel in ((one, two, 1), (two, three, 2)):
+
+    def fixed(keys, camera_wheels, state=s):
+        return server.call("test_wheel_render:probe_fixed_camera",
+                           keymap.prepare(state, keymap.parse_keys(keys), 0.0), camera_wheels,
+                           W, H)
+
+    camera = replace(s, wheels=3)  # all three seen through one camera
+    frames = [fixed("n " * k, 3) for k in range(3)]
+    for before, after, wheel in ((frames[0], frames[1], 1), (frames[1], frames[2], 2)):
         added = diff_mask(before, after)
-        assert added.sum() > 800
+        assert added.sum() > 300
         rows, cols = np.nonzero(added)
-        centre = project_dc(s, mc_to_wc(s, [(0, -0.3, 0)], wheel), W, H)[0]
+        centre = project_dc(camera, mc_to_wc(camera, [(0, -0.3, 0)], wheel), W, H)[0]
         assert abs(cols.mean() - centre[0]) < 40 and abs(rows.mean() - centre[1]) < 40
+    # the fog, through the app's camera for two wheels
+    one, two = fixed("", 2), fixed("n", 2)
     rear = diff_mask(one, two)
-    front = diff_mask(one, frame(server, replace(s, wheel_angle_deg=30.0))) & ~rear
+    front = diff_mask(one, fixed("", 2, replace(s, wheel_angle_deg=30.0))) & ~rear
     fog_colour = np.round(np.array(s.background) * 255)
     for keys in ("m", "M"):
-        fogged = frame(server, s, "n " + keys)
+        fogged = fixed("n " + keys, 2)
         ratio_rear = _haze(fogged, rear, fog_colour) / _haze(two, rear, fog_colour)
         ratio_front = _haze(fogged, front, fog_colour) / _haze(two, front, fog_colour)
         assert ratio_rear < ratio_front < 1.0, keys
+
+
+@pytest.mark.parametrize("size", [(800, 600), (1200, 400), (400, 1200)])
+def test_three_wheels_in_frame_and_ground_to_the_horizon_at_any_window_shape(server, size):
+    w, h = size
+    s = SceneState()
+    three = keymap.prepare(s, ["n", "n"], 0.0)
+    img = frame(server, three, "", w, h)
+    sky = (img == np.round(np.array(s.background) * 255)).all(-1)
+    # the sky is one band at the top: every column turns from sky to ground at one row,
+    # the same row across the window (the far plane's line on a level ground)
+    first_ground = np.argmin(sky, axis=0)
+    assert sky[:first_ground.min()].all() and not sky[first_ground.max():].any()
+    assert first_ground.max() - first_ground.min() <= 1 + 0.02 * h
+    assert 0.1 * h < np.median(first_ground) < 0.6 * h
+    # each wheel: its box projects inside the window and its pixels are drawn there
+    for wheel in range(3):
+        box = project_dc(three, scene_box_wc(replace(three, wheels=wheel + 1))[8 * wheel:], w, h)
+        assert (box >= 0).all() and (box[:, 0] <= w).all() and (box[:, 1] <= h).all()
+    lone = keymap.prepare(s, [], 0.0)
+    assert diff_mask(img, frame(server, lone, "", w, h)).sum() > 0.02 * w * h
 
 
 # --------------------------------------------------------------- control points
@@ -547,7 +635,7 @@ def test_the_number_of_cabins_follows_z(server, cabins):
     lila = (b > g + 40) & (r > g + 15) & (b > r)
     # a spoke in front of a roof cuts it in two: close gaps of a few pixels first
     closed = lila.copy()
-    for shift in range(1, 4):
+    for shift in range(1, 7):
         for axis in (0, 1):
             closed |= np.roll(lila, shift, axis) | np.roll(lila, -shift, axis)
     roofs = [size for size in components(closed) if size > 40]
@@ -570,8 +658,7 @@ def test_shading_wire_axes_and_projections_change_the_picture(server):
     smooth = frame(server, s)
     assert diff_mask(smooth, frame(server, s, "s")).sum() > 300
     wire = frame(server, s, "l f")
-    sky = smooth[0, 0]
-    assert (wire == sky).all(-1).sum() > (frame(server, s, "f") == sky).all(-1).sum() + 500
+    assert diff_mask(wire, frame(server, s, "f")).sum() > 1500, "lines instead of surfaces"
     axes = frame(server, s, "j")
     x_end = project_dc(s, [(1.5 * s.radius, 0, 0)], W, H)[0]
     red = (axes[..., 0] > 200) & (axes[..., 1] < 60) & (axes[..., 2] < 60)

@@ -11,8 +11,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from viewcalc.wheel import actions, geometry as geo, keymap, textures
-from viewcalc.wheel.camera import project_dc, projection_call, projection_mat, view_mat
-from viewcalc.wheel.lights import lights
+from viewcalc.wheel.camera import (FIT_MARGIN, fit_scale, project_dc, projection_call,
+                                   projection_mat, scene_box_wc, target_wc, view_mat)
+from viewcalc.wheel.lights import lights, spot_direction_mc
 from viewcalc.wheel.materials import MATERIALS, glass, menu_items
 from viewcalc.wheel.state import MAX_WHEELS, TURN_SPEED_DEG_S, SceneState, advance, swing_angle_deg
 from viewcalc.wheel.transforms import (MIRROR_X, apply, cabin_mat, control_points_wc, rotate,
@@ -270,8 +271,12 @@ def test_projection_never_distorts(kind, width, height):
 def test_projection_mat_values():
     s = replace(SceneState(), projection="f")
     left, r, b, t, n, f = projection_call(s, 1.0)[1]
-    assert ((left, r, b, t) == (0.05 - 0.36, 0.05 + 0.36, -0.5, 0.22)
+    assert ((left, r, b, t) == pytest.approx((0.06 - 0.51, 0.06 + 0.51, -0.66, 0.36))
             and left + r != 0 and b + t != 0)
+    three = replace(s, wheels=3)
+    k = fit_scale(three, 1.0)
+    assert k > 1 and projection_call(three, 1.0)[1][:4] == pytest.approx([k * e for e in (
+        0.06 - 0.51, 0.06 + 0.51, -0.66, 0.36)])
     # glFrustum maps the near window's corners to NC (±1, ±1, -1)
     m = projection_mat(s, 1.0)
     for x, y, ncx, ncy in [(left, b, -1, -1), (r, t, 1, 1)]:
@@ -283,9 +288,67 @@ def test_projection_mat_values():
 
 
 def test_project_dc_centre():
-    s = SceneState()
-    col, row = project_dc(s, [(0, 0, 0)], 320, 240)[0]
-    assert (col, row) == pytest.approx((160, 120))  # gluLookAt aims at the origin
+    for wheels in (1, 2, 3):
+        s = replace(SceneState(), wheels=wheels)
+        col, row = project_dc(s, [target_wc(s)], 320, 240)[0]
+        assert (col, row) == pytest.approx((160, 120))  # gluLookAt aims at the target
+    one = target_wc(SceneState())
+    assert one[0] == one[2] == 0 and -0.5 * SceneState().radius < one[1] < 0, "below the axle"
+
+
+def test_the_default_window_is_not_widened():
+    """One wheel in a landscape window: the plain gluPerspective(45°), glOrtho, glFrustum."""
+    for kind in "opf":
+        s = replace(SceneState(), projection=kind)
+        for aspect in (4 / 3, 16 / 9, 3.0):
+            assert fit_scale(s, aspect) == 1.0
+    assert projection_call(SceneState(), 4 / 3)[1][0] == pytest.approx(45.0)
+
+
+@SETTINGS
+@given(st.sampled_from("opf"), st.integers(1, 3), st.integers(100, 2400), st.integers(100, 2400))
+def test_every_wheel_stays_in_frame_at_any_window_shape(kind, wheels, width, height):
+    s = replace(SceneState(), projection=kind, wheels=wheels)
+    pts = project_dc(s, scene_box_wc(s), width, height)
+    # within the margin of the window: every corner of every wheel's box is seen
+    slack = (1 - FIT_MARGIN) / 2 - 1e-9
+    assert (pts[:, 0] >= slack * width).all() and (pts[:, 0] <= (1 - slack) * width).all()
+    assert (pts[:, 1] >= slack * height).all() and (pts[:, 1] <= (1 - slack) * height).all()
+    # and the window is only as wide as needed: some corner touches the margin
+    k = fit_scale(s, width / height)
+    if k > 1:
+        edge = np.minimum(np.minimum(pts[:, 0], width - pts[:, 0]) / width,
+                          np.minimum(pts[:, 1], height - pts[:, 1]) / height)
+        assert edge.min() == pytest.approx(slack, abs=1e-6)
+
+
+def test_the_ground_reaches_past_the_far_plane_with_a_fine_grid_near_the_wheel():
+    from viewcalc.wheel.camera import FAR_VC, GROUND_HALF_MC
+
+    lines = geo.ground_lines_mc(GROUND_HALF_MC)
+    assert lines[0] == -GROUND_HALF_MC and lines[-1] == GROUND_HALF_MC
+    assert np.allclose(lines, -lines[::-1]) and (np.diff(lines) > 0).all()
+    assert GROUND_HALF_MC * SceneState().radius > 2 * FAR_VC  # beyond every far-plane corner
+    steps = np.diff(lines)
+    near = np.abs(lines[1:] + lines[:-1]) / 2 < geo.GROUND_HALF_MC
+    assert steps[near].max() <= geo.GROUND_STEP_MC * 1.01
+    assert len(lines) < 120, "coarse far away"
+    small = geo.ground_lines_mc()
+    assert small[-1] == geo.GROUND_HALF_MC and np.allclose(np.diff(small), np.diff(small)[0])
+
+
+@SETTINGS
+@given(st.integers(-40, 40))
+def test_the_spot_is_aimed_at_the_wheel_from_every_height(presses):
+    s = keymap.prepare(SceneState(), ["H" if presses > 0 else "h"] * abs(presses), 0.0)
+    spot = lights(s)[3]
+    position = np.array(spot.position_mc[:3])
+    direction = np.array(spot.spot_direction)
+    assert np.linalg.norm(direction) == pytest.approx(1.0)
+    # the axis through the spot along its direction passes through the wheel's centre
+    to_centre = -position
+    assert np.allclose(direction, to_centre / np.linalg.norm(to_centre))
+    assert spot_direction_mc((0.0, 0.0, 2.5)) == pytest.approx((0.0, 0.0, -1.0))
 
 
 # ---------------------------------------------------------------- textures

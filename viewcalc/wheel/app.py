@@ -11,7 +11,7 @@ import OpenGL.GLU as glu
 
 from . import keymap
 from .actions import set_material
-from .camera import projection_call
+from .camera import GROUND_HALF_MC, projection_call, target_wc
 from .materials import menu_items
 from .scene import Kermis
 from .state import SceneState, advance
@@ -24,26 +24,30 @@ class WheelApp:
         self.frames = 0
         self._log = log          # a callable for one line per key (--verbose), or None
         self._lang = lang
-        self.kermis = Kermis()   # needs the current context
+        self.kermis = Kermis(ground_half_mc=GROUND_HALF_MC)   # needs the current context
         self._menu = {item_id: (part, choice) for item_id, part, choice in menu_items()}
 
     def on_reshape(self, width: int, height: int) -> None:
         """raam: viewport over the whole window, projection for its aspect (no distortion)."""
         self.size = (width, max(height, 1))
         gl.glViewport(0, 0, width, self.size[1])
+        self._project()
+
+    def _project(self) -> None:
+        """The projection for the window's aspect and the state (the number of wheels)."""
         gl.glMatrixMode(gl.GL_PROJECTION)
         gl.glLoadIdentity()
-        name, args = projection_call(self.state, width / self.size[1])
+        name, args = projection_call(self.state, self.size[0] / self.size[1])
         (getattr(glu, name, None) or getattr(gl, name))(*args)
         gl.glMatrixMode(gl.GL_MODELVIEW)
 
     def on_display(self) -> None:
-        """teken: clear, the eye (gluLookAt at the origin), the kermis."""
+        """teken: clear, the eye (gluLookAt at the middle of the wheels), the kermis."""
         gl.glClearColor(*self.state.background, 1.0)
         gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glLoadIdentity()
-        glu.gluLookAt(*self.state.eye_wc, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0)
+        glu.gluLookAt(*self.state.eye_wc, *target_wc(self.state), 0.0, 1.0, 0.0)
         self.kermis.draw_kermis(self.state)
         self.frames += 1
 
@@ -58,6 +62,7 @@ class WheelApp:
         if entry.action == keymap.QUIT:
             return False
         self.state = keymap.apply_key(self.state, key)
+        self._project()  # n/N: the window fits the wheels
         return True
 
     def on_timer(self, dt_s: float) -> None:

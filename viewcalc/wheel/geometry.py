@@ -24,6 +24,7 @@ import numpy as np
 
 # wheel
 DISC_Z_MC = 0.30            # the two discs at z = ±0.30
+DISC_INNER_RADIUS_MC = 0.86  # the discs are rings (gluDisk with an inner radius): spokes show
 AXLE_RADIUS_MC = 0.06
 AXLE_HALF_LENGTH_MC = 0.55
 PIVOT_RADIUS_MC = 0.92      # connecting cylinders between the discs
@@ -35,8 +36,9 @@ SUPPORT_Z_MC = 0.45
 SUPPORT_FOOT_X_MC = 0.80
 SUPPORT_HALF_WIDTH_MC = 0.045
 GROUND_Y_MC = -1.55
-GROUND_HALF_X_MC = 9.0
-GROUND_Z_RANGE_MC = (-9.0, 5.0)
+GROUND_HALF_MC = 9.0        # the ground around the wheel (the window's reaches the horizon)
+GROUND_STEP_MC = 0.64       # its grid near the wheel, fine enough for the spot's circle
+GROUND_GROWTH = 1.4         # beyond GROUND_HALF_MC each step of the grid 1.4× the previous
 # cabin, relative to its pivot
 ROD_RADIUS_MC = 0.012
 ROOF_BASE_Y_MC = -0.22
@@ -115,6 +117,32 @@ def pivot_mc(angle_deg: float) -> tuple[float, float, float]:
 def wheel_offset_mc(index: int) -> tuple[float, float, float]:
     """Where wheel ``index`` (0 = the first, at the origin) stands (key n)."""
     return tuple(index * s for s in WHEEL_STEP_MC)
+
+
+def wheel_box_mc() -> list[tuple[float, float, float]]:
+    """The 8 corners of the box around one wheel at the origin: discs, cabins (the lowest
+    hangs below the disc), axle ends and the supports' feet on the ground."""
+    x = PIVOT_RADIUS_MC + ROOF_HALF_MC
+    return [(sx * x, y, sz * AXLE_HALF_LENGTH_MC) for sx in (-1, 1)
+            for y in (GROUND_Y_MC, 1.0) for sz in (-1, 1)]
+
+
+def ground_lines_mc(half_mc: float = GROUND_HALF_MC) -> np.ndarray:
+    """The grid lines of the ground (the same along x and z), ascending, from -half to half.
+
+    Evenly GROUND_STEP_MC apart within ±GROUND_HALF_MC, where lights and the spot fall
+    (they are computed per vertex); farther out each step GROUND_GROWTH times the last,
+    so a ground out to the horizon costs a few dozen lines more, not thousands.
+    """
+    inner = min(half_mc, GROUND_HALF_MC)
+    steps = max(1, round(2 * inner / GROUND_STEP_MC))
+    lines = list(np.linspace(0.0, inner, steps // 2 + 1))
+    step = lines[1] - lines[0]
+    while lines[-1] < half_mc:
+        step *= GROUND_GROWTH
+        lines.append(min(lines[-1] + step, half_mc))
+    half = np.array(lines)
+    return np.concatenate([-half[:0:-1], half])
 
 
 def support_beams_mc() -> list[tuple[tuple[float, float, float], tuple[float, float, float]]]:

@@ -43,7 +43,7 @@ MATERIALS: dict[str, dict[str, Material]] = {
 PART_FIELDS = {"kuipje": "tub_material", "stangen": "bar_material", "dak": "roof_material"}
 
 # not in the table: the ground under the wheel
-GROUND = _m((0.30, 0.28, 0.24), (0.55, 0.50, 0.42), (0.05, 0.05, 0.05))
+GROUND = _m((0.50, 0.42, 0.30), (0.55, 0.50, 0.42), (0.05, 0.05, 0.05))
 
 GLASS_ALPHA = 0.3  # the discs with `f`: 30 % disc, 70 % what lies behind (§7.1.2)
 

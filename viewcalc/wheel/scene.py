@@ -53,9 +53,12 @@ class Kermis:
     ``detail`` scales how finely the curved surfaces are evaluated: 1 (the window) puts
     the tub on :data:`TUB_GRID` and samples the roof :data:`NURBS_STEPS` times per unit;
     the answer sheets' pictures, where a cabin is some 20 pixels wide, use half of both.
+    ``ground_half_mc``: how far the ground reaches from the wheel; the window's reaches
+    past its far plane (camera.GROUND_HALF_MC), the sheets' stays around the wheel.
     """
 
-    def __init__(self, detail: float = 1.0):
+    def __init__(self, detail: float = 1.0, ground_half_mc: float = geo.GROUND_HALF_MC):
+        self.ground_half_mc = ground_half_mc
         self._quadric = glu.gluNewQuadric()
         glu.gluQuadricNormals(self._quadric, glu.GLU_SMOOTH)
         glu.gluQuadricTexture(self._quadric, gl.GL_TRUE)
@@ -149,9 +152,10 @@ class Kermis:
         gl.glPopMatrix()
 
     def build_disc(self, wire: bool) -> None:
-        """One disc of the wheel in the plane z = 0, facing +z (gluDisk)."""
+        """One disc of the wheel in the plane z = 0, facing +z: a ring, gluDisk from the inner
+        radius to 1, so the spokes, connecting cylinders and cabins behind it show."""
         self._style(wire)
-        glu.gluDisk(self._quadric, geo.AXLE_RADIUS_MC, 1.0, 48, 3)
+        glu.gluDisk(self._quadric, geo.DISC_INNER_RADIUS_MC, 1.0, 48, 2)
 
     def build_supports(self, wire: bool) -> None:
         """Four slanted square beams (4-sided gluCylinder), cut by a clipping plane (§2.5).
@@ -268,14 +272,12 @@ class Kermis:
         gl.glPopMatrix()
 
     def build_ground(self) -> None:
-        """The ground: a grid of quads (so the spot's circle shows on it), texture repeated."""
-        x0, x1 = -geo.GROUND_HALF_X_MC, geo.GROUND_HALF_X_MC
-        z0, z1 = geo.GROUND_Z_RANGE_MC
-        steps = 28
-        xs, zs = np.linspace(x0, x1, steps + 1), np.linspace(z0, z1, steps + 1)
+        """The ground: a grid of quads (so the spot's circle shows on it), texture repeated;
+        ``ground_half_mc`` in every direction from the wheel (geometry.ground_lines_mc)."""
+        xs = zs = geo.ground_lines_mc(self.ground_half_mc)
         tiles_per_mc = 2.0
         gl.glNormal3f(0, 1, 0)
-        for i in range(steps):
+        for i in range(len(xs) - 1):
             gl.glBegin(gl.GL_QUAD_STRIP)
             for z in zs[::-1]:
                 for x in (xs[i], xs[i + 1]):

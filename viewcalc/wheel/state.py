@@ -13,6 +13,7 @@ SWING_AMPLITUDE_DEG = 12.0  # the cabins swing ±12° when `G` is on
 SWING_FREQUENCY_HZ = 0.5
 MAX_WHEELS = 3
 LIGHT_NAMES = ("ambient", "diffuus", "specular", "spot")
+DEFAULT_EYE_WC = (2.8, 1.6, 6.6)
 
 
 @dataclass(frozen=True)
@@ -24,8 +25,8 @@ class SceneState:
     radius: float = 1.5                       # wc per mc: the wheel's radius in world units
     roof: str = "bspline"                     # "bspline" (full version) or "kegel" (cone)
     projection: str = "p"                     # o: glOrtho, p: gluPerspective, f: glFrustum
-    eye_wc: tuple[float, float, float] = (3.5, 1.5, 8.5)
-    lights: tuple[bool, bool, bool, bool] = (True, True, False, False)
+    eye_wc: tuple[float, float, float] = DEFAULT_EYE_WC
+    lights: tuple[bool, bool, bool, bool] = (True, True, True, False)
     smooth: bool = True
     spot_height_mc: float = 0.0
     spot_cutoff_deg: float = 15.0
