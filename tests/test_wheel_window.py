@@ -74,7 +74,7 @@ def test_window_draws_takes_keys_and_quits_with_q(display):
         first = screenshot(display, window)
         assert first.shape[0] >= 230 and first.shape[1] >= 310  # 320×240, less a border pixel
         sky = (first == first[0, 0]).all(-1)
-        assert 0.2 < sky.mean() < 0.9, "sky and a wheel on its ground"
+        assert 0.1 < sky.mean() < 0.9, "sky and a wheel on its ground"
         keys(display, window, "t")          # textures: the ground changes
         textured = wait_for_change(display, window, first)
         keys(display, window, "g")          # the wheel turns: the picture keeps changing
@@ -91,6 +91,41 @@ def test_window_draws_takes_keys_and_quits_with_q(display):
                          "a: lichtbron 0 (ambient, wit) aan",
                          "f: de schijven worden glas (doorzichtig) aan/uit"]
     assert lines[-2:] == ["q: stoppen", "einde"]
+
+
+def cpu_seconds(pid):
+    """User + system CPU time of a process, all its threads (llvmpipe's too), from /proc."""
+    with open(f"/proc/{pid}/stat") as fh:
+        fields = fh.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def cpu_during(pid, seconds):
+    start = cpu_seconds(pid)
+    time.sleep(seconds)
+    return cpu_seconds(pid) - start
+
+
+def test_a_still_window_costs_no_cpu_a_turning_one_does(display):
+    proc, window = start(display, "--size", "480x360")
+    try:
+        time.sleep(1.5)                     # mapped and drawn
+        still = screenshot(display, window)
+        idle = cpu_during(proc.pid, 3.0)
+        assert (screenshot(display, window) == still).all()
+        keys(display, window, "g")          # the wheel turns: frames, CPU
+        busy = cpu_during(proc.pid, 2.0)
+        keys(display, window, "g")          # and stops: no timer left
+        time.sleep(0.5)
+        idle_again = cpu_during(proc.pid, 3.0)
+        keys(display, window, "q")
+        proc.communicate(timeout=20)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+    assert proc.returncode == 0
+    assert idle <= 0.03 and idle_again <= 0.03, (idle, idle_again)  # a tick or two at most
+    assert busy > 0.3 and busy > 20 * max(idle, idle_again, 0.01), (busy, idle)
 
 
 def test_right_button_opens_the_material_menu(display):

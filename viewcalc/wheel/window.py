@@ -4,16 +4,17 @@ GLUT and OSMesa cannot share a process (PyOpenGL fixes its platform at the
 first import), so this module is only imported by ``viewcalc wheel`` without
 ``--offscreen``.  freeglut's ``glutLeaveMainLoop`` ends the loop on q/Esc or
 when the window is closed, and the program returns normally (exit code 0).
+The timer runs only while something moves (:class:`~.animation.Ticker`, on
+``time.monotonic``); with ``--fps`` it runs always, to measure.
 """
 from __future__ import annotations
 
 import sys
 import time
 
+from .animation import TICK_MS, Ticker
 from .materials import menu_items
 from .state import SceneState
-
-TIMER_MS = 16  # ≈ 60 frames per second
 
 
 def run_window(state: SceneState, *, size=(800, 600), lang: str = "nl", verbose: bool = False,
@@ -41,21 +42,35 @@ def run_window(state: SceneState, *, size=(800, 600), lang: str = "nl", verbose:
                 print(f"fps: {fps_clock['frames'] / elapsed:.1f}", flush=True)
                 fps_clock.update(start=time.perf_counter(), frames=0)
 
+    ticker = Ticker(continuous=show_fps)
+
+    def redraw():
+        """After any input: draw once, and start the timer if something began to move."""
+        if ticker.after_input(app.state, time.monotonic()):
+            glut.glutTimerFunc(TICK_MS, timer, 0)
+        glut.glutPostRedisplay()
+
     def keyboard(key: bytes, x: int, y: int):
         if not app.on_key(key.decode("latin-1")):
             glut.glutLeaveMainLoop()
             return
-        glut.glutPostRedisplay()
+        redraw()
 
     def timer(value: int):
-        app.on_timer(TIMER_MS / 1000.0)
-        glut.glutPostRedisplay()
-        glut.glutTimerFunc(TIMER_MS, timer, value)
+        dt_s = ticker.on_tick(app.state, time.monotonic())
+        if dt_s is not None:
+            app.on_timer(dt_s)
+            glut.glutPostRedisplay()
+            glut.glutTimerFunc(TICK_MS, timer, 0)
 
     def menu(item_id: int) -> int:
         app.on_menu(item_id)
-        glut.glutPostRedisplay()
+        redraw()
         return 0
+
+    def reshape(width: int, height: int):
+        app.on_reshape(width, height)
+        redraw()
 
     # §2.6.2: submenus first (bottom-up), then the main menu on the right button
     submenus = {}
@@ -70,9 +85,8 @@ def run_window(state: SceneState, *, size=(800, 600), lang: str = "nl", verbose:
     glut.glutAttachMenu(glut.GLUT_RIGHT_BUTTON)
 
     glut.glutDisplayFunc(display)
-    glut.glutReshapeFunc(app.on_reshape)
+    glut.glutReshapeFunc(reshape)
     glut.glutKeyboardFunc(keyboard)
-    glut.glutTimerFunc(TIMER_MS, timer, 1)
     glut.glutMainLoop()
     if verbose:
         print("einde" if lang == "nl" else "end", flush=True)
