@@ -1,56 +1,120 @@
-"""Frames per second of the Ferris wheel on OSMesa/llvmpipe (issue 6's performance target).
+"""CPU time per frame and frames per second of the Ferris wheel on OSMesa/llvmpipe.
 
-Target: >= 60 frames/s at 800×600 with two wheels of 8 cabins, textures and all
-four lights on (the wheel turning, so every frame changes its transforms).
-Then how it scales with the number of wheels and cabins.  Each figure is the
-best of three timed runs of ``--seconds`` (default 1) after a warm-up frame, since
-other processes on the 2 cores disturb single runs; the surfaces are compiled
-into display lists once, before timing.
+Each scene is drawn as the window draws it while the wheel turns (``on_timer`` with
+1/60 s, ``on_display``, ``glFinish``) for ``--seconds``, in a frame server (a process of
+its own, :class:`viewcalc.wheel.offscreen.FrameServer`).  CPU time is that process's
+own, every thread included (``time.process_time``: llvmpipe's rasteriser threads count
+too); it is the figure that counts on a shared machine, where frames per second
+depend on what else runs.  With ``--against DIR`` the same frames are also drawn by
+the viewcalc in DIR (e.g. ``git worktree add ../base 1c889f0``: the code before
+issue 12), in a second server, round by round in turn with this one, and the ratio
+this/DIR of the medians is printed.  The display lists are compiled before timing.
 
-    .venv/bin/python benchmarks/bench_wheel.py [--seconds 2]
+    .venv/bin/python benchmarks/bench_wheel.py [--against ../wt-wheel-base] [--rounds 5]
+
+Exit status 1 when, against DIR, the main scene's CPU per frame is more than half
+of DIR's (issue 12's target).
 """
 from __future__ import annotations
 
 import argparse
 import os
+import statistics
 import sys
-from dataclasses import replace
+import time
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), ".."))
 
-from viewcalc.wheel import keymap  # noqa: E402
 from viewcalc.wheel.offscreen import FrameServer  # noqa: E402
-from viewcalc.wheel.state import SceneState  # noqa: E402
 
-TARGET_FPS = 60.0
+TARGET_RATIO = 0.5
+# (label, keys, wheels, cabins, width, height); the first is the README's figure
+SCENES = (
+    ("2 wheels x 8 cabins, 800x600, textures, 4 lights", "a b c d t g", 2, 8, 800, 600),
+    ("1 wheel x 6 cabins, 800x600, the defaults turning", "g", 1, 6, 800, 600),
+    ("3 wheels x 16 cabins, 800x600, textures, 4 lights", "a b c d t g", 3, 16, 800, 600),
+    ("2 x 8, glass and fog", "a b c d t g f m", 2, 8, 800, 600),
+    ("2 x 8, 320x240", "a b c d t g", 2, 8, 320, 240),
+)
+
+
+def timed_frames(renderer, keys, wheels, cabins, width, height, seconds):
+    """In the server: ``(frames, CPU s, wall s)`` of frames drawn for ``seconds``.
+
+    Only what every version of the wheel has is used (keymap.prepare, SceneState's fields,
+    the app's on_timer and on_display), so one probe times both.
+    """
+    from dataclasses import replace
+
+    import OpenGL.GL as gl
+
+    from viewcalc.wheel import keymap
+    from viewcalc.wheel.state import SceneState
+
+    state = replace(keymap.prepare(SceneState(), keys.split(), 0.0), wheels=wheels,
+                    cabins=cabins)
+    renderer.frame(state, width, height)      # lists, textures and shaders made here
+    gl.glFinish()
+    frames, cpu0, wall0 = 0, time.process_time(), time.perf_counter()
+    while time.perf_counter() - wall0 < seconds:
+        renderer.app.on_timer(1 / 60)
+        renderer.app.on_display()
+        gl.glFinish()
+        frames += 1
+    return frames, time.process_time() - cpu0, time.perf_counter() - wall0
+
+
+def where_viewcalc(renderer):
+    import viewcalc
+
+    return os.path.dirname(os.path.dirname(os.path.abspath(viewcalc.__file__)))
 
 
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--seconds", type=float, default=1.0)
+    parser.add_argument("--seconds", type=float, default=1.5, help="per scene and round")
+    parser.add_argument("--rounds", type=int, default=5)
+    parser.add_argument("--against", metavar="DIR", help="a checkout to compare with")
     args = parser.parse_args()
-    full = keymap.prepare(SceneState(), keymap.parse_keys("a b c d t g"), 0.0)
-    with FrameServer() as server:
-        def best(state, width=800, height=600):
-            return max(server.fps(state, width, height, args.seconds) for _ in range(3))
-
-        fps = best(replace(full, wheels=2, cabins=8))
-        verdict = "ok" if fps >= TARGET_FPS else "BELOW TARGET"
-        print(f"800x600, 2 wheels x 8 cabins, textures, 4 lights: {fps:.1f} frames/s "
-              f"(target {TARGET_FPS:.0f}: {verdict})")
-        print("\nscaling at 800x600 (frames/s):")
-        print("cabins" + "".join(f"{w} wheel(s)".rjust(12) for w in (1, 2, 3)))
-        for cabins in (4, 8, 16, 32):
-            row = [best(replace(full, wheels=w, cabins=cabins))
-                   for w in (1, 2, 3)]
-            print(f"{cabins:6d}" + "".join(f"{v:12.1f}" for v in row))
-        plain = replace(full, wheels=2, cabins=8, textures=False, lights=(True, True, False, False))
-        print(f"\n2 x 8 without textures, 2 lights: {best(plain):.1f}")
-        glass_fog = keymap.prepare(replace(full, wheels=2, cabins=8), ["f", "m"], 0.0)
-        print(f"2 x 8 with glass and fog too:      {best(glass_fog):.1f}")
-        print("320x240, 2 x 8, full:              "
-              f"{best(replace(full, wheels=2, cabins=8), 320, 240):.1f}")
-    return 0 if fps >= TARGET_FPS else 1
+    servers = {"this": FrameServer()}
+    if args.against:
+        servers["against"] = FrameServer(os.path.abspath(args.against))
+    try:
+        for name, server in servers.items():
+            print(f"{name}: viewcalc from {server.call('bench_wheel:where_viewcalc')}")
+        print(f"LP_NUM_THREADS={os.environ.get('LP_NUM_THREADS', '(unset)')}, "
+              f"{os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f}; "
+              f"median of {args.rounds} rounds of {args.seconds:g} s each\n")
+        head = f"{'scene':52}" + "".join(f"{n + ' ms CPU/frame':>24}{'frames/s':>10}"
+                                         for n in servers)
+        print(head + ("   CPU ratio" if args.against else ""))
+        ratios = {}
+        for label, *scene in SCENES:
+            runs = {name: [] for name in servers}
+            for _ in range(args.rounds):
+                for name, server in servers.items():  # in turn: the same load for both
+                    runs[name].append(server.call("bench_wheel:timed_frames", *scene,
+                                                  args.seconds))
+            line = f"{label:52}"
+            cpu_ms = {}
+            for name, results in runs.items():
+                cpu_ms[name] = statistics.median(1000 * cpu / n for n, cpu, _ in results)
+                fps = statistics.median(n / wall for n, _, wall in results)
+                line += f"{cpu_ms[name]:24.1f}{fps:10.1f}"
+            if args.against:
+                ratios[label] = cpu_ms["this"] / cpu_ms["against"]
+                line += f"{ratios[label]:12.2f}"
+            print(line, flush=True)
+    finally:
+        for server in servers.values():
+            server.close()
+    if not args.against:
+        return 0
+    main_ratio = ratios[SCENES[0][0]]
+    verdict = "ok" if main_ratio <= TARGET_RATIO else "ABOVE TARGET"
+    print(f"\nCPU per frame, main scene: {main_ratio:.2f}x of {args.against} "
+          f"(target <= {TARGET_RATIO}: {verdict})")
+    return 0 if main_ratio <= TARGET_RATIO else 1
 
 
 if __name__ == "__main__":

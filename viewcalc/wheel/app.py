@@ -6,6 +6,8 @@
 """
 from __future__ import annotations
 
+from dataclasses import replace
+
 import OpenGL.GL as gl
 import OpenGL.GLU as glu
 
@@ -13,8 +15,9 @@ from . import keymap
 from .actions import set_material
 from .camera import GROUND_HALF_MC, projection_call, target_wc
 from .materials import menu_items
-from .scene import Kermis
+from .scene import MOVING, STILL, Kermis
 from .state import SceneState, advance
+from .still import StillLayer
 
 
 class WheelApp:
@@ -26,6 +29,7 @@ class WheelApp:
         self._lang = lang
         self.kermis = Kermis(ground_half_mc=GROUND_HALF_MC)   # needs the current context
         self._menu = {item_id: (part, choice) for item_id, part, choice in menu_items()}
+        self.still = StillLayer()
 
     def on_reshape(self, width: int, height: int) -> None:
         """raam: viewport over the whole window, projection for its aspect (no distortion)."""
@@ -42,14 +46,24 @@ class WheelApp:
         gl.glMatrixMode(gl.GL_MODELVIEW)
 
     def on_display(self) -> None:
-        """teken: clear, the eye (gluLookAt at the middle of the wheels), the kermis."""
-        gl.glClearColor(*self.state.background, 1.0)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        """teken: the eye (gluLookAt at the middle of the wheels), the kermis: its still part
+        from the still layer (drawn again only when more than the wheel's angle and the
+        swing changed), the moving part over it."""
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glLoadIdentity()
         glu.gluLookAt(*self.state.eye_wc, *target_wc(self.state), 0.0, 1.0, 0.0)
-        self.kermis.draw_kermis(self.state)
+        state = self.state
+        still_key = replace(state, wheel_angle_deg=0.0, swing_time_s=0.0)
+        if self.still.draw(still_key, self.size, lambda: self._clear_and_draw(state, (STILL,))):
+            self.kermis.draw_kermis(state, (MOVING,))
+        else:
+            self._clear_and_draw(state, (STILL, MOVING))
         self.frames += 1
+
+    def _clear_and_draw(self, state: SceneState, parts: tuple[str, ...]) -> None:
+        gl.glClearColor(*state.background, 1.0)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        self.kermis.draw_kermis(state, parts)
 
     def on_key(self, key: str) -> bool:
         """toets: apply the key's action; False means quit, unknown keys are ignored."""
@@ -77,4 +91,5 @@ class WheelApp:
         self.state = set_material(self.state, part, choice)
 
     def close(self) -> None:
+        self.still.delete()
         self.kermis.delete()

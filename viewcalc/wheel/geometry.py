@@ -38,7 +38,6 @@ SUPPORT_HALF_WIDTH_MC = 0.045
 GROUND_Y_MC = -1.55
 GROUND_HALF_MC = 9.0        # the ground around the wheel (the window's reaches the horizon)
 GROUND_STEP_MC = 0.64       # its grid near the wheel, fine enough for the spot's circle
-GROUND_GROWTH = 1.4         # beyond GROUND_HALF_MC each step of the grid 1.4× the previous
 # cabin, relative to its pivot
 ROD_RADIUS_MC = 0.012
 ROOF_BASE_Y_MC = -0.22
@@ -130,19 +129,15 @@ def wheel_box_mc() -> list[tuple[float, float, float]]:
 def ground_lines_mc(half_mc: float = GROUND_HALF_MC) -> np.ndarray:
     """The grid lines of the ground (the same along x and z), ascending, from -half to half.
 
-    Evenly GROUND_STEP_MC apart within ±GROUND_HALF_MC, where lights and the spot fall
-    (they are computed per vertex); farther out each step GROUND_GROWTH times the last,
-    so a ground out to the horizon costs a few dozen lines more, not thousands.
+    GROUND_STEP_MC apart within ±GROUND_HALF_MC, where the lights and the spot fall (they
+    are computed per vertex); a ground that reaches farther (to the horizon) has one more
+    line on each side, at ±half: long quads out there cost next to nothing to draw.
     """
     inner = min(half_mc, GROUND_HALF_MC)
-    steps = max(1, round(2 * inner / GROUND_STEP_MC))
-    lines = list(np.linspace(0.0, inner, steps // 2 + 1))
-    step = lines[1] - lines[0]
-    while lines[-1] < half_mc:
-        step *= GROUND_GROWTH
-        lines.append(min(lines[-1] + step, half_mc))
-    half = np.array(lines)
-    return np.concatenate([-half[:0:-1], half])
+    lines = np.linspace(-inner, inner, max(1, round(2 * inner / GROUND_STEP_MC)) + 1)
+    if half_mc > inner:
+        lines = np.concatenate([[-half_mc], lines, [half_mc]])
+    return lines
 
 
 def support_beams_mc() -> list[tuple[tuple[float, float, float], tuple[float, float, float]]]:

@@ -4,10 +4,13 @@ In its default mode (``GLU_NURBS_RENDERER``) GLU draws a NURBS surface with GL
 evaluators: ``glMap2f`` and ``glEvalMesh2`` for every Bézier patch.  Compiled into
 a display list those stay evaluator commands, which Mesa evaluates again at every
 ``glCallList``.  In ``GLU_NURBS_TESSELLATOR`` mode GLU evaluates the surface
-itself and hands each primitive to callbacks; the callbacks of
-:class:`NurbsTessellator` issue ``glBegin``/``glTexCoord2f``/``glNormal3fv``/
-``glVertex3fv``/``glEnd``, so a display list compiled around ``gluBeginSurface`` …
-``gluEndSurface`` records the evaluated vertices once.
+itself and hands each primitive to callbacks; :class:`NurbsTessellator` keeps
+them, and :meth:`NurbsTessellator.flush` draws them with ``glBegin``/
+``glTexCoord2f``/``glNormal3f``/``glVertex3f``/``glEnd``, so a display list compiled
+around ``gluBeginSurface`` … ``gluEndSurface``, ``flush()`` records the evaluated
+vertices once.  The flush joins GLU's many short strips into one primitive (quad
+strips into GL_QUADS, triangle strips and fans into GL_TRIANGLES, same vertices and
+winding): llvmpipe's cost per frame grows with the number of primitives.
 
 What SGI's libGLU (Mesa's libGLU 9.0) delivers in this mode, per vertex and in
 this order: the texture coordinate (from a ``GL_MAP2_TEXTURE_COORD_2`` surface),
@@ -26,7 +29,7 @@ import OpenGL.GLU as glu
 
 
 class NurbsTessellator:
-    """A GLU NURBS object in tessellator mode whose callbacks draw in immediate mode.
+    """A GLU NURBS object in tessellator mode whose primitives :meth:`flush` draws.
 
     Sampling is in parameter space (``GLU_DOMAIN_DISTANCE``: ``u_step``, ``v_step``
     points per unit of u and v), so the tessellation does not depend on the
@@ -39,6 +42,10 @@ class NurbsTessellator:
         self.nurb = glu.gluNewNurbsRenderer()
         self.calls: Counter[str] = Counter()
         self._errors: list[int] = []
+        self._joined: dict[int, list] = {gl.GL_QUADS: [], gl.GL_TRIANGLES: []}
+        self._others: list[tuple[int, list]] = []
+        self._primitive, self._vertices = None, []
+        self._st, self._n = (0.0, 0.0), (0.0, 0.0, 1.0)
         glu.gluNurbsProperty(self.nurb, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
         glu.gluNurbsProperty(self.nurb, glu.GLU_SAMPLING_METHOD, glu.GLU_DOMAIN_DISTANCE)
         glu.gluNurbsProperty(self.nurb, glu.GLU_U_STEP, u_step)
@@ -53,24 +60,51 @@ class NurbsTessellator:
 
     def _begin(self, primitive: int) -> None:
         self.calls["begin"] += 1
-        gl.glBegin(primitive)
+        self._primitive, self._vertices = primitive, []
 
     def _texcoord(self, st) -> None:
         # PyOpenGL passes a bare float pointer here (GLU does not say how many)
         self.calls["texcoord"] += 1
-        gl.glTexCoord2f(st[0], st[1])
+        self._st = (st[0], st[1])
 
     def _normal(self, n) -> None:
         self.calls["normal"] += 1
-        gl.glNormal3fv(n)
+        self._n = (n[0], n[1], n[2])
 
     def _vertex(self, p) -> None:
         self.calls["vertex"] += 1
-        gl.glVertex3fv(p)
+        self._vertices.append((self._st, self._n, (p[0], p[1], p[2])))
 
     def _end(self) -> None:
         self.calls["end"] += 1
-        gl.glEnd()
+        v, kind = self._vertices, self._primitive
+        if kind == gl.GL_QUAD_STRIP:      # quad k: 2k, 2k+1, 2k+3, 2k+2
+            self._joined[gl.GL_QUADS] += [v[i] for k in range(0, len(v) - 3, 2)
+                                           for i in (k, k + 1, k + 3, k + 2)]
+        elif kind == gl.GL_TRIANGLE_STRIP:  # every other triangle turned to keep the winding
+            self._joined[gl.GL_TRIANGLES] += [v[i] for k in range(len(v) - 2)
+                                               for i in ((k, k + 1, k + 2) if k % 2 == 0
+                                                         else (k + 1, k, k + 2))]
+        elif kind == gl.GL_TRIANGLE_FAN:
+            self._joined[gl.GL_TRIANGLES] += [v[i] for k in range(1, len(v) - 1)
+                                               for i in (0, k, k + 1)]
+        else:
+            self._others.append((kind, v))
+
+    def flush(self) -> None:
+        """Draw what GLU delivered since the last flush: the quads as one primitive, the
+        triangles as one, anything else as it came."""
+        for kind, vertices in [*self._joined.items(), *self._others]:
+            if not vertices:
+                continue
+            gl.glBegin(kind)
+            for st, n, p in vertices:
+                gl.glTexCoord2f(*st)
+                gl.glNormal3f(*n)
+                gl.glVertex3f(*p)
+            gl.glEnd()
+        self._joined = {gl.GL_QUADS: [], gl.GL_TRIANGLES: []}
+        self._others = []
 
     def check(self) -> None:
         """Raise if GLU reported an error for the surfaces so far (callbacks cannot raise)."""

@@ -125,14 +125,17 @@ class FrameServer:
     """A process holding one offscreen Renderer: ``server.frame(state, w, h)``, ``.fps``, ``.call``.
 
     A plain subprocess (``python -c``), so it needs no ``__main__`` guard in the
-    caller and never imports OpenGL into the caller's process.
+    caller and never imports OpenGL into the caller's process.  ``code_root``: run the
+    viewcalc found there instead (a checkout of another commit, for a benchmark).
     """
 
-    def __init__(self):
-        env = dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p))
+    def __init__(self, code_root: str | None = None):
+        path = ([code_root] if code_root else []) + [p for p in sys.path if p]
+        env = dict(os.environ, PYTHONPATH=os.pathsep.join(path))
         self._proc = subprocess.Popen(
             [sys.executable, "-c", "from viewcalc.wheel.offscreen import serve; serve()"],
-            stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env)
+            stdin=subprocess.PIPE, stdout=subprocess.PIPE, env=env,
+            cwd=code_root)  # `python -c` looks in its working directory first
 
     def call(self, target: str, *args):
         """Run ``target`` (a Renderer method or ``"module:function"``) in the server."""

@@ -5,8 +5,9 @@ context that is current when it is made; each style, filled or wire, the
 first time it is drawn) and :meth:`Kermis.draw_kermis` draws the whole scene
 into the current context for a :class:`~.state.SceneState`.
 GLU tessellates the roof while its list is compiled (:mod:`.nurbs`), so the list
-holds plain vertices; the tub's list holds the evaluator commands themselves
-(``glMap2f``, ``glEvalMesh2``), which Mesa evaluates at every ``glCallList``.
+holds plain vertices; so does the tub's, evaluated once by :mod:`.bezier` exactly as
+``glEvalMesh2`` would; with key k (the control points) the tub is drawn by the
+evaluator itself (``glMap2f``, ``glEvalMesh2``), which Mesa evaluates at every frame.
 
 Contract of ``draw_kermis`` (used by the answer sheets, issue 4):
 
@@ -36,15 +37,17 @@ from . import geometry as geo
 from . import materials as mat
 from . import textures
 from .lights import GLOBAL_AMBIENT, lights
+from .bezier import surface_grid
 from .nurbs import NurbsTessellator
 from .state import SceneState, swing_angle_deg
 from .transforms import MIRROR_X, apply, roof_quarter_local, tub_half_local
 
-TUB_GRID = (8, 16)          # glMapGrid2f: 8 steps across (u, 4 points), 16 along (v, 6 points)
-NURBS_STEPS = 8.0           # GLU_U_STEP/GLU_V_STEP per unit of parameter: 8×8 quads a quarter
+TUB_GRID = (4, 8)           # glMapGrid2f: 4 steps across (u, 4 points), 8 along (v, 6 points)
+NURBS_STEPS = 4.0           # GLU_U_STEP/GLU_V_STEP per unit of parameter: 4×4 quads a quarter
 SLICES = 16
 CONTROL_POINT_COLOURS = {"kuipje": (1.0, 0.0, 1.0), "dak": (0.0, 1.0, 1.0)}  # magenta, cyan
 FOG_FRONT_FACTOR = 0.75     # exponential fog: f = 0.75 at the front wheel's centre
+STILL, MOVING = "still", "moving"  # the parts of draw_kermis
 
 
 class Kermis:
@@ -85,6 +88,8 @@ class Kermis:
                                 ("tub", self.build_tub), ("bspline", self.build_roof),
                                 ("kegel", self.build_cone_roof)):
                 self._compile((name, wire), build, wire)
+        if state.control_points and ("tub_eval", wire) not in self._lists:
+            self._compile(("tub_eval", wire), self.build_tub, wire, True)
         if state.textures and not self._textures:
             self._textures = dict(zip(("kuipje", "dak", "grond"), gl.glGenTextures(3)))
             for name, texels in (("kuipje", textures.tub_stripes()),
@@ -192,7 +197,7 @@ class Kermis:
                         6, 1)
         gl.glPopMatrix()
 
-    def build_tub(self, wire: bool) -> None:
+    def build_tub(self, wire: bool, evaluator: bool = False) -> None:
         """The tub (kuipje): one Bézier surface (§8.5.2) and its mirror image.
 
         ``glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 6, points)``: u runs
@@ -200,16 +205,21 @@ class Kermis:
         texture coordinates come from a second, bilinear map.  Placed by
         T(0, rim, 0)·R_y(90°)·S(w, d, l) (transforms.tub_half_local); the mirror
         S(-1, 1, 1) reverses the winding, hence glFrontFace(GL_CW) for that half.
+
+        With ``evaluator`` the list holds ``glEvalMesh2`` itself, which Mesa evaluates at
+        every frame (drawn with key k, beside the control points); without, the same
+        vertices as plain quad strips, evaluated once (:func:`.bezier.surface_grid`).
         """
-        points = np.ascontiguousarray(geo.tub_control_points(), dtype=np.float32)
-        texcoords = np.array([[[0, 0], [1, 0]], [[0, 1], [1, 1]]], dtype=np.float32)
-        _glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 6, points)
-        _glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 2, 2, 0, 1, 4, 2, texcoords)
-        gl.glEnable(gl.GL_MAP2_VERTEX_3)
-        gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
         nu, nv = self.tub_grid
-        gl.glMapGrid2f(nu, 0.0, 1.0, nv, 0.0, 1.0)
-        mode = gl.GL_LINE if wire else gl.GL_FILL
+        if evaluator:
+            points = np.ascontiguousarray(geo.tub_control_points(), dtype=np.float32)
+            texcoords = np.array([[[0, 0], [1, 0]], [[0, 1], [1, 1]]], dtype=np.float32)
+            _glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 6, points)
+            _glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 2, 2, 0, 1, 4, 2, texcoords)
+            gl.glEnable(gl.GL_MAP2_VERTEX_3)
+            gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
+            gl.glMapGrid2f(nu, 0.0, 1.0, nv, 0.0, 1.0)
+        mesh = None if evaluator else surface_grid(geo.tub_control_points(), nu, nv)
         for mirror in (False, True):
             gl.glPushMatrix()
             if mirror:
@@ -218,11 +228,40 @@ class Kermis:
             gl.glTranslatef(0, geo.TUB_RIM_Y_MC, 0)
             gl.glRotatef(90, 0, 1, 0)
             gl.glScalef(geo.TUB_HALF_WIDTH_MC, geo.TUB_DEPTH_MC, geo.TUB_HALF_LENGTH_MC)
-            gl.glEvalMesh2(mode, 0, nu, 0, nv)
+            if evaluator:
+                gl.glEvalMesh2(gl.GL_LINE if wire else gl.GL_FILL, 0, nu, 0, nv)
+            else:
+                self._mesh(*mesh, wire)
             gl.glFrontFace(gl.GL_CCW)
             gl.glPopMatrix()
-        gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
-        gl.glDisable(gl.GL_MAP2_VERTEX_3)
+        if evaluator:
+            gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
+            gl.glDisable(gl.GL_MAP2_VERTEX_3)
+
+    @staticmethod
+    def _mesh(position: np.ndarray, normal: np.ndarray, st: np.ndarray, wire: bool) -> None:
+        """A grid [j][i] as glEvalMesh2 draws it, as one primitive (llvmpipe pays per
+        primitive): GL_FILL the quads [j, i], [j+1, i], [j+1, i+1], [j, i+1], those of
+        glEvalMesh2's quad strips with their winding; GL_LINE every edge along the rows and
+        the columns."""
+        rows, cols = position.shape[:2]
+        if wire:
+            j, i = np.mgrid[:rows, :cols - 1]
+            along_rows = np.stack([(j, i), (j, i + 1)], -1).reshape(2, -1, 2)
+            j, i = np.mgrid[:rows - 1, :cols]
+            along_cols = np.stack([(j, i), (j + 1, i)], -1).reshape(2, -1, 2)
+            corners = np.concatenate([along_rows, along_cols], axis=1).transpose(1, 2, 0)
+            gl.glBegin(gl.GL_LINES)
+        else:
+            j, i = np.mgrid[:rows - 1, :cols - 1]
+            corners = np.stack([(j, i), (j + 1, i), (j + 1, i + 1), (j, i + 1)],
+                               -1).reshape(2, -1, 4).transpose(1, 2, 0)
+            gl.glBegin(gl.GL_QUADS)
+        for j, i in corners.reshape(-1, 2):
+            gl.glTexCoord2f(*st[j, i])
+            gl.glNormal3f(*normal[j, i])
+            gl.glVertex3f(*position[j, i])
+        gl.glEnd()
 
     def build_roof(self, wire: bool) -> None:
         """The roof (dak): a quarter B-spline of order 4 on C×C points (§8.5.3), four times.
@@ -231,7 +270,7 @@ class Kermis:
         GL_MAP2_VERTEX_3), preceded by a bilinear GL_MAP2_TEXTURE_COORD_2 surface;
         each quarter is the previous one turned 90° about y.  GLU tessellates
         here, once (:mod:`.nurbs`): the display list holds plain vertices with
-        their normals and texture coordinates.  The outline (key l) is
+        their normals and texture coordinates, one GL_QUADS per quarter.  The outline (key l) is
         glPolygonMode(GL_LINE), which GLU_OUTLINE_POLYGON would set in GLU's
         rendering mode.
         """
@@ -254,6 +293,7 @@ class Kermis:
             _gluNurbsSurface(nurb, c + 4, knots, c + 4, knots, 3 * c, 3, points,
                              4, 4, gl.GL_MAP2_VERTEX_3)
             glu.gluEndSurface(nurb)
+            self.roof_tessellator.flush()  # the quarter's vertices, in its matrix
             gl.glPopMatrix()
         gl.glPopAttrib()
         self.roof_tessellator.check()
@@ -337,9 +377,14 @@ class Kermis:
             gl.glPopMatrix()
 
     # ------------------------------------------------------------- drawing
-    def draw_kermis(self, state: SceneState) -> None:
-        """Draw the whole scene for ``state`` into the current context (see the module's
-        contract)."""
+    def draw_kermis(self, state: SceneState, parts: tuple[str, ...] = (STILL, MOVING)) -> None:
+        """Draw the scene for ``state`` into the current context (see the module's contract).
+
+        ``parts``: STILL is what stays put while the wheel turns and the cabins swing (the
+        axes, the ground, the supports, opaque discs), MOVING the rest (the turning frame,
+        the cabins, glass discs — blended after everything opaque —, the control points);
+        both by default.  The window keeps STILL in a layer of its own (:mod:`.still`).
+        """
         self._prepare(state)
         gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
         gl.glMatrixMode(gl.GL_MODELVIEW)
@@ -348,22 +393,26 @@ class Kermis:
         gl.glScalef(state.radius, state.radius, state.radius)
         self._enable(state)
         self.set_lights(state)
-        if state.axes:
+        still, moving = STILL in parts, MOVING in parts
+        if still and state.axes:
             self.draw_axes(state)
         self.set_fog(state, view_mat)
-        self.draw_ground(state)
+        if still:
+            self.draw_ground(state)
         for wheel in range(state.wheels):
             gl.glPushMatrix()
             gl.glTranslatef(*geo.wheel_offset_mc(wheel))
-            self.draw_supports(state)
-            self.draw_wheel(state)
-            self.draw_cabins(state)
-            if not state.glass:
-                self.draw_discs(state)
+            if still:
+                self.draw_supports(state)
+                if not state.glass:
+                    self.draw_discs(state)
+            if moving:
+                self.draw_wheel(state)
+                self.draw_cabins(state)
             gl.glPopMatrix()
-        if state.glass:
+        if moving and state.glass:
             self.draw_glass(state, view_mat)
-        if state.control_points:
+        if moving and state.control_points:
             self.draw_control_points(state)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glPopMatrix()
@@ -549,7 +598,8 @@ class Kermis:
         self._each_cabin(state, self._lists[("rod", state.wire)])
         self.set_material(mat.MATERIALS["kuipje"][state.tub_material], state.shininess)
         self._texture(state, "kuipje")
-        self._each_cabin(state, self._lists[("tub", state.wire)])
+        tub = "tub_eval" if state.control_points else "tub"  # k: the evaluator, as taught
+        self._each_cabin(state, self._lists[(tub, state.wire)])
         self.set_material(mat.MATERIALS["dak"][state.roof_material], state.shininess)
         self._texture(state, "dak")
         self._each_cabin(state, self._lists[(state.roof, state.wire)])
