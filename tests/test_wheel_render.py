@@ -137,6 +137,61 @@ def probe_spot_direction(renderer, state):
     return (d / np.linalg.norm(d)).tolist()
 
 
+def probe_tub_both_ways(renderer, wire, w, h):
+    """One cabin's tub, close up, lit and textured: drawn from the list of plain vertices
+    (bezier.surface_grid) and from the evaluator's list (glMap2f, glEvalMesh2)."""
+    import OpenGL.GL as gl
+    import OpenGL.GLU as glu
+
+    kermis = renderer.app.kermis
+    state = keymap.prepare(SceneState(), ["t", "c"] + (["l"] if wire else []) + ["k"], 0.0)
+    kermis._prepare(state)                 # both lists, and the textures
+    images = []
+    for name in ("tub", "tub_eval"):
+        renderer.ctx.resize(w, h)
+        gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
+        gl.glViewport(0, 0, w, h)
+        gl.glMatrixMode(gl.GL_PROJECTION)
+        gl.glLoadIdentity()
+        glu.gluPerspective(30, w / h, 0.1, 10)
+        gl.glMatrixMode(gl.GL_MODELVIEW)
+        gl.glLoadIdentity()
+        glu.gluLookAt(0.5, 0.1, 0.6, 0, geo.TUB_RIM_Y_MC - 0.08, 0, 0, 1, 0)
+        gl.glClearColor(1, 1, 1, 1)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        kermis._enable(state)
+        kermis.set_lights(state)
+        kermis.set_material(geo_material(state), state.shininess)
+        kermis._texture(state, "kuipje")
+        gl.glCallList(kermis._lists[(name, wire)])
+        gl.glPopAttrib()
+        images.append(renderer.ctx.read_rgba()[..., :3].astype(int))
+    return images
+
+
+def geo_material(state):
+    from viewcalc.wheel.materials import MATERIALS
+
+    return MATERIALS["kuipje"][state.tub_material]
+
+
+def probe_still_layer(renderer, states, w, h):
+    """Frames through the app (still layer on) against whole frames drawn without the layer,
+    and how often the layer was drawn again."""
+    layer, drawn = renderer.app.still, []
+    draw = layer.draw
+
+    def counting(key, size, draw_still):
+        return draw(key, size, lambda: (drawn.append(key), draw_still()))
+
+    layer.draw = counting
+    layered = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
+    layer.draw = lambda *args: False
+    whole = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
+    layer.draw = draw
+    return layered, whole, len(drawn), layer.usable
+
+
 def probe_menu(renderer, item_ids, w, h):
     """Choose menu items through the app's menu callback, then draw."""
     renderer.app.state = SceneState()
@@ -624,6 +679,45 @@ def test_a_surface_glu_rejects_raises_with_glus_message(server):
     message, calls = server.call("test_wheel_render:probe_glu_error")
     assert message is not None and message.startswith("GLU NURBS: ") and "knot" in message
     assert calls == {}
+
+
+# --------------------------------------------------------------- the tub, both ways
+@pytest.mark.parametrize("wire", [False, True])
+def test_the_tub_drawn_from_plain_vertices_is_the_evaluators(server, wire):
+    plain, evaluator = server.call("test_wheel_render:probe_tub_both_ways", wire, 240, 180)
+    drawn = (evaluator != 255).any(-1)
+    assert drawn.mean() > (0.02 if wire else 0.2), "a tub fills the picture"
+    assert ((plain != 255).any(-1) == drawn).mean() > 0.995, "the same outline"
+    differ = np.abs(plain - evaluator).max(-1)
+    assert (differ > 24).mean() < 0.003 and np.median(differ[drawn]) <= 2, "lit and textured alike"
+
+
+def test_the_key_k_draws_the_tub_with_the_evaluator(server):
+    plain = frame(server, SceneState(), "")
+    with_k = frame(server, SceneState(), "k")
+    cps = _colour_mask(with_k, (1, 0, 1)) | _colour_mask(with_k, (0, 1, 1))
+    assert cps.sum() > 50
+    near_cps = cps.copy()
+    for shift in range(1, 4):
+        for axis in (0, 1):
+            near_cps |= np.roll(cps, shift, axis) | np.roll(cps, -shift, axis)
+    assert (diff_mask(plain, with_k)[~near_cps]).mean() < 0.002, "the same tubs either way"
+
+
+# --------------------------------------------------------------- the still layer
+def test_the_still_layer_gives_the_whole_frame_and_is_drawn_only_when_needed(server):
+    s = keymap.prepare(SceneState(), keymap.parse_keys("t d g G"), 0.0)
+    states = [keymap.prepare(s, [], t) for t in (0.0, 0.4, 1.3)]      # the wheel turns
+    states += [keymap.prepare(states[-1], ["f"], 0.0),                 # glass: another layer
+               keymap.prepare(states[-1], ["f"], 0.5),
+               keymap.prepare(states[-1], ["f", "m", "n"], 0.0)]       # fog, two wheels
+    layered, whole, drawn, usable = server.call("test_wheel_render:probe_still_layer", states,
+                                                W, H)
+    assert usable
+    assert drawn == 3, "once for the turning wheel, once with glass, once with fog and n"
+    for a, b in zip(layered, whole):
+        assert diff_mask(a, b).mean() < 0.002, "what the whole frame shows"
+    assert diff_mask(layered[0], layered[1]).sum() > 300, "and the wheel moves in it"
 
 
 # --------------------------------------------------------------- cabins, textures, shading, wire

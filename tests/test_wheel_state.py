@@ -180,6 +180,29 @@ def test_tub_is_6_by_4_and_its_halves_join():
     assert pts[:, :, 1].min() < -0.9
 
 
+def test_the_evaluated_tub_is_the_bernstein_surface_with_autonormal_normals():
+    from viewcalc.wheel.bezier import bernstein, surface_grid
+
+    pts = geo.tub_control_points()
+    position, normal, st = surface_grid(pts, 4, 8)
+    assert position.shape == normal.shape == (9, 5, 3) and st.shape == (9, 5, 2)
+    h = 1e-6
+    for j, v in enumerate(np.linspace(0, 1, 9)):
+        for i, u in enumerate(np.linspace(0, 1, 5)):
+            assert np.allclose(position[j, i], _bezier_surface(pts, u, v), atol=1e-12)
+            assert st[j, i] == pytest.approx((u, v))
+            # N = ∂P/∂u × ∂P/∂v, normalised (GL_AUTO_NORMAL's orientation), by differences
+            du = (_bezier_surface(pts, min(u + h, 1), v) - _bezier_surface(pts, max(u - h, 0), v))
+            dv = (_bezier_surface(pts, u, min(v + h, 1)) - _bezier_surface(pts, u, max(v - h, 0)))
+            n = np.cross(du, dv)
+            if np.linalg.norm(n) < 1e-15:      # a corner where the surface folds: no normal
+                assert not normal[j, i].any()
+                continue
+            assert np.allclose(normal[j, i], n / np.linalg.norm(n), atol=1e-5)
+    # the Bernstein polynomials: a partition of unity
+    assert np.allclose(bernstein(5, np.linspace(0, 1, 11)).sum(1), 1.0)
+
+
 def test_roof_quarters_tile_and_knots_are_clamped():
     c = geo.ROOF_C
     pts = geo.roof_control_points(c)
