@@ -5,6 +5,7 @@ import shutil
 import subprocess
 import sys
 import time
+from contextlib import contextmanager
 
 import numpy as np
 import pytest
@@ -41,7 +42,31 @@ def start(display, *argv):
                             stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     found = x(display, "xdotool", "search", "--sync", "--name", "^reuzenrad$", check=False)
     assert found.returncode == 0, proc.stderr.read() if proc.poll() is not None else "no window"
-    return proc, found.stdout.split()[0].decode()
+    window = found.stdout.split()[0].decode()
+    end = time.monotonic() + 30         # the first frame: slow on a loaded machine
+    while time.monotonic() < end:
+        img = screenshot(display, window)
+        if (img != img[0, 0]).any(-1).mean() > 0.2:
+            return proc, window
+        time.sleep(0.3)
+    raise AssertionError("the window drew no picture")
+
+
+@contextmanager
+def running(display, *argv):
+    """The window of ``viewcalc wheel *argv``: (process, window id); killed if still running."""
+    proc, window = start(display, *argv)
+    try:
+        yield proc, window
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+
+
+def quit_with(display, window, proc, *names):
+    """Press the keys (the last one quits) and wait for the end: (stdout, stderr)."""
+    keys(display, window, *names)
+    return proc.communicate(timeout=20)
 
 
 def screenshot(display, window):
@@ -68,8 +93,7 @@ def wait_for_change(display, window, before, timeout=5.0):
 
 
 def test_window_draws_takes_keys_and_quits_with_q(display):
-    proc, window = start(display, "-z5")
-    try:
+    with running(display, "-z5") as (proc, window):
         time.sleep(1.0)
         first = screenshot(display, window)
         assert first.shape[0] >= 230 and first.shape[1] >= 310  # 320×240, less a border pixel
@@ -79,11 +103,7 @@ def test_window_draws_takes_keys_and_quits_with_q(display):
         textured = wait_for_change(display, window, first)
         keys(display, window, "g")          # the wheel turns: the picture keeps changing
         wait_for_change(display, window, textured)
-        keys(display, window, "a", "f", "n", "q")
-        out, err = proc.communicate(timeout=20)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
+        out, err = quit_with(display, window, proc, "a", "f", "n", "q")
     assert proc.returncode == 0, err
     lines = out.splitlines()
     assert lines[:4] == ["t: texturen op kuipjes, daken en grond aan/uit",
@@ -107,8 +127,7 @@ def cpu_during(pid, seconds):
 
 
 def test_a_still_window_costs_no_cpu_a_turning_one_does(display):
-    proc, window = start(display, "--size", "480x360")
-    try:
+    with running(display, "--size", "480x360") as (proc, window):
         time.sleep(1.5)                     # mapped and drawn
         still = screenshot(display, window)
         idle = cpu_during(proc.pid, 3.0)
@@ -118,19 +137,14 @@ def test_a_still_window_costs_no_cpu_a_turning_one_does(display):
         keys(display, window, "g")          # and stops: no timer left
         time.sleep(0.5)
         idle_again = cpu_during(proc.pid, 3.0)
-        keys(display, window, "q")
-        proc.communicate(timeout=20)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
+        quit_with(display, window, proc, "q")
     assert proc.returncode == 0
     assert idle <= 0.03 and idle_again <= 0.03, (idle, idle_again)  # a tick or two at most
     assert busy > 0.3 and busy > 20 * max(idle, idle_again, 0.01), (busy, idle)
 
 
 def test_right_button_opens_the_material_menu(display):
-    proc, window = start(display)
-    try:
+    with running(display) as (proc, window):
         time.sleep(1.0)
         x(display, "xdotool", "mousemove", "--window", window, "40", "30")
         before = screenshot(display, "root")
@@ -142,23 +156,14 @@ def test_right_button_opens_the_material_menu(display):
         # the pop-up (three submenus: kuipje, stangen, dak) opens below and right of the pointer
         menu = np.abs(shown - before).sum(-1)[30:100, 40:120] > 60
         assert menu.mean() > 0.3
-        keys(display, window, "q")
-        proc.communicate(timeout=20)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
+        quit_with(display, window, proc, "q")
     assert proc.returncode == 0
 
 
 def test_escape_quits(display):
-    proc, window = start(display, "--projection", "f", "--lang", "en", "--fps")
-    try:
+    with running(display, "--projection", "f", "--lang", "en", "--fps") as (proc, window):
         time.sleep(2.5)                     # --fps reports every 2 s
-        keys(display, window, "Escape")
-        out, err = proc.communicate(timeout=20)
-    finally:
-        if proc.poll() is None:
-            proc.kill()
+        out, err = quit_with(display, window, proc, "Escape")
     assert proc.returncode == 0, err
     assert "Esc: quit" in out and out.rstrip().endswith("end")
     fps = [float(line.split()[1]) for line in out.splitlines() if line.startswith("fps:")]

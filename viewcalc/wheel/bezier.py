@@ -27,7 +27,8 @@ def bernstein(degree: int, t: np.ndarray) -> np.ndarray:
 
 
 def bernstein_derivative(degree: int, t: np.ndarray) -> np.ndarray:
-    """d/dt B_i^degree(t): degree·(B_{i-1}^{degree-1} - B_i^{degree-1}), shape (len(t), degree+1)."""
+    """d/dt B_i^degree(t) = degree·(B_{i-1}^{degree-1} - B_i^{degree-1}), shape (len(t),
+    degree + 1)."""
     lower = np.zeros((len(t), degree + 2))
     lower[:, 1:-1] = bernstein(degree - 1, t)
     return degree * (lower[:, :-1] - lower[:, 1:])

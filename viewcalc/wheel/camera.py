@@ -7,7 +7,8 @@ the picture is never distorted:
 - ``o``: ``glOrtho(-H·a, H·a, -H, H, near, far)`` with H = 2.2·radius·k;
 - ``p``: ``gluPerspective(fovy, a, near, far)`` (symmetric), tan(fovy/2) = k·tan(22.5°);
 - ``f``: ``glFrustum(l, r, b, t, near, far)`` (general: the window at the near
-  plane is off-centre, b = -0.66·k, t = 0.36·k, centre x = 0.06·a·k, half-width (t − b)·a/2 = 0.51·a·k).
+  plane is off-centre, b = -0.66·k, t = 0.36·k, centre x = 0.06·a·k, half-width
+  (t − b)·a/2 = 0.51·a·k).
 
 k ≥ 1 (:func:`fit_scale`) widens the window just enough that every wheel's bounding
 box, seen from the default eye, lies within NC ±``FIT_MARGIN``: 1 for

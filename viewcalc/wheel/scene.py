@@ -30,6 +30,7 @@ import math
 import numpy as np
 import OpenGL.GL as gl
 import OpenGL.GLU as glu
+from OpenGL.raw.GL.VERSION import GL_1_0 as _raw
 from OpenGL.raw.GL.VERSION.GL_1_0 import glMap2f as _glMap2f
 from OpenGL.raw.GLU import gluNurbsSurface as _gluNurbsSurface
 
@@ -583,14 +584,16 @@ class Kermis:
     def _each_cabin(self, state: SceneState, list_index: int) -> None:
         """Call ``list_index`` in every cabin's frame: R_z(α)·T(r, 0, 0)·R_z(-α)·R_z(swing)."""
         swing = swing_angle_deg(state)
+        # GL's own entry points (no PyOpenGL wrapper, no glGetError after each): 7 calls per
+        # cabin and part, some 300 a frame; an error would still show at the next wrapped call
         for alpha in geo.cabin_angles_deg(state.cabins, state.wheel_angle_deg):
-            gl.glPushMatrix()
-            gl.glRotatef(alpha, 0, 0, 1)
-            gl.glTranslatef(geo.PIVOT_RADIUS_MC, 0, 0)
-            gl.glRotatef(-alpha, 0, 0, 1)
-            gl.glRotatef(swing, 0, 0, 1)
-            gl.glCallList(list_index)
-            gl.glPopMatrix()
+            _raw.glPushMatrix()
+            _raw.glRotatef(alpha, 0, 0, 1)
+            _raw.glTranslatef(geo.PIVOT_RADIUS_MC, 0, 0)
+            _raw.glRotatef(-alpha, 0, 0, 1)
+            _raw.glRotatef(swing, 0, 0, 1)
+            _raw.glCallList(list_index)
+            _raw.glPopMatrix()
 
     def draw_cabins(self, state: SceneState) -> None:
         """Rods, tubs and roofs of all cabins, upright; one pass per material and texture."""
