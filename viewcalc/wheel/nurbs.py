@@ -10,7 +10,9 @@ them, and :meth:`NurbsTessellator.flush` draws them with ``glBegin``/
 around ``gluBeginSurface`` … ``gluEndSurface``, ``flush()`` records the evaluated
 vertices once.  The flush joins GLU's many short strips into one primitive (quad
 strips into GL_QUADS, triangle strips and fans into GL_TRIANGLES, same vertices and
-winding): llvmpipe's cost per frame grows with the number of primitives.
+winding): llvmpipe's cost per frame grows with the number of primitives.  So that
+surfaces placed by different matrices join too, :meth:`NurbsTessellator.place` gives
+the matrix that the vertices (and, as GL does, the normals) are taken through.
 
 What SGI's libGLU (Mesa's libGLU 9.0) delivers in this mode, per vertex and in
 this order: the texture coordinate (from a ``GL_MAP2_TEXTURE_COORD_2`` surface),
@@ -24,8 +26,22 @@ from __future__ import annotations
 
 from collections import Counter
 
+import numpy as np
 import OpenGL.GL as gl
 import OpenGL.GLU as glu
+
+from .transforms import apply, apply_normals
+
+
+def draw_vertices(kind: int, st: np.ndarray, normal: np.ndarray, position: np.ndarray) -> None:
+    """One primitive ``kind`` of vertices with their (s, t) and normals, shapes (N, 2), (N, 3),
+    (N, 3), in immediate mode (inside glNewList: the list keeps them)."""
+    gl.glBegin(kind)
+    for tc, n, p in zip(st.tolist(), normal.tolist(), position.tolist()):
+        gl.glTexCoord2f(*tc)
+        gl.glNormal3f(*n)
+        gl.glVertex3f(*p)
+    gl.glEnd()
 
 
 class NurbsTessellator:
@@ -46,6 +62,7 @@ class NurbsTessellator:
         self._others: list[tuple[int, list]] = []
         self._primitive, self._vertices = None, []
         self._st, self._n = (0.0, 0.0), (0.0, 0.0, 1.0)
+        self._matrix = None
         glu.gluNurbsProperty(self.nurb, glu.GLU_NURBS_MODE, glu.GLU_NURBS_TESSELLATOR)
         glu.gluNurbsProperty(self.nurb, glu.GLU_SAMPLING_METHOD, glu.GLU_DOMAIN_DISTANCE)
         glu.gluNurbsProperty(self.nurb, glu.GLU_U_STEP, u_step)
@@ -75,9 +92,17 @@ class NurbsTessellator:
         self.calls["vertex"] += 1
         self._vertices.append((self._st, self._n, (p[0], p[1], p[2])))
 
+    def place(self, m: np.ndarray) -> None:
+        """The 4×4 matrix (object → the list's frame) for the vertices GLU delivers next."""
+        self._matrix = m
+
     def _end(self) -> None:
         self.calls["end"] += 1
-        v, kind = self._vertices, self._primitive
+        kind = self._primitive
+        st, n, p = (np.array(c, dtype=float) for c in zip(*self._vertices))
+        if self._matrix is not None:
+            n, p = apply_normals(self._matrix, n), apply(self._matrix, p)
+        v = list(zip(st, n, p))
         if kind == gl.GL_QUAD_STRIP:      # quad k: 2k, 2k+1, 2k+3, 2k+2
             self._joined[gl.GL_QUADS] += [v[i] for k in range(0, len(v) - 3, 2)
                                            for i in (k, k + 1, k + 3, k + 2)]
@@ -95,14 +120,8 @@ class NurbsTessellator:
         """Draw what GLU delivered since the last flush: the quads as one primitive, the
         triangles as one, anything else as it came."""
         for kind, vertices in [*self._joined.items(), *self._others]:
-            if not vertices:
-                continue
-            gl.glBegin(kind)
-            for st, n, p in vertices:
-                gl.glTexCoord2f(*st)
-                gl.glNormal3f(*n)
-                gl.glVertex3f(*p)
-            gl.glEnd()
+            if vertices:
+                draw_vertices(kind, *(np.array(c) for c in zip(*vertices)))
         self._joined = {gl.GL_QUADS: [], gl.GL_TRIANGLES: []}
         self._others = []
 

@@ -39,9 +39,9 @@ from . import materials as mat
 from . import textures
 from .lights import GLOBAL_AMBIENT, lights
 from .bezier import surface_grid
-from .nurbs import NurbsTessellator
+from .nurbs import NurbsTessellator, draw_vertices
 from .state import SceneState, swing_angle_deg
-from .transforms import MIRROR_X, apply, roof_quarter_local, tub_half_local
+from .transforms import MIRROR_X, apply, apply_normals, roof_quarter_local, tub_half_local
 
 TUB_GRID = (4, 8)           # glMapGrid2f: 4 steps across (u, 4 points), 8 along (v, 6 points)
 NURBS_STEPS = 4.0           # GLU_U_STEP/GLU_V_STEP per unit of parameter: 4×4 quads a quarter
@@ -211,16 +211,17 @@ class Kermis:
         every frame (drawn with key k, beside the control points); without, the same
         vertices as plain quad strips, evaluated once (:func:`.bezier.surface_grid`).
         """
+        if not evaluator:
+            self._plain_tub(wire)
+            return
         nu, nv = self.tub_grid
-        if evaluator:
-            points = np.ascontiguousarray(geo.tub_control_points(), dtype=np.float32)
-            texcoords = np.array([[[0, 0], [1, 0]], [[0, 1], [1, 1]]], dtype=np.float32)
-            _glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 6, points)
-            _glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 2, 2, 0, 1, 4, 2, texcoords)
-            gl.glEnable(gl.GL_MAP2_VERTEX_3)
-            gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
-            gl.glMapGrid2f(nu, 0.0, 1.0, nv, 0.0, 1.0)
-        mesh = None if evaluator else surface_grid(geo.tub_control_points(), nu, nv)
+        points = np.ascontiguousarray(geo.tub_control_points(), dtype=np.float32)
+        texcoords = np.array([[[0, 0], [1, 0]], [[0, 1], [1, 1]]], dtype=np.float32)
+        _glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 6, points)
+        _glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 2, 2, 0, 1, 4, 2, texcoords)
+        gl.glEnable(gl.GL_MAP2_VERTEX_3)
+        gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
+        gl.glMapGrid2f(nu, 0.0, 1.0, nv, 0.0, 1.0)
         for mirror in (False, True):
             gl.glPushMatrix()
             if mirror:
@@ -229,22 +230,19 @@ class Kermis:
             gl.glTranslatef(0, geo.TUB_RIM_Y_MC, 0)
             gl.glRotatef(90, 0, 1, 0)
             gl.glScalef(geo.TUB_HALF_WIDTH_MC, geo.TUB_DEPTH_MC, geo.TUB_HALF_LENGTH_MC)
-            if evaluator:
-                gl.glEvalMesh2(gl.GL_LINE if wire else gl.GL_FILL, 0, nu, 0, nv)
-            else:
-                self._mesh(*mesh, wire)
+            gl.glEvalMesh2(gl.GL_LINE if wire else gl.GL_FILL, 0, nu, 0, nv)
             gl.glFrontFace(gl.GL_CCW)
             gl.glPopMatrix()
-        if evaluator:
-            gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
-            gl.glDisable(gl.GL_MAP2_VERTEX_3)
+        gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
+        gl.glDisable(gl.GL_MAP2_VERTEX_3)
 
-    @staticmethod
-    def _mesh(position: np.ndarray, normal: np.ndarray, st: np.ndarray, wire: bool) -> None:
-        """A grid [j][i] as glEvalMesh2 draws it, as one primitive (llvmpipe pays per
-        primitive): GL_FILL the quads [j, i], [j+1, i], [j+1, i+1], [j, i+1], those of
-        glEvalMesh2's quad strips with their winding; GL_LINE every edge along the rows and
-        the columns."""
+    def _plain_tub(self, wire: bool) -> None:
+        """Both halves of the tub as one primitive (llvmpipe pays per primitive), placed by
+        the matrices of transforms.py instead of GL's: glEvalMesh2's quads [j, i], [j+1, i],
+        [j+1, i+1], [j, i+1] (GL_FILL) or every edge along the rows and the columns (GL_LINE);
+        the mirror's quads in reverse order, so that their front faces stay counter-clockwise
+        (what glFrontFace(GL_CW) does for the evaluator)."""
+        position, normal, st = surface_grid(geo.tub_control_points(), *self.tub_grid)
         rows, cols = position.shape[:2]
         if wire:
             j, i = np.mgrid[:rows, :cols - 1]
@@ -252,26 +250,28 @@ class Kermis:
             j, i = np.mgrid[:rows - 1, :cols]
             along_cols = np.stack([(j, i), (j + 1, i)], -1).reshape(2, -1, 2)
             corners = np.concatenate([along_rows, along_cols], axis=1).transpose(1, 2, 0)
-            gl.glBegin(gl.GL_LINES)
         else:
             j, i = np.mgrid[:rows - 1, :cols - 1]
             corners = np.stack([(j, i), (j + 1, i), (j + 1, i + 1), (j, i + 1)],
                                -1).reshape(2, -1, 4).transpose(1, 2, 0)
-            gl.glBegin(gl.GL_QUADS)
-        for j, i in corners.reshape(-1, 2):
-            gl.glTexCoord2f(*st[j, i])
-            gl.glNormal3f(*normal[j, i])
-            gl.glVertex3f(*position[j, i])
-        gl.glEnd()
+        halves = []
+        for half in (np.eye(4), MIRROR_X):
+            m = half @ tub_half_local()
+            kept = corners if np.linalg.det(m[:3, :3]) > 0 else corners[:, ::-1]
+            j, i = kept.reshape(-1, 2).T
+            halves.append((st[j, i], apply_normals(m, normal[j, i]), apply(m, position[j, i])))
+        draw_vertices(gl.GL_LINES if wire else gl.GL_QUADS,
+                      *(np.concatenate(part) for part in zip(*halves)))
 
     def build_roof(self, wire: bool) -> None:
         """The roof (dak): a quarter B-spline of order 4 on C×C points (§8.5.3), four times.
 
         gluNurbsSurface(nurb, C+4, knots, C+4, knots, 3C, 3, points, 4, 4,
         GL_MAP2_VERTEX_3), preceded by a bilinear GL_MAP2_TEXTURE_COORD_2 surface;
-        each quarter is the previous one turned 90° about y.  GLU tessellates
-        here, once (:mod:`.nurbs`): the display list holds plain vertices with
-        their normals and texture coordinates, one GL_QUADS per quarter.  The outline (key l) is
+        each quarter is the previous one turned 90° about y (transforms.roof_quarter_local,
+        applied to GLU's vertices).  GLU tessellates here, once (:mod:`.nurbs`): the
+        display list holds plain vertices with their normals and texture coordinates,
+        the whole roof one GL_QUADS.  The outline (key l) is
         glPolygonMode(GL_LINE), which GLU_OUTLINE_POLYGON would set in GLU's
         rendering mode.
         """
@@ -284,18 +284,14 @@ class Kermis:
         gl.glPushAttrib(gl.GL_POLYGON_BIT)
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE if wire else gl.GL_FILL)
         for quarter in range(4):
-            gl.glPushMatrix()
-            gl.glTranslatef(0, geo.ROOF_BASE_Y_MC, 0)
-            gl.glRotatef(90.0 * quarter, 0, 1, 0)
-            gl.glScalef(geo.ROOF_HALF_MC, geo.ROOF_HEIGHT_MC, geo.ROOF_HALF_MC)
+            self.roof_tessellator.place(roof_quarter_local(quarter))
             glu.gluBeginSurface(nurb)
             _gluNurbsSurface(nurb, 4, tex_knots, 4, tex_knots, 2 * 2, 2, tex_points,
                              2, 2, gl.GL_MAP2_TEXTURE_COORD_2)
             _gluNurbsSurface(nurb, c + 4, knots, c + 4, knots, 3 * c, 3, points,
                              4, 4, gl.GL_MAP2_VERTEX_3)
             glu.gluEndSurface(nurb)
-            self.roof_tessellator.flush()  # the quarter's vertices, in its matrix
-            gl.glPopMatrix()
+        self.roof_tessellator.flush()  # the four quarters as one primitive
         gl.glPopAttrib()
         self.roof_tessellator.check()
 

@@ -60,6 +60,14 @@ def apply(m: np.ndarray, points: np.ndarray) -> np.ndarray:
     return h[:, :3] / h[:, 3:4]
 
 
+def apply_normals(m: np.ndarray, normals: np.ndarray) -> np.ndarray:
+    """Normals (..., 3) through the 4×4 ``m`` as GL does: (M₃⁻¹)ᵀ·n, then unit length
+    (GL_NORMALIZE); a zero normal stays zero."""
+    n = np.asarray(normals, dtype=float).reshape(-1, 3) @ np.linalg.inv(m[:3, :3])
+    length = np.linalg.norm(n, axis=-1, keepdims=True)
+    return np.divide(n, length, out=np.zeros_like(n), where=length > 0)
+
+
 def control_points_wc(state: SceneState) -> dict[str, np.ndarray]:
     """World coordinates of every control point drawn with key k: {"kuipje": (N,3), "dak": (M,3)}.
 
