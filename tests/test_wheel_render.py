@@ -181,14 +181,16 @@ def probe_still_layer(renderer, states, w, h):
     layer, drawn = renderer.app.still, []
     draw = layer.draw
 
-    def counting(key, size, draw_still):
-        return draw(key, size, lambda: (drawn.append(key), draw_still()))
+    def counting(key, size, draw_still, *rest):
+        return draw(key, size, lambda: (drawn.append(key), draw_still()), *rest)
 
-    layer.draw = counting
-    layered = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
-    layer.draw = lambda *args: False
-    whole = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
-    layer.draw = draw
+    try:
+        layer.draw = counting
+        layered = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
+        layer.draw = lambda *args: False
+        whole = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
+    finally:
+        layer.draw = draw
     return layered, whole, len(drawn), layer.usable
 
 

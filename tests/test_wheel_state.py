@@ -12,7 +12,8 @@ from hypothesis import strategies as st
 
 from viewcalc.wheel import actions, geometry as geo, keymap, textures
 from viewcalc.wheel.camera import (FIT_MARGIN, fit_scale, project_dc, projection_call,
-                                   projection_mat, scene_box_wc, target_wc, view_mat)
+                                   projection_mat, scene_box_wc, target_wc, view_mat,
+                                   wheels_rect_dc)
 from viewcalc.wheel.lights import lights, spot_direction_mc
 from viewcalc.wheel.materials import MATERIALS, glass, menu_items
 from viewcalc.wheel.state import MAX_WHEELS, TURN_SPEED_DEG_S, SceneState, advance, swing_angle_deg
@@ -343,6 +344,22 @@ def test_every_wheel_stays_in_frame_at_any_window_shape(kind, wheels, width, hei
         edge = np.minimum(np.minimum(pts[:, 0], width - pts[:, 0]) / width,
                           np.minimum(pts[:, 1], height - pts[:, 1]) / height)
         assert edge.min() == pytest.approx(slack, abs=1e-6)
+
+
+@SETTINGS
+@given(st.integers(1, 3), st.floats(0, 360), st.booleans(), st.sampled_from("opf"))
+def test_the_wheels_rectangle_holds_every_cabin_at_any_angle(wheels, angle, swinging, kind):
+    s = replace(SceneState(), wheels=wheels, wheel_angle_deg=angle, swinging=swinging,
+                swing_time_s=0.5, projection=kind)
+    x0, y0, x1, y1 = wheels_rect_dc(s, 800, 600)
+    assert 0 <= x0 < x1 <= 800 and 0 <= y0 < y1 <= 600
+    assert (x1 - x0) * (y1 - y0) < 0.8 * 800 * 600, "a part of the window, not all of it"
+    cps = control_points_wc(s)                       # the tubs and roofs, wherever they hang
+    col, row = project_dc(s, np.concatenate([cps["kuipje"], cps["dak"]]), 800, 600).T
+    assert (col >= x0).all() and (col <= x1).all()
+    assert (600 - row >= y0).all() and (600 - row <= y1).all()
+    # an eye among the wheels sees corners behind it: then the whole window
+    assert wheels_rect_dc(replace(s, eye_wc=(0.0, 0.0, 0.2)), 800, 600) == (0, 0, 800, 600)
 
 
 def test_the_ground_reaches_past_the_far_plane_with_a_fine_grid_near_the_wheel():

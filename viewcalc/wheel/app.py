@@ -13,7 +13,7 @@ import OpenGL.GLU as glu
 
 from . import keymap
 from .actions import set_material
-from .camera import GROUND_HALF_MC, projection_call, target_wc
+from .camera import GROUND_HALF_MC, projection_call, target_wc, wheels_rect_dc
 from .materials import menu_items
 from .scene import MOVING, STILL, Kermis
 from .state import SceneState, advance
@@ -54,7 +54,8 @@ class WheelApp:
         glu.gluLookAt(*self.state.eye_wc, *target_wc(self.state), 0.0, 1.0, 0.0)
         state = self.state
         still_key = replace(state, wheel_angle_deg=0.0, swing_time_s=0.0)
-        if self.still.draw(still_key, self.size, lambda: self._clear_and_draw(state, (STILL,))):
+        if self.still.draw(still_key, self.size, lambda: self._clear_and_draw(state, (STILL,)),
+                           wheels_rect_dc(state, *self.size)):
             self.kermis.draw_kermis(state, (MOVING,))
         else:
             self._clear_and_draw(state, (STILL, MOVING))

@@ -125,3 +125,18 @@ def project_dc(state: SceneState, points_wc, width: int, height: int) -> np.ndar
     col = (nc[:, 0] + 1) * width / 2
     row_from_bottom = (nc[:, 1] + 1) * height / 2
     return np.c_[col, height - row_from_bottom]
+
+
+def wheels_rect_dc(state: SceneState, width: int, height: int, pad: int = 2
+                   ) -> tuple[int, int, int, int]:
+    """The window rectangle (x0, y0, x1, y1), pixels from the bottom left, that holds every
+    wheel's bounding box on screen (whatever the wheel's angle and the swing), ``pad``
+    pixels more, within the window; the whole window when a corner lies behind the eye."""
+    box = scene_box_wc(state)
+    vc_z = (np.c_[box, np.ones(len(box))] @ view_mat(state.eye_wc, target_wc(state)).T)[:, 2]
+    if (vc_z > -NEAR_VC).any():
+        return 0, 0, width, height
+    col, row = project_dc(state, box, width, height).T
+    x0, x1 = np.floor(col.min()) - pad, np.ceil(col.max()) + pad
+    y0, y1 = np.floor(height - row.max()) - pad, np.ceil(height - row.min()) + pad
+    return (int(max(x0, 0)), int(max(y0, 0)), int(min(x1, width)), int(min(y1, height)))

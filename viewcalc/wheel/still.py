@@ -30,8 +30,10 @@ class StillLayer:
         self._key = None
         self.usable = True       # False once the window's framebuffer refused the copy
 
-    def draw(self, key, size: tuple[int, int], draw_still) -> bool:
-        """Put the still layer for ``key`` into the window's framebuffer (colour and depth).
+    def draw(self, key, size: tuple[int, int], draw_still, depth_rect=None) -> bool:
+        """Put the still layer for ``key`` into the window's framebuffer: all its colour, and
+        its depth within ``depth_rect`` (x0, y0, x1, y1; default the whole window), where
+        the moving parts will be drawn — elsewhere nothing is depth tested.
 
         ``draw_still()`` draws it (clearing first) when ``key`` or ``size`` changed.
         False: no layer here, the caller draws the still part itself.
@@ -50,9 +52,13 @@ class StillLayer:
             self._key = key
         gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self._fbo)
         gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, 0)
-        try:
+        x0, y0, x1, y1 = depth_rect or (0, 0, width, height)
+        try:  # the copies cost by the pixel (llvmpipe draws them): depth only where needed
             gl.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
-                                 gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT, gl.GL_NEAREST)
+                                 gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
+            if x1 > x0 and y1 > y0:
+                gl.glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, gl.GL_DEPTH_BUFFER_BIT,
+                                     gl.GL_NEAREST)
         except GLError:  # the window's buffers do not match the layer's after all
             self.usable = False
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
