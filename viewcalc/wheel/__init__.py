@@ -8,12 +8,14 @@ A model answer in the fixed-function style the course teaches: GLU quadrics
 ``gluNurbsSurface`` (§8.5.3).
 
 Pure modules (no GL): :mod:`.state` (the scene as a dataclass), :mod:`.actions`
-and :mod:`.keymap` (what the keys do, as data), :mod:`.materials`,
-:mod:`.lights`, :mod:`.geometry` (control points, dimensions, layout),
+and :mod:`.keymap` (what the keys do, as data), :mod:`.animation` (when to redraw,
+by how much time), :mod:`.materials`, :mod:`.lights`, :mod:`.geometry` (control
+points, dimensions, layout), :mod:`.bezier` (the tub's surface evaluated once),
 :mod:`.transforms` (the model matrices), :mod:`.camera` (projection and view
-matrices), :mod:`.textures` (procedural texels).  GL lives in :mod:`.scene`
-(``Kermis.draw_kermis``: the whole scene into the current context),
+matrices, the fit of the window), :mod:`.textures` (procedural texels).  GL lives in
+:mod:`.scene` (``Kermis.draw_kermis``: the scene into the current context),
 :mod:`.nurbs` (GLU's NURBS tessellator, so display lists hold the roof's vertices),
-:mod:`.app` (the callbacks), :mod:`.window` (GLUT) and :mod:`.offscreen`
-(OSMesa frames, PNG files, a frame-serving process).
+:mod:`.still` (the frame's still part, kept in a framebuffer object), :mod:`.app`
+(the callbacks), :mod:`.window` (GLUT) and :mod:`.offscreen` (OSMesa frames, PNG
+files, a frame-serving process).
 """
