@@ -5,8 +5,9 @@ context that is current when it is made; each style, filled or wire, the
 first time it is drawn) and :meth:`Kermis.draw_kermis` draws the whole scene
 into the current context for a :class:`~.state.SceneState`.
 GLU tessellates the roof while its list is compiled (:mod:`.nurbs`), so the list
-holds plain vertices; the tub's list holds the evaluator commands themselves
-(``glMap2f``, ``glEvalMesh2``), which Mesa evaluates at every ``glCallList``.
+holds plain vertices; so does the tub's, evaluated once by :mod:`.bezier` exactly as
+``glEvalMesh2`` would; with key k (the control points) the tub is drawn by the
+evaluator itself (``glMap2f``, ``glEvalMesh2``), which Mesa evaluates at every frame.
 
 Contract of ``draw_kermis`` (used by the answer sheets, issue 4):
 
@@ -29,6 +30,7 @@ import math
 import numpy as np
 import OpenGL.GL as gl
 import OpenGL.GLU as glu
+from OpenGL.raw.GL.VERSION import GL_1_0 as _raw
 from OpenGL.raw.GL.VERSION.GL_1_0 import glMap2f as _glMap2f
 from OpenGL.raw.GLU import gluNurbsSurface as _gluNurbsSurface
 
@@ -36,15 +38,17 @@ from . import geometry as geo
 from . import materials as mat
 from . import textures
 from .lights import GLOBAL_AMBIENT, lights
-from .nurbs import NurbsTessellator
+from .bezier import surface_grid
+from .nurbs import NurbsTessellator, draw_vertices
 from .state import SceneState, swing_angle_deg
-from .transforms import MIRROR_X, apply, roof_quarter_local, tub_half_local
+from .transforms import MIRROR_X, apply, apply_normals, roof_quarter_local, tub_half_local
 
-TUB_GRID = (8, 16)          # glMapGrid2f: 8 steps across (u, 4 points), 16 along (v, 6 points)
-NURBS_STEPS = 8.0           # GLU_U_STEP/GLU_V_STEP per unit of parameter: 8×8 quads a quarter
+TUB_GRID = (4, 8)           # glMapGrid2f: 4 steps across (u, 4 points), 8 along (v, 6 points)
+NURBS_STEPS = 4.0           # GLU_U_STEP/GLU_V_STEP per unit of parameter: 4×4 quads a quarter
 SLICES = 16
 CONTROL_POINT_COLOURS = {"kuipje": (1.0, 0.0, 1.0), "dak": (0.0, 1.0, 1.0)}  # magenta, cyan
 FOG_FRONT_FACTOR = 0.75     # exponential fog: f = 0.75 at the front wheel's centre
+STILL, MOVING = "still", "moving"  # the parts of draw_kermis
 
 
 class Kermis:
@@ -53,9 +57,12 @@ class Kermis:
     ``detail`` scales how finely the curved surfaces are evaluated: 1 (the window) puts
     the tub on :data:`TUB_GRID` and samples the roof :data:`NURBS_STEPS` times per unit;
     the answer sheets' pictures, where a cabin is some 20 pixels wide, use half of both.
+    ``ground_half_mc``: how far the ground reaches from the wheel; the window's reaches
+    past its far plane (camera.GROUND_HALF_MC), the sheets' stays around the wheel.
     """
 
-    def __init__(self, detail: float = 1.0):
+    def __init__(self, detail: float = 1.0, ground_half_mc: float = geo.GROUND_HALF_MC):
+        self.ground_half_mc = ground_half_mc
         self._quadric = glu.gluNewQuadric()
         glu.gluQuadricNormals(self._quadric, glu.GLU_SMOOTH)
         glu.gluQuadricTexture(self._quadric, gl.GL_TRUE)
@@ -82,6 +89,8 @@ class Kermis:
                                 ("tub", self.build_tub), ("bspline", self.build_roof),
                                 ("kegel", self.build_cone_roof)):
                 self._compile((name, wire), build, wire)
+        if state.control_points and ("tub_eval", wire) not in self._lists:
+            self._compile(("tub_eval", wire), self.build_tub, wire, True)
         if state.textures and not self._textures:
             self._textures = dict(zip(("kuipje", "dak", "grond"), gl.glGenTextures(3)))
             for name, texels in (("kuipje", textures.tub_stripes()),
@@ -149,9 +158,10 @@ class Kermis:
         gl.glPopMatrix()
 
     def build_disc(self, wire: bool) -> None:
-        """One disc of the wheel in the plane z = 0, facing +z (gluDisk)."""
+        """One disc of the wheel in the plane z = 0, facing +z: a ring, gluDisk from the inner
+        radius to 1, so the spokes, connecting cylinders and cabins behind it show."""
         self._style(wire)
-        glu.gluDisk(self._quadric, geo.AXLE_RADIUS_MC, 1.0, 48, 3)
+        glu.gluDisk(self._quadric, geo.DISC_INNER_RADIUS_MC, 1.0, 48, 2)
 
     def build_supports(self, wire: bool) -> None:
         """Four slanted square beams (4-sided gluCylinder), cut by a clipping plane (§2.5).
@@ -188,7 +198,7 @@ class Kermis:
                         6, 1)
         gl.glPopMatrix()
 
-    def build_tub(self, wire: bool) -> None:
+    def build_tub(self, wire: bool, evaluator: bool = False) -> None:
         """The tub (kuipje): one Bézier surface (§8.5.2) and its mirror image.
 
         ``glMap2f(GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 6, points)``: u runs
@@ -196,16 +206,22 @@ class Kermis:
         texture coordinates come from a second, bilinear map.  Placed by
         T(0, rim, 0)·R_y(90°)·S(w, d, l) (transforms.tub_half_local); the mirror
         S(-1, 1, 1) reverses the winding, hence glFrontFace(GL_CW) for that half.
+
+        With ``evaluator`` the list holds ``glEvalMesh2`` itself, which Mesa evaluates at
+        every frame (drawn with key k, beside the control points); without, the same
+        vertices as plain quad strips, evaluated once (:func:`.bezier.surface_grid`).
         """
+        if not evaluator:
+            self._plain_tub(wire)
+            return
+        nu, nv = self.tub_grid
         points = np.ascontiguousarray(geo.tub_control_points(), dtype=np.float32)
         texcoords = np.array([[[0, 0], [1, 0]], [[0, 1], [1, 1]]], dtype=np.float32)
         _glMap2f(gl.GL_MAP2_VERTEX_3, 0, 1, 3, 4, 0, 1, 12, 6, points)
         _glMap2f(gl.GL_MAP2_TEXTURE_COORD_2, 0, 1, 2, 2, 0, 1, 4, 2, texcoords)
         gl.glEnable(gl.GL_MAP2_VERTEX_3)
         gl.glEnable(gl.GL_MAP2_TEXTURE_COORD_2)
-        nu, nv = self.tub_grid
         gl.glMapGrid2f(nu, 0.0, 1.0, nv, 0.0, 1.0)
-        mode = gl.GL_LINE if wire else gl.GL_FILL
         for mirror in (False, True):
             gl.glPushMatrix()
             if mirror:
@@ -214,20 +230,48 @@ class Kermis:
             gl.glTranslatef(0, geo.TUB_RIM_Y_MC, 0)
             gl.glRotatef(90, 0, 1, 0)
             gl.glScalef(geo.TUB_HALF_WIDTH_MC, geo.TUB_DEPTH_MC, geo.TUB_HALF_LENGTH_MC)
-            gl.glEvalMesh2(mode, 0, nu, 0, nv)
+            gl.glEvalMesh2(gl.GL_LINE if wire else gl.GL_FILL, 0, nu, 0, nv)
             gl.glFrontFace(gl.GL_CCW)
             gl.glPopMatrix()
         gl.glDisable(gl.GL_MAP2_TEXTURE_COORD_2)
         gl.glDisable(gl.GL_MAP2_VERTEX_3)
+
+    def _plain_tub(self, wire: bool) -> None:
+        """Both halves of the tub as one primitive (llvmpipe pays per primitive), placed by
+        the matrices of transforms.py instead of GL's: glEvalMesh2's quads [j, i], [j+1, i],
+        [j+1, i+1], [j, i+1] (GL_FILL) or every edge along the rows and the columns (GL_LINE);
+        the mirror's quads in reverse order, so that their front faces stay counter-clockwise
+        (what glFrontFace(GL_CW) does for the evaluator)."""
+        position, normal, st = surface_grid(geo.tub_control_points(), *self.tub_grid)
+        rows, cols = position.shape[:2]
+        if wire:
+            j, i = np.mgrid[:rows, :cols - 1]
+            along_rows = np.stack([(j, i), (j, i + 1)], -1).reshape(2, -1, 2)
+            j, i = np.mgrid[:rows - 1, :cols]
+            along_cols = np.stack([(j, i), (j + 1, i)], -1).reshape(2, -1, 2)
+            corners = np.concatenate([along_rows, along_cols], axis=1).transpose(1, 2, 0)
+        else:
+            j, i = np.mgrid[:rows - 1, :cols - 1]
+            corners = np.stack([(j, i), (j + 1, i), (j + 1, i + 1), (j, i + 1)],
+                               -1).reshape(2, -1, 4).transpose(1, 2, 0)
+        halves = []
+        for half in (np.eye(4), MIRROR_X):
+            m = half @ tub_half_local()
+            kept = corners if np.linalg.det(m[:3, :3]) > 0 else corners[:, ::-1]
+            j, i = kept.reshape(-1, 2).T
+            halves.append((st[j, i], apply_normals(m, normal[j, i]), apply(m, position[j, i])))
+        draw_vertices(gl.GL_LINES if wire else gl.GL_QUADS,
+                      *(np.concatenate(part) for part in zip(*halves)))
 
     def build_roof(self, wire: bool) -> None:
         """The roof (dak): a quarter B-spline of order 4 on C×C points (§8.5.3), four times.
 
         gluNurbsSurface(nurb, C+4, knots, C+4, knots, 3C, 3, points, 4, 4,
         GL_MAP2_VERTEX_3), preceded by a bilinear GL_MAP2_TEXTURE_COORD_2 surface;
-        each quarter is the previous one turned 90° about y.  GLU tessellates
-        here, once (:mod:`.nurbs`): the display list holds plain vertices with
-        their normals and texture coordinates.  The outline (key l) is
+        each quarter is the previous one turned 90° about y (transforms.roof_quarter_local,
+        applied to GLU's vertices).  GLU tessellates here, once (:mod:`.nurbs`): the
+        display list holds plain vertices with their normals and texture coordinates,
+        the whole roof one GL_QUADS.  The outline (key l) is
         glPolygonMode(GL_LINE), which GLU_OUTLINE_POLYGON would set in GLU's
         rendering mode.
         """
@@ -240,17 +284,14 @@ class Kermis:
         gl.glPushAttrib(gl.GL_POLYGON_BIT)
         gl.glPolygonMode(gl.GL_FRONT_AND_BACK, gl.GL_LINE if wire else gl.GL_FILL)
         for quarter in range(4):
-            gl.glPushMatrix()
-            gl.glTranslatef(0, geo.ROOF_BASE_Y_MC, 0)
-            gl.glRotatef(90.0 * quarter, 0, 1, 0)
-            gl.glScalef(geo.ROOF_HALF_MC, geo.ROOF_HEIGHT_MC, geo.ROOF_HALF_MC)
+            self.roof_tessellator.place(roof_quarter_local(quarter))
             glu.gluBeginSurface(nurb)
             _gluNurbsSurface(nurb, 4, tex_knots, 4, tex_knots, 2 * 2, 2, tex_points,
                              2, 2, gl.GL_MAP2_TEXTURE_COORD_2)
             _gluNurbsSurface(nurb, c + 4, knots, c + 4, knots, 3 * c, 3, points,
                              4, 4, gl.GL_MAP2_VERTEX_3)
             glu.gluEndSurface(nurb)
-            gl.glPopMatrix()
+        self.roof_tessellator.flush()  # the four quarters as one primitive
         gl.glPopAttrib()
         self.roof_tessellator.check()
 
@@ -268,14 +309,12 @@ class Kermis:
         gl.glPopMatrix()
 
     def build_ground(self) -> None:
-        """The ground: a grid of quads (so the spot's circle shows on it), texture repeated."""
-        x0, x1 = -geo.GROUND_HALF_X_MC, geo.GROUND_HALF_X_MC
-        z0, z1 = geo.GROUND_Z_RANGE_MC
-        steps = 28
-        xs, zs = np.linspace(x0, x1, steps + 1), np.linspace(z0, z1, steps + 1)
+        """The ground: a grid of quads (so the spot's circle shows on it), texture repeated;
+        ``ground_half_mc`` in every direction from the wheel (geometry.ground_lines_mc)."""
+        xs = zs = geo.ground_lines_mc(self.ground_half_mc)
         tiles_per_mc = 2.0
         gl.glNormal3f(0, 1, 0)
-        for i in range(steps):
+        for i in range(len(xs) - 1):
             gl.glBegin(gl.GL_QUAD_STRIP)
             for z in zs[::-1]:
                 for x in (xs[i], xs[i + 1]):
@@ -335,9 +374,14 @@ class Kermis:
             gl.glPopMatrix()
 
     # ------------------------------------------------------------- drawing
-    def draw_kermis(self, state: SceneState) -> None:
-        """Draw the whole scene for ``state`` into the current context (see the module's
-        contract)."""
+    def draw_kermis(self, state: SceneState, parts: tuple[str, ...] = (STILL, MOVING)) -> None:
+        """Draw the scene for ``state`` into the current context (see the module's contract).
+
+        ``parts``: STILL is what stays put while the wheel turns and the cabins swing (the
+        axes, the ground, the supports, opaque discs), MOVING the rest (the turning frame,
+        the cabins, glass discs — blended after everything opaque —, the control points);
+        both by default.  The window keeps STILL in a layer of its own (:mod:`.still`).
+        """
         self._prepare(state)
         gl.glPushAttrib(gl.GL_ALL_ATTRIB_BITS)
         gl.glMatrixMode(gl.GL_MODELVIEW)
@@ -346,22 +390,26 @@ class Kermis:
         gl.glScalef(state.radius, state.radius, state.radius)
         self._enable(state)
         self.set_lights(state)
-        if state.axes:
+        still, moving = STILL in parts, MOVING in parts
+        if still and state.axes:
             self.draw_axes(state)
         self.set_fog(state, view_mat)
-        self.draw_ground(state)
+        if still:
+            self.draw_ground(state)
         for wheel in range(state.wheels):
             gl.glPushMatrix()
             gl.glTranslatef(*geo.wheel_offset_mc(wheel))
-            self.draw_supports(state)
-            self.draw_wheel(state)
-            self.draw_cabins(state)
-            if not state.glass:
-                self.draw_discs(state)
+            if still:
+                self.draw_supports(state)
+                if not state.glass:
+                    self.draw_discs(state)
+            if moving:
+                self.draw_wheel(state)
+                self.draw_cabins(state)
             gl.glPopMatrix()
-        if state.glass:
+        if moving and state.glass:
             self.draw_glass(state, view_mat)
-        if state.control_points:
+        if moving and state.control_points:
             self.draw_control_points(state)
         gl.glMatrixMode(gl.GL_MODELVIEW)
         gl.glPopMatrix()
@@ -532,14 +580,16 @@ class Kermis:
     def _each_cabin(self, state: SceneState, list_index: int) -> None:
         """Call ``list_index`` in every cabin's frame: R_z(α)·T(r, 0, 0)·R_z(-α)·R_z(swing)."""
         swing = swing_angle_deg(state)
+        # GL's own entry points (no PyOpenGL wrapper, no glGetError after each): 7 calls per
+        # cabin and part, some 300 a frame; an error would still show at the next wrapped call
         for alpha in geo.cabin_angles_deg(state.cabins, state.wheel_angle_deg):
-            gl.glPushMatrix()
-            gl.glRotatef(alpha, 0, 0, 1)
-            gl.glTranslatef(geo.PIVOT_RADIUS_MC, 0, 0)
-            gl.glRotatef(-alpha, 0, 0, 1)
-            gl.glRotatef(swing, 0, 0, 1)
-            gl.glCallList(list_index)
-            gl.glPopMatrix()
+            _raw.glPushMatrix()
+            _raw.glRotatef(alpha, 0, 0, 1)
+            _raw.glTranslatef(geo.PIVOT_RADIUS_MC, 0, 0)
+            _raw.glRotatef(-alpha, 0, 0, 1)
+            _raw.glRotatef(swing, 0, 0, 1)
+            _raw.glCallList(list_index)
+            _raw.glPopMatrix()
 
     def draw_cabins(self, state: SceneState) -> None:
         """Rods, tubs and roofs of all cabins, upright; one pass per material and texture."""
@@ -547,7 +597,8 @@ class Kermis:
         self._each_cabin(state, self._lists[("rod", state.wire)])
         self.set_material(mat.MATERIALS["kuipje"][state.tub_material], state.shininess)
         self._texture(state, "kuipje")
-        self._each_cabin(state, self._lists[("tub", state.wire)])
+        tub = "tub_eval" if state.control_points else "tub"  # k: the evaluator, as taught
+        self._each_cabin(state, self._lists[(tub, state.wire)])
         self.set_material(mat.MATERIALS["dak"][state.roof_material], state.shininess)
         self._texture(state, "dak")
         self._each_cabin(state, self._lists[(state.roof, state.wire)])
