@@ -4,7 +4,7 @@ every timed run's PDFs are byte-identical to that run's), in the same run.
 
 Targets (issue 4, this 2-core machine): the whole class < 15 s, and viewcalc's total at
 most 1.3 × LaTeX's own time.  Both sides use the same number of parallel jobs (default:
-one more than the cores), the same pdflatex command line and environment (viewcalc.sheets.latex).
+one more than the cores), the same pdflatex command line and environment (viewcalc.latex).
 Prints the best of ``--runs`` runs of each, their ratio, and the median of the runs' own
 ratios (each viewcalc run against the bare LaTeX run right after it).
 """
@@ -19,7 +19,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from viewcalc.sheets import latex
+from viewcalc import latex
 from viewcalc.sheets.build import default_jobs
 
 

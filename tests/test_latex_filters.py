@@ -1,4 +1,4 @@
-"""The sheets' pure LaTeX filters (viewcalc.sheets.filters), the PNG encoder and file names:
+"""The sheets' pure LaTeX filters (viewcalc.latex.filters), the PNG encoder and file names:
 table-driven values plus properties (hypothesis)."""
 import io
 import re
@@ -10,7 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
-from viewcalc.sheets import filters as f
+from viewcalc.latex import filters as f
 from viewcalc.sheets.content import file_stem
 from viewcalc.sheets.png import png_bytes
 
@@ -165,7 +165,7 @@ def test_png_bytes_accepts_a_flipped_view_and_refuses_rgba():
 
 # ------------------------------------------------------------------ the templates' cache
 def _fresh_environment():
-    from viewcalc.sheets import render
+    from viewcalc.latex import templates as render
 
     return render.environment.__wrapped__()  # not the process's cached one
 

@@ -1,4 +1,4 @@
-"""The locked-down pdflatex runner (viewcalc.sheets.latex), with the real pdflatex.
+"""The locked-down pdflatex runner (viewcalc.latex), with the real pdflatex.
 
 Defence in depth: these documents are raw LaTeX, not escaped table text, so they
 show what pdflatex itself refuses (reading /etc/passwd, writing outside its
@@ -10,7 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from viewcalc.sheets import latex
+from viewcalc import latex
+from viewcalc.latex import runner
 
 pytestmark = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex missing")
 
@@ -91,6 +92,6 @@ def test_publish_replaces_atomically(tmp_path):
 
 
 def test_missing_pdflatex_is_reported(tmp_path, monkeypatch):
-    monkeypatch.setattr(latex, "ENGINE", "pdflatex-bestaat-niet")
+    monkeypatch.setattr(runner, "ENGINE", "pdflatex-bestaat-niet")
     with pytest.raises(latex.LatexMissing):
         latex.compile_tex(_doc(tmp_path, "x"))

@@ -18,7 +18,8 @@ import pytest
 from PIL import Image
 
 from viewcalc import cli, exact, i18n
-from viewcalc.sheets import build, geometry, render
+from viewcalc.latex import templates as render
+from viewcalc.sheets import build, geometry
 from viewcalc.solution import solve
 from viewcalc.table import read_table, select_students
 

@@ -13,7 +13,8 @@ from pathlib import Path
 
 import pytest
 
-from viewcalc.sheets import build, content, latex
+from viewcalc import latex
+from viewcalc.sheets import build, content
 from viewcalc.table import COLUMNS, parse_table
 
 pytestmark = pytest.mark.skipif(

@@ -153,7 +153,7 @@ def _without_cycle_collector():
 
 def _run_sheets(args) -> int:
     from .glcontext import ContextError
-    from .sheets import latex
+    from . import latex
     from .sheets.pictures import PictureWorker
 
     if args.command == "sheet" and not args.student:

@@ -19,7 +19,7 @@ from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from ..sheets import latex as latex_runner
+from .. import latex as latex_runner
 from ..sheets.content import file_stem
 from ..table import TableError, select_students
 from . import report
@@ -148,7 +148,7 @@ def _pdf(tex_source: str, target: Path) -> str | None:
 def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -> list[str]:
     """Feedback files per graded submission and ``klas.csv``; returns the PDF errors, if any.
 
-    Raises :class:`viewcalc.sheets.latex.LatexMissing` when PDFs are asked for
+    Raises :class:`viewcalc.latex.LatexMissing` when PDFs are asked for
     and pdflatex is not installed (after the Markdown, JSON and CSV are written).
     """
     out_dir = Path(out_dir)

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 from ..sheets.content import file_stem
-from ..sheets.latex import LatexMissing
+from ..latex import LatexMissing
 from . import batch, report
 from .compare import Tolerance
 from .extract import ExtractError, find_answers, pdf_text

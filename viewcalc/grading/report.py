@@ -14,7 +14,7 @@ import re
 import numpy as np
 
 from .. import exact
-from ..sheets.filters import escape
+from ..latex.filters import escape
 from . import items as it
 from .compare import shaped_expected
 from .texts import CONVENTION_NAMES, MISTAKES, UNIT_MIXES, label, verdict

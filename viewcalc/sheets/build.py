@@ -11,7 +11,7 @@ The steps overlap so that the run costs little more than LaTeX itself:
 3. one thread renders the documents (jinja2), the answer key first (it needs no
    pictures); ``jobs`` threads compile them, each sheet as soon as its text and
    pictures exist; pdflatex runs once per document, each in its own temporary
-   directory (:mod:`.latex`);
+   directory (:mod:`viewcalc.latex`);
 4. each finished PDF is moved into ``out_dir`` atomically.
 
 A student whose sheet fails is reported with LaTeX's error lines; the others
@@ -31,7 +31,8 @@ from pathlib import Path
 from ..glcontext import ContextError
 from .. import referee
 from ..solution import solve
-from . import content, geometry, latex
+from .. import latex
+from . import content, geometry
 from .pictures import PictureWorker
 
 KEY_STEM = "antwoordsleutel"
@@ -89,7 +90,7 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
     ``worker``: a :class:`PictureWorker` the caller started early (it is closed
     here); by default one is started now.
 
-    Raises :class:`~viewcalc.sheets.latex.LatexMissing` or
+    Raises :class:`~viewcalc.latex.LatexMissing` or
     :class:`~viewcalc.glcontext.ContextError` when pdflatex or OpenGL is missing;
     every other problem is a :class:`Failure` of one document in the result.
     """
@@ -105,7 +106,7 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
         worker = worker or PictureWorker()
         worker.send(geometry.request([geometry.job(s.nr, str(dirs[s.nr]), s) for s in students],
                                      referee.probes_of(students)))
-        from . import render  # only now jinja2: the GL worker starts on its work 0.05 s sooner
+        from ..latex import templates  # only now jinja2: the GL worker starts 0.05 s sooner
         with worker, ThreadPoolExecutor(1) as writer, \
                 ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
             solutions = [solve(s, convention, exact=True) for s in students]
@@ -113,10 +114,10 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
             # straight from one pdflatex to the next
             if key:
                 key_tex = writer.submit(
-                    lambda: render.render("key.tex.j2", content.key_context(solutions, lang)))
+                    lambda: templates.render("key.tex.j2", content.key_context(solutions, lang)))
             verified = writer.submit(lambda: referee.verdicts(students, worker.readings()))
             sheet_tex = {sol.student.nr: writer.submit(
-                lambda sol=sol: render.render("sheet.tex.j2", content.sheet_context(
+                lambda sol=sol: templates.render("sheet.tex.j2", content.sheet_context(
                     sol, lang, verified.result()[sol.student.nr])))
                 for sol in solutions}
 

@@ -3,7 +3,7 @@
 :func:`sheet_context` turns one :class:`~viewcalc.solution.Solution` (exact)
 into the variables of ``templates/latex/sheet.tex.j2``; :func:`key_context`
 does the same for the answer key.  Numbers stay numbers: the templates format
-them with :mod:`viewcalc.sheets.filters`.  Texts stay plain: the templates
+them with :mod:`viewcalc.latex.filters`.  Texts stay plain: the templates
 escape them.
 """
 from __future__ import annotations

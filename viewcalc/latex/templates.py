@@ -4,7 +4,7 @@ LaTeX-safe delimiters, so that a template stays valid-looking LaTeX and
 braces never clash: ``\\VAR{x}`` for a value, ``\\BLOCK{if …}`` for a
 statement, ``%# …`` for a template comment.  Autoescape is off because the
 templates are LaTeX; every text from the table must go through the
-``escape`` filter (:mod:`viewcalc.sheets.filters`), and StrictUndefined makes a
+``escape`` filter (:mod:`viewcalc.latex.filters`), and StrictUndefined makes a
 misspelt variable an error instead of an empty string.
 
 The compiled templates are kept in the user's cache (``$XDG_CACHE_HOME/viewcalc``,
