@@ -152,28 +152,33 @@ def _without_cycle_collector():
 
 
 def _run_sheets(args) -> int:
-    from .glcontext import ContextError
     from . import latex
+    from .glcontext import ContextError
+    from .interrupt import Interrupted, signals_raise
     from .sheets.pictures import PictureWorker
 
     if args.command == "sheet" and not args.student:
         print("viewcalc sheet: --student NAAM|NR is verplicht (required)", file=sys.stderr)
         return 2
-    # first the GL worker: its OpenGL start-up overlaps sympy's import and the table
-    with _without_cycle_collector(), PictureWorker() as worker:
-        from .sheets import build
+    try:
+        # first the GL worker: its OpenGL start-up overlaps sympy's import and the table
+        with signals_raise(), _without_cycle_collector(), PictureWorker() as worker:
+            from .sheets import build
 
-        students = _load_students(args)
-        try:
-            result = build.build(students, args.out, lang=args.lang, convention=args.convention,
-                                 jobs=args.jobs, key=not args.no_key, keep_tex=args.keep_tex,
-                                 progress=sys.stderr.isatty(), worker=worker)
-        except (latex.LatexMissing, ContextError) as exc:
-            print(f"viewcalc: {exc}", file=sys.stderr)
-            return 3
+            students = _load_students(args)
+            try:
+                result = build.build(students, args.out, lang=args.lang,
+                                     convention=args.convention, jobs=args.jobs,
+                                     key=not args.no_key, keep_tex=args.keep_tex,
+                                     progress=sys.stderr.isatty(), worker=worker)
+            except (latex.LatexMissing, ContextError) as exc:
+                print(f"viewcalc: {exc}", file=sys.stderr)
+                return 3
+    except Interrupted as stop:
+        print(f"viewcalc: onderbroken door {stop.name} (interrupted)", file=sys.stderr)
+        return stop.exit_status
     build.report(result, sys.stderr)
     return 0 if result.ok else 1
-
 
 
 # ---------------------------------------------------------------- form, grade

@@ -15,11 +15,10 @@ import io
 import json
 import os
 import tempfile
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from .. import latex as latex_runner
+from .. import latex
 from ..sheets.content import file_stem
 from ..table import TableError, select_students
 from . import report
@@ -133,18 +132,6 @@ def _stems(outcomes) -> list[str | None]:
     return out
 
 
-def _pdf(tex_source: str, target: Path) -> str | None:
-    """Typeset one feedback document with the sheets' locked-down runner; an error text or None."""
-    with tempfile.TemporaryDirectory(prefix="viewcalc-grade-") as work:
-        tex = Path(work) / "feedback.tex"
-        tex.write_text(tex_source, encoding="utf-8")
-        result = latex_runner.compile_tex(tex)
-        if not result.ok:
-            return f"{target.name}: LaTeX: " + " | ".join(result.log_lines[:8])
-        latex_runner.publish(result.pdf, target)
-    return None
-
-
 def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -> list[str]:
     """Feedback files per graded submission and ``klas.csv``; returns the PDF errors, if any.
 
@@ -165,6 +152,6 @@ def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -
     write_atomic(out_dir / CLASS_CSV, class_csv(outcomes, lang).encode("utf-8"))
     if not jobs:
         return []
-    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        errors = list(pool.map(lambda job: _pdf(*job), jobs))
-    return [e for e in errors if e]
+    results = latex.compile_all(jobs)
+    return [f"{target.name}: LaTeX: " + " | ".join(result.log_lines[:8])
+            for (_, target), result in zip(jobs, results) if not result.ok]

@@ -15,6 +15,7 @@ import numpy as np
 
 from .. import exact
 from ..latex.filters import escape
+from ..latex.templates import preamble
 from . import items as it
 from .compare import shaped_expected
 from .texts import CONVENTION_NAMES, MISTAKES, UNIT_MIXES, label, verdict
@@ -196,19 +197,11 @@ def _tex_value(value, cells=None) -> str:
     return r"$\begin{bmatrix}" + r" \\ ".join(rows) + r"\end{bmatrix}$"
 
 
-BABEL = {"nl": "dutch", "en": "english"}
-
-
 def latex(grade, lang: str = "nl") -> str:
-    """A self-contained LaTeX document of the feedback (same content as :func:`markdown`)."""
+    """A LaTeX document of the feedback (same content as :func:`markdown`), on the
+common preamble of every viewcalc document (:func:`viewcalc.latex.preamble`)."""
     st = grade.student
-    lines = [r"\pdfinfoomitdate=1", r"\pdftrailerid{}", r"\pdfsuppressptexinfo=-1",
-             r"\documentclass[a4paper,10pt]{article}",
-             r"\usepackage[T1]{fontenc}", r"\usepackage{lmodern}", r"\usepackage{textcomp}",
-             rf"\usepackage[{BABEL[lang]}]{{babel}}", r"\usepackage{amsmath}",
-             r"\usepackage{array}", r"\usepackage{longtable}", r"\usepackage{booktabs}",
-             r"\usepackage{xcolor}", r"\usepackage[margin=18mm]{geometry}",
-             r"\setlength{\parindent}{0pt}", r"\begin{document}",
+    lines = [preamble(lang), r"\geometry{margin=18mm}", r"\begin{document}",
              rf"\section*{{{escape(label('title', lang, student=student_label(st)))}}}",
              r"\textbf{" + escape(label("score", lang, score=_points(grade.score),
                                         max=_points(grade.max))) + r"}\\",

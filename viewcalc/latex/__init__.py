@@ -1,27 +1,38 @@
-"""LaTeX for every viewcalc document: templates, escaping, and a locked-down pdflatex.
+"""LaTeX for every viewcalc document: templates, escaping, a locked-down pdflatex, a format.
 
 The API (everything else in the package is internal):
 
-- :func:`compile_tex` ``(tex_path, timeout=TIMEOUT) -> LatexResult``: pdflatex once on a
-  ``.tex`` file in a fresh directory of its own, locked down (:mod:`.runner`);
-  :func:`publish` ``(pdf, target)`` moves the PDF into place atomically.
-- :class:`LatexMissing`: pdflatex is missing or cannot run (the CLI exits 3 with the
-  apt line it carries).
+- :func:`compile_pdf` ``(tex, target, workdir=None, timeout=TIMEOUT) -> LatexResult``:
+  typeset a document's source into ``target`` (atomically), in a fresh directory,
+  locked down (:mod:`.runner`); a document whose preamble is :func:`preamble`
+  starts from that preamble's cached format (:mod:`.formats`).
+  :func:`compile_all` ``(documents, jobs=None)``: many ``(tex, target)`` at once.
+- :class:`LatexMissing`: TeX cannot make documents here (pdflatex missing or broken,
+  a package of the preamble not installed); raised once, the CLI exits 3 with the
+  apt line it carries.
+- :func:`preamble` ``(lang) -> str``: the common preamble (``templates/latex/preamble.tex.j2``);
+  a document adds its own settings (``\\geometry{…}``, footers), then ``\\begin{document}``.
 - :func:`escape` ``(text) -> str``: any text from outside (a name, a file name, a
-  submitted string) as LaTeX that prints it literally (:mod:`.filters`, with the
-  other jinja2 filters for numbers, matrices and vectors).
+  submitted string) as LaTeX that prints it literally, in every alphabet
+  (:mod:`.filters`; Cyrillic and Greek set, other scripts as ``⟨U+…⟩``); needs
+  :func:`preamble`'s fonts.
 - :func:`render` ``(template, context) -> str``: ``templates/latex/<template>``
   filled in (:mod:`.templates`: LaTeX-safe delimiters, cached compiled templates).
+- :func:`stop`: end every pdflatex of this process (an interrupted run).
 
-``escape`` and ``render`` are imported on first use: pylatexenc, sympy and jinja2
-cost a run that only compiles.
+``escape``, ``render`` and ``preamble`` are imported on first use: pylatexenc,
+sympy and jinja2 cost a run that only compiles.
 """
 from __future__ import annotations
 
-from .runner import TIMEOUT, LatexMissing, LatexResult, compile_tex, publish
+#: babel's name of each language viewcalc speaks.
+BABEL = {"nl": "dutch", "en": "english"}
 
-__all__ = ["TIMEOUT", "LatexMissing", "LatexResult", "compile_tex", "publish", "escape",
-           "render"]
+from .pdf import compile_all, compile_pdf  # noqa: E402
+from .runner import TIMEOUT, LatexMissing, LatexResult, stop  # noqa: E402
+
+__all__ = ["BABEL", "TIMEOUT", "LatexMissing", "LatexResult", "compile_all", "compile_pdf",
+           "escape", "preamble", "render", "stop"]
 
 
 def __getattr__(name: str):
@@ -29,8 +40,8 @@ def __getattr__(name: str):
         from .filters import escape
 
         return escape
-    if name == "render":
-        from .templates import render
+    if name in ("render", "preamble"):
+        from . import templates
 
-        return render
+        return getattr(templates, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

@@ -10,17 +10,28 @@ page totals).  pdflatex runs
 - in the directory of the ``.tex`` file, which the caller makes a fresh temporary one,
 - with a timeout, stdin closed and ``-interaction=nonstopmode -halt-on-error``,
 - with ``SOURCE_DATE_EPOCH`` fixed (the templates also omit dates and the trailer
-  ID), so that running twice gives byte-identical PDFs.
+  ID), so that running twice gives byte-identical PDFs,
+- optionally from a format (``-fmt``, :mod:`.formats`): the same settings, the
+  preamble already read,
+- in a process group of its own, so that :func:`stop` (an interrupted run) ends it
+  and anything it started.
 
-:func:`publish` then moves the PDF into place atomically (``os.replace`` from a
-temporary file in the target directory): a reader never sees half a PDF.
+A broken TeX installation is a :class:`LatexMissing`, raised once, not a failure
+per document: pdflatex missing or not executable, a package or font of the
+preamble not installed, an output that is no PDF.  :func:`publish` then moves the
+PDF into place atomically (``os.replace`` from a temporary file in the target
+directory): a reader never sees half a PDF.
 """
 from __future__ import annotations
 
 import os
+import re
 import shutil
+import signal
 import subprocess
 import tempfile
+import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -30,13 +41,24 @@ CONTEXT_LINES = 6
 ENGINE = "pdflatex"
 _UMASK = os.umask(0)
 os.umask(_UMASK)
-INSTALL_HINT = ("installeer TeX Live: apt-get install texlive-latex-recommended "
-                "texlive-lang-european texlive-fonts-recommended lmodern "
-                "(install TeX Live)")
+INSTALL_HINT = ("installeer TeX Live (install TeX Live): apt-get install "
+                "texlive-latex-recommended texlive-lang-european texlive-lang-cyrillic "
+                "texlive-lang-greek texlive-fonts-recommended lmodern cm-super-minimal")
+#: The Debian package of each file the templates' preamble needs beyond the LaTeX base.
+PACKAGE_OF = {"lmodern.sty": "lmodern", "t2aenc.def": "texlive-lang-cyrillic",
+              "lgrenc.def": "texlive-lang-greek", "dutch.ldf": "texlive-lang-european"}
+#: Input files LaTeX may miss that are part of TeX Live, never of a document.
+_COMPONENT_FILE = re.compile(r"^! LaTeX Error: File `([^']+\.(?:sty|cls|def|fd|cfg|ldf))' "
+                             r"not found\.")
+_MISSING_FONT = re.compile(r"^! Font (\S+)=\S+ not loadable: Metric \(TFM\) file not found")
 
 
 class LatexMissing(RuntimeError):
-    """pdflatex is not installed."""
+    """pdflatex cannot make documents here (missing, broken, or lacking a package)."""
+
+
+class Stopped(RuntimeError):
+    """The run was stopped (:func:`stop`) before or while pdflatex ran."""
 
 
 @dataclass(frozen=True)
@@ -56,9 +78,10 @@ class LatexResult:
         return self.pdf is not None
 
 
-def command(tex_name: str) -> list[str]:
-    """The pdflatex command line for ``tex_name`` in the current directory."""
-    return [ENGINE, "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error",
+def command(tex_name: str, fmt: Path | None = None) -> list[str]:
+    """The pdflatex command line for ``tex_name`` in the current directory (from ``fmt``)."""
+    start = [f"-fmt={fmt}"] if fmt is not None else []
+    return [ENGINE, *start, "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error",
             "-recorder", tex_name]
 
 
@@ -69,6 +92,54 @@ def environment() -> dict:
     return env
 
 
+# ---------------------------------------------------------------- processes
+_running: set = set()
+_running_lock = threading.Lock()
+_stopping = threading.Event()
+
+
+def stop() -> None:
+    """End every pdflatex this process runs, and refuse to start more (an interrupted run)."""
+    _stopping.set()
+    with _running_lock:
+        for proc in _running:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+
+
+def run(args: list, cwd: Path, timeout: float) -> int | None:
+    """``args`` in ``cwd`` with pdflatex's environment; its exit status, None on a timeout.
+
+    Raises :class:`LatexMissing` when the program cannot be started, :class:`Stopped`
+    after :func:`stop`.
+    """
+    if _stopping.is_set():
+        raise Stopped("gestopt (stopped)")
+    try:
+        with _running_lock:
+            proc = subprocess.Popen(args, cwd=cwd, env=environment(), stdin=subprocess.DEVNULL,
+                                    stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                    start_new_session=True)
+            _running.add(proc)
+    except OSError as exc:  # not found, not executable, not a program
+        raise LatexMissing(f"{args[0]} kan niet starten (cannot run): {exc.strerror}; "
+                           f"{INSTALL_HINT}") from exc
+    try:
+        return proc.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        os.killpg(proc.pid, signal.SIGKILL)
+        proc.wait()
+        return None
+    finally:
+        with _running_lock:
+            _running.discard(proc)
+        if _stopping.is_set():
+            raise Stopped("gestopt (stopped)")
+
+
+# ---------------------------------------------------------------- one document
 def error_lines(log: str, context: int = CONTEXT_LINES) -> tuple:
     """The ``!`` error lines of a TeX log with the ``context`` lines after each.
 
@@ -82,6 +153,18 @@ def error_lines(log: str, context: int = CONTEXT_LINES) -> tuple:
     return tuple(picked or lines[-20:])
 
 
+def missing_component(log_lines) -> LatexMissing | None:
+    """The error for a log that failed on a file or font of TeX Live itself, else None."""
+    for line in log_lines:
+        found = _COMPONENT_FILE.match(line) or _MISSING_FONT.match(line)
+        if found:
+            name = found.group(1)
+            package = PACKAGE_OF.get(name)
+            hint = f"apt-get install {package}" if package else INSTALL_HINT
+            return LatexMissing(f"TeX Live mist {name} (TeX Live lacks {name}); {hint}")
+    return None
+
+
 def _recorded_inputs(fls: Path) -> tuple:
     if not fls.exists():
         return ()
@@ -89,31 +172,34 @@ def _recorded_inputs(fls: Path) -> tuple:
     return tuple(sorted({line[6:] for line in text.splitlines() if line.startswith("INPUT ")}))
 
 
-def compile_tex(tex: Path, timeout: float = TIMEOUT) -> LatexResult:
-    """pdflatex ``tex`` once, in its own directory; the PDF stays beside it."""
-    import time
+def is_pdf(path: Path) -> bool:
+    """The file starts as a PDF does (``%PDF-``): a broken pdflatex may exit 0 without one."""
+    with open(path, "rb") as f:
+        return f.read(5) == b"%PDF-"
 
-    workdir = tex.parent
+
+def compile_tex(tex: Path, timeout: float = TIMEOUT, fmt: Path | None = None) -> LatexResult:
+    """pdflatex ``tex`` once, in its own directory (from the format ``fmt`` if given); the PDF
+    stays beside it.  Raises :class:`LatexMissing` for a broken TeX, not a broken document."""
     started = time.perf_counter()
-    try:
-        done = subprocess.run(command(tex.name), cwd=workdir, env=environment(),
-                              stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL,
-                              stderr=subprocess.DEVNULL, timeout=timeout)
-        timed_out = False
-    except FileNotFoundError as exc:
-        raise LatexMissing(f"{ENGINE} niet gevonden (not found); {INSTALL_HINT}") from exc
-    except subprocess.TimeoutExpired:
-        timed_out = True
+    status = run(command(tex.name, fmt), tex.parent, timeout)
     seconds = time.perf_counter() - started
     log_path = tex.with_suffix(".log")
     log = log_path.read_text(errors="replace") if log_path.exists() else ""
     files_read = _recorded_inputs(tex.with_suffix(".fls"))
     pdf = tex.with_suffix(".pdf")
-    if timed_out:
+    if status is None:
         return LatexResult(None, (f"{ENGINE}: timeout na {timeout:g} s",) + error_lines(log),
                            files_read, seconds)
-    if done.returncode != 0 or not pdf.exists():
-        return LatexResult(None, error_lines(log), files_read, seconds)
+    if status != 0 or not pdf.exists():
+        lines = error_lines(log)
+        missing = missing_component(lines)
+        if missing is not None:
+            raise missing
+        return LatexResult(None, lines, files_read, seconds)
+    if not is_pdf(pdf):
+        raise LatexMissing(f"{ENGINE} schreef geen PDF (wrote no PDF) voor {tex.name}; "
+                           f"{INSTALL_HINT}")
     return LatexResult(pdf, (), files_read, seconds)
 
 

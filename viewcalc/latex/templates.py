@@ -11,21 +11,28 @@ The compiled templates are kept in the user's cache (``$XDG_CACHE_HOME/viewcalc`
 by default ``~/.cache/viewcalc``), as Python keeps ``.pyc`` files: compiling
 the templates costs some 0.05 s of every run, loading them a few ms.  jinja2 checks each
 entry against the template's source and its own version; a cache that cannot be
-made or written is simply not used.
+made or written is simply not used, nor one that is not private
+(:mod:`.cache`: another user's compiled template would run as this one).
 """
 from __future__ import annotations
 
-import os
 from functools import lru_cache
 from pathlib import Path
 
 import jinja2
 
-from . import filters
+from . import BABEL, cache, filters
 
 
 class _TemplateCache(jinja2.FileSystemBytecodeCache):
-    """jinja2's file cache, but a failed write (disk full, no permission) is no error."""
+    """jinja2's file cache, but only files this user owns are loaded
+    (:func:`.cache.open_trusted`), and a failed write (disk full) is no error."""
+
+    def load_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
+        f = cache.open_trusted(Path(self._get_cache_filename(bucket)))
+        if f is not None:
+            with f:
+                bucket.load_bytecode(f)
 
     def dump_bytecode(self, bucket: jinja2.bccache.Bucket) -> None:
         try:
@@ -36,12 +43,9 @@ class _TemplateCache(jinja2.FileSystemBytecodeCache):
 
 def _template_cache() -> _TemplateCache | None:
     try:
-        base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-        directory = Path(base, "viewcalc", f"jinja2-{jinja2.__version__}")
-        directory.mkdir(mode=0o700, parents=True, exist_ok=True)
-    except (OSError, RuntimeError):  # RuntimeError: Path.home() finds no home directory
+        return _TemplateCache(str(cache.private_dir(f"jinja2-{jinja2.__version__}")))
+    except OSError:
         return None
-    return _TemplateCache(str(directory))
 
 
 @lru_cache(maxsize=1)
@@ -64,3 +68,9 @@ def environment() -> jinja2.Environment:
 def render(template: str, context: dict) -> str:
     """``templates/latex/<template>`` filled in with ``context``."""
     return environment().get_template(template).render(**context)
+
+
+def preamble(lang: str) -> str:
+    """The common preamble of every document in ``lang``, up to and past the format's marker
+    (:mod:`.formats`): a document adds its own settings, then ``\\begin{document}``."""
+    return render("preamble.tex.j2", {"babel": BABEL[lang]})

@@ -22,7 +22,6 @@ from __future__ import annotations
 import os
 import shutil
 import sys
-import tempfile
 import traceback
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
@@ -32,6 +31,7 @@ from ..glcontext import ContextError
 from .. import referee
 from ..solution import solve
 from .. import latex
+from ..latex import workdirs
 from . import content, geometry
 from .pictures import PictureWorker
 
@@ -66,20 +66,14 @@ def default_jobs() -> int:
 
 def _compile(workdir: Path, stem: str, tex: str, out_dir: Path, keep_tex: Path | None,
              label: str) -> Path | Failure:
-    path = workdir / f"{stem}.tex"
-    path.write_text(tex, encoding="utf-8")
-    if keep_tex is not None:
+    if keep_tex is not None:  # the whole document, as a plain pdflatex run compiles it
         kept = keep_tex / stem
         kept.mkdir(parents=True, exist_ok=True)
-        for f in workdir.iterdir():
-            if f.suffix in (".tex", ".png"):
-                shutil.copy2(f, kept / f.name)
-    result = latex.compile_tex(path)
-    if not result.ok:
-        return Failure(label, result.log_lines)
-    target = out_dir / f"{stem}.pdf"
-    latex.publish(result.pdf, target)
-    return target
+        (kept / f"{stem}.tex").write_text(tex, encoding="utf-8")
+        for f in workdir.glob("*.png"):
+            shutil.copy2(f, kept / f.name)
+    result = latex.compile_pdf(tex, out_dir / f"{stem}.pdf", workdir)
+    return result.pdf if result.ok else Failure(label, result.log_lines)
 
 
 def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
@@ -98,7 +92,8 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
     out_dir.mkdir(parents=True, exist_ok=True)
     keep_tex = Path(keep_tex) if keep_tex is not None else None
     result = BuildResult()
-    with tempfile.TemporaryDirectory(prefix="viewcalc-sheets-") as root:
+    workdirs.sweep()  # what killed runs left behind
+    with workdirs.fresh("sheets") as root:
         stems = {s.nr: content.file_stem(s.nr, s.naam) for s in students}
         dirs = {nr: Path(root, stem) for nr, stem in stems.items()}
         for d in dirs.values():
@@ -109,54 +104,63 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
         from ..latex import templates  # only now jinja2: the GL worker starts 0.05 s sooner
         with worker, ThreadPoolExecutor(1) as writer, \
                 ThreadPoolExecutor(max_workers=jobs or default_jobs()) as pool:
-            solutions = [solve(s, convention, exact=True) for s in students]
-            # one thread renders the documents, in order, ahead of LaTeX: a lane goes
-            # straight from one pdflatex to the next
-            if key:
-                key_tex = writer.submit(
-                    lambda: templates.render("key.tex.j2", content.key_context(solutions, lang)))
-            verified = writer.submit(lambda: referee.verdicts(students, worker.readings()))
-            sheet_tex = {sol.student.nr: writer.submit(
-                lambda sol=sol: templates.render("sheet.tex.j2", content.sheet_context(
-                    sol, lang, verified.result()[sol.student.nr])))
-                for sol in solutions}
+            try:
+                solutions = [solve(s, convention, exact=True) for s in students]
+                # one thread renders the documents, in order, ahead of LaTeX: a lane goes
+                # straight from one pdflatex to the next
+                if key:
+                    key_tex = writer.submit(lambda: templates.render(
+                        "key.tex.j2", content.key_context(solutions, lang)))
+                verified = writer.submit(lambda: referee.verdicts(students, worker.readings()))
+                sheet_tex = {sol.student.nr: writer.submit(
+                    lambda sol=sol: templates.render("sheet.tex.j2", content.sheet_context(
+                        sol, lang, verified.result()[sol.student.nr])))
+                    for sol in solutions}
 
-            def sheet(sol):
-                st = sol.student
-                tex = sheet_tex[st.nr].result()
-                worker.wait(st.nr)
-                return _compile(dirs[st.nr], stems[st.nr], tex, out_dir, keep_tex, st.label)
+                def sheet(sol):
+                    st = sol.student
+                    tex = sheet_tex[st.nr].result()
+                    worker.wait(st.nr)
+                    return _compile(dirs[st.nr], stems[st.nr], tex, out_dir, keep_tex, st.label)
 
-            def answer_key():
-                key_dir = Path(root, KEY_STEM)
-                key_dir.mkdir()
-                return _compile(key_dir, KEY_STEM, key_tex.result(), out_dir, keep_tex, KEY_STEM)
+                def answer_key():
+                    key_dir = Path(root, KEY_STEM)
+                    key_dir.mkdir()
+                    return _compile(key_dir, KEY_STEM, key_tex.result(), out_dir, keep_tex,
+                                    KEY_STEM)
 
-            futures = {}
-            if key:
-                futures[pool.submit(answer_key)] = KEY_STEM
-            for sol in solutions:
-                futures[pool.submit(sheet, sol)] = sol.student.label
-            done = as_completed(futures)
-            if progress:  # tqdm only then: even disabled it makes a multiprocessing lock
-                from tqdm import tqdm
+                futures = {}
+                if key:
+                    futures[pool.submit(answer_key)] = KEY_STEM
+                for sol in solutions:
+                    futures[pool.submit(sheet, sol)] = sol.student.label
+                done = as_completed(futures)
+                if progress:  # tqdm only then: even disabled it makes a multiprocessing lock
+                    from tqdm import tqdm
 
-                done = tqdm(done, total=len(futures), unit="pdf", desc="viewcalc sheets",
-                            file=sys.stderr)
-            for future in done:
-                try:
-                    outcome = future.result()
-                except (latex.LatexMissing, ContextError):
-                    for f in futures:
-                        f.cancel()
-                    raise
-                except Exception as exc:  # a bug for one student must not stop the others
-                    outcome = Failure(futures[future], tuple(
-                        traceback.format_exception_only(type(exc), exc)))
-                if isinstance(outcome, Failure):
-                    result.failures.append(outcome)
-                else:
-                    result.written.append(outcome)
+                    done = tqdm(done, total=len(futures), unit="pdf", desc="viewcalc sheets",
+                                file=sys.stderr)
+                for future in done:
+                    try:
+                        outcome = future.result()
+                    except (latex.LatexMissing, ContextError):
+                        raise
+                    except Exception as exc:  # a bug for one student must not stop the others
+                        outcome = Failure(futures[future], tuple(
+                            traceback.format_exception_only(type(exc), exc)))
+                    if isinstance(outcome, Failure):
+                        result.failures.append(outcome)
+                    else:
+                        result.written.append(outcome)
+            except BaseException as exc:
+                # stop now: the queued documents are cancelled; on an interrupt (not an
+                # Exception) also the running pdflatex and the GL worker
+                writer.shutdown(wait=False, cancel_futures=True)
+                pool.shutdown(wait=False, cancel_futures=True)
+                if not isinstance(exc, Exception):
+                    latex.stop()
+                    worker.close()
+                raise
     result.written.sort()
     result.failures.sort(key=lambda f: f.label)
     return result

@@ -16,13 +16,13 @@ import sympy as sp
 
 from .. import i18n
 from .. import pipeline as pl
+from ..latex import BABEL
 from . import geometry
 from .words import COURSE, SCHOOL, YEAR, say
 
 #: Where each of the engine's remarks belongs on the sheet.
 NOTE_STEP = {"cursus_left_handed": "view", "cursus_quadrant": "view", "kijkrichting": "view",
              "cursus_yz_mismatch": "projection", "no_projection": "points"}
-BABEL = {"nl": "dutch", "en": "english"}
 #: Largest side of a picture on paper, in millimetres.
 PICTURE_MM = {"camera": 84.0, "overview": 88.0, "volume": 62.0}
 #: Offset of a label's text from its point, in millimetres.
