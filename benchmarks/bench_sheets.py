@@ -1,16 +1,25 @@
-"""Times ``viewcalc sheets --all`` (24 sheets with pictures + the answer key) against the bare
-pdflatex compilation of the very same ``.tex`` files (kept by one untimed run beforehand;
-every timed run's PDFs are byte-identical to that run's), in the same run.
+"""Times viewcalc's documents against bare pdflatex on the very same ``.tex`` files, in one run.
 
-Targets (issue 4, this 2-core machine): the whole class < 15 s, and viewcalc's total at
-most 1.3 × LaTeX's own time.  Both sides use the same number of parallel jobs (default:
-one more than the cores), the same pdflatex command line and environment (viewcalc.latex).
-Prints the best of ``--runs`` runs of each, their ratio, and the median of the runs' own
-ratios (each viewcalc run against the bare LaTeX run right after it).
+1. ``viewcalc sheets --all`` (24 sheets with pictures + the answer key), the README's
+   command, against bare pdflatex on the ``.tex`` files one untimed run kept
+   (``--keep-tex``: the whole documents, preamble included), with the same number of
+   parallel jobs (default: one more than the cores), the same command line and
+   environment (:mod:`viewcalc.latex.runner`).  Every timed run's PDFs are checked
+   byte-identical to the untimed run's.  Target: at most 0.75 × bare pdflatex, the
+   preamble's format cached (issue 13).  The first run after a TeX Live update (no
+   format yet: it is built during the run) is a separate figure.
+2. ``viewcalc grade`` of 24 submissions with their feedback PDFs against bare pdflatex
+   on those feedback documents (the same jobs as ``grade``: the cores).  Target: 0.75×.
+
+Prints the best of ``--runs`` runs of each side, their ratio, and the median of the
+runs' own ratios (each viewcalc run against the bare run right after it).  The cache
+is a fresh ``XDG_CACHE_HOME`` of the benchmark's own.
 """
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -19,24 +28,32 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from viewcalc import latex
+import yaml
+
+from viewcalc.grading import items as it
+from viewcalc.grading import report
+from viewcalc.grading.batch import grade_files
+from viewcalc.grading.submission import to_form
+from viewcalc.latex import runner
 from viewcalc.sheets.build import default_jobs
+from viewcalc.solution import solve
+from viewcalc.table import read_table
+
+TARGET = 0.75
 
 
-def viewcalc_sheets(out: Path, jobs: int, *extra: str) -> float:
-    """``viewcalc sheets --all`` as the README runs it (plus ``--jobs``); its wall time."""
+def timed(args: list, env: dict) -> float:
+    """``python -m viewcalc ARGS``: its wall time."""
     start = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "viewcalc", "sheets", "--all", "--out", str(out),
-                    "--jobs", str(jobs), *extra], check=True)
+    subprocess.run([sys.executable, "-m", "viewcalc", *args], check=True, env=env,
+                   stdout=subprocess.DEVNULL)
     return time.perf_counter() - start
 
 
-def time_bare_latex(keep: Path, jobs: int) -> float:
-    """pdflatex once per kept ``.tex`` (each in its own directory), ``jobs`` at a time."""
-    docs = sorted(keep.glob("*/*.tex"))
-
+def time_bare_latex(docs: list[Path], jobs: int) -> float:
+    """pdflatex once per ``.tex`` (each in its own directory), ``jobs`` at a time."""
     def run(tex: Path) -> None:
-        subprocess.run(latex.command(tex.name), cwd=tex.parent, env=latex.environment(),
+        subprocess.run(runner.command(tex.name), cwd=tex.parent, env=runner.environment(),
                        stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, check=True)
 
     start = time.perf_counter()
@@ -45,35 +62,82 @@ def time_bare_latex(keep: Path, jobs: int) -> float:
     return time.perf_counter() - start
 
 
+def compare(name: str, runs: int, ours, bare) -> None:
+    """``ours()`` and ``bare()`` in turn, ``runs`` times; prints the figures."""
+    t_ours, t_bare = [], []
+    for _ in range(runs):
+        t_ours.append(ours())
+        t_bare.append(bare())
+    best_o, best_b = min(t_ours), min(t_bare)
+    paired = statistics.median(o / b for o, b in zip(t_ours, t_bare))
+    print(f"{name}: {best_o:.2f} s, bare pdflatex {best_b:.2f} s; ratio best/best "
+          f"{best_o / best_b:.2f}, median of pairs {paired:.2f} (target <= {TARGET})")
+
+
+def submissions(folder: Path, n: int = 24) -> list[str]:
+    """``n`` answer forms (the class in turn; every other one with T·R for R·T)."""
+    students = read_table().students
+    paths = []
+    for i in range(n):
+        st = students[i % len(students)]
+        values = it.expected_values(solve(st, "opengl", exact=False))
+        if i % 2:
+            values["WC_VC"] = values["T"] @ values["R"]
+        path = folder / f"s{i:02d}.yaml"
+        path.write_text(yaml.safe_dump(to_form(values, st.nr)))
+        paths.append(str(path))
+    return paths
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=10)
     parser.add_argument("--jobs", type=int, default=default_jobs())
     args = parser.parse_args()
-    t_viewcalc, t_latex = [], []
     with tempfile.TemporaryDirectory() as tmp:
+        cache = Path(tmp, "cache")
+        env = dict(os.environ, XDG_CACHE_HOME=str(cache))
+        formats = cache / "viewcalc" / "formats"
+        jobs = ["--jobs", str(args.jobs)]
         # the .tex files (and pictures) once, untimed: copying them out is not the user's work
         reference, keep = Path(tmp, "reference"), Path(tmp, "tex")
-        viewcalc_sheets(reference, args.jobs, "--keep-tex", str(keep))
+        timed(["sheets", "--all", "--out", str(reference), "--keep-tex", str(keep), *jobs], env)
         pdfs = sorted(p.name for p in reference.glob("*.pdf"))
         assert len(pdfs) == 25, "expected 24 sheets and the key"
-        for i in range(args.runs):
-            out = Path(tmp, f"out{i}")
-            t_viewcalc.append(viewcalc_sheets(out, args.jobs))
-            t_latex.append(time_bare_latex(keep, args.jobs))
+        docs = sorted(keep.glob("*/*.tex"))
+        count = iter(range(10 ** 6))
+
+        def sheets(first: bool = False) -> float:
+            if first:  # as after a TeX Live update: the format is made during the run
+                shutil.rmtree(formats, ignore_errors=True)
+            out = Path(tmp, f"out{next(count)}")
+            seconds = timed(["sheets", "--all", "--out", str(out), *jobs], env)
             # byte-identical PDFs: bare LaTeX compiled the very documents viewcalc made
             assert all((out / p).read_bytes() == (reference / p).read_bytes() for p in pdfs)
-    best_v, best_l = min(t_viewcalc), min(t_latex)
-    # each run's viewcalc against the bare LaTeX right after it: a shared machine's speed
-    # drifts between runs, and the pairs' median is steadier than the ratio of two minima
-    paired = statistics.median(v / lat for v, lat in zip(t_viewcalc, t_latex))
-    print(f"jobs: {args.jobs}, runs: {args.runs} (best of each)")
-    print(f"viewcalc sheets --all (24 sheets + key, with pictures): {best_v:.2f} s "
-          f"(target < 15 s)")
-    print(f"bare pdflatex on the same 25 .tex files:                {best_l:.2f} s")
-    print(f"ratio viewcalc / LaTeX, best against best:              {best_v / best_l:.2f} "
-          f"(target <= 1.3)")
-    print(f"ratio viewcalc / LaTeX, median of the runs' pairs:      {paired:.2f}")
+            return seconds
+
+        print(f"jobs: {args.jobs}, runs: {args.runs} (best of each)")
+        compare("viewcalc sheets --all (24 sheets + key), format cached", args.runs, sheets,
+                lambda: time_bare_latex(docs, args.jobs))
+        compare("viewcalc sheets --all, first run after a TeX Live update (format built)",
+                max(3, args.runs // 3), lambda: sheets(first=True),
+                lambda: time_bare_latex(docs, args.jobs))
+
+        # the grader: 24 submissions, their feedback PDFs
+        forms = Path(tmp, "forms")
+        forms.mkdir()
+        paths = submissions(forms)
+        feedback = Path(tmp, "feedback-tex")
+        for i, outcome in enumerate(grade_files(paths, read_table())):
+            work = feedback / f"{i:02d}"
+            work.mkdir(parents=True)
+            (work / "feedback.tex").write_text(report.latex(outcome.grade), encoding="utf-8")
+        feedback_docs = sorted(feedback.glob("*/*.tex"))
+        cores = os.cpu_count() or 1
+        compare(f"viewcalc grade, 24 submissions with feedback PDFs ({cores} jobs)", args.runs,
+                lambda: timed(["grade", *paths, "--out", str(Path(tmp, f"g{next(count)}"))],
+                              env),
+                lambda: time_bare_latex(feedback_docs, cores))
 
 
 if __name__ == "__main__":

@@ -33,8 +33,8 @@ def _text(pdf: Path) -> str:
 
 
 def test_compiles_and_is_reproducible(tmp_path):
-    first = latex.compile_tex(_doc(tmp_path, "Hallo wereld.", "a"))
-    second = latex.compile_tex(_doc(tmp_path, "Hallo wereld.", "b"))
+    first = runner.compile_tex(_doc(tmp_path, "Hallo wereld.", "a"))
+    second = runner.compile_tex(_doc(tmp_path, "Hallo wereld.", "b"))
     assert first.ok and second.ok and first.log_lines == ()
     assert "Hallo wereld." in _text(first.pdf)
     assert first.pdf.read_bytes() == second.pdf.read_bytes()
@@ -42,14 +42,14 @@ def test_compiles_and_is_reproducible(tmp_path):
 
 
 def test_error_returns_the_error_line_and_context(tmp_path):
-    result = latex.compile_tex(_doc(tmp_path, r"Voor \ditbestaatniet{} na."))
+    result = runner.compile_tex(_doc(tmp_path, r"Voor \ditbestaatniet{} na."))
     assert not result.ok and result.pdf is None
     assert result.log_lines[0].startswith("! Undefined control sequence.")
     assert any(r"\ditbestaatniet" in line for line in result.log_lines)
 
 
 def test_reads_no_file_outside_its_directory(tmp_path):
-    result = latex.compile_tex(_doc(tmp_path, r"\input{/etc/passwd}"))
+    result = runner.compile_tex(_doc(tmp_path, r"\input{/etc/passwd}"))
     assert "/etc/passwd" not in result.files_read
     if result.ok:
         assert "root:" not in _text(result.pdf)
@@ -57,25 +57,25 @@ def test_reads_no_file_outside_its_directory(tmp_path):
         assert any("passwd" in line for line in result.log_lines)
     secret = tmp_path / "secret.tex"
     secret.write_text("GEHEIM")
-    result = latex.compile_tex(_doc(tmp_path, r"\input{../secret.tex}", "up"))
+    result = runner.compile_tex(_doc(tmp_path, r"\input{../secret.tex}", "up"))
     assert not result.ok or "GEHEIM" not in _text(result.pdf)
 
 
 def test_writes_no_file_outside_its_directory(tmp_path):
     body = (r"\newwrite\out\immediate\openout\out=../escaped.txt"
             r"\immediate\write\out{x}\immediate\closeout\out ok")
-    latex.compile_tex(_doc(tmp_path, body))
+    runner.compile_tex(_doc(tmp_path, body))
     assert not (tmp_path / "escaped.txt").exists()
 
 
 def test_runs_no_shell_command(tmp_path):
     marker = tmp_path / "pwned"
-    latex.compile_tex(_doc(tmp_path, r"\immediate\write18{touch %s}ok" % marker))
+    runner.compile_tex(_doc(tmp_path, r"\immediate\write18{touch %s}ok" % marker))
     assert not marker.exists()
 
 
 def test_timeout_stops_a_runaway_document(tmp_path):
-    result = latex.compile_tex(_doc(tmp_path, r"\loop\iftrue\repeat"), timeout=3)
+    result = runner.compile_tex(_doc(tmp_path, r"\loop\iftrue\repeat"), timeout=3)
     assert not result.ok and "timeout" in result.log_lines[0]
     assert result.seconds < 20
 
@@ -86,7 +86,7 @@ def test_publish_replaces_atomically(tmp_path):
     target = tmp_path / "out" / "01-X.pdf"
     target.parent.mkdir()
     target.write_bytes(b"%PDF-old")
-    latex.publish(pdf, target)
+    runner.publish(pdf, target)
     assert target.read_bytes() == b"%PDF-new"
     assert [p.name for p in target.parent.iterdir()] == ["01-X.pdf"]  # no temporary left
 
@@ -94,4 +94,4 @@ def test_publish_replaces_atomically(tmp_path):
 def test_missing_pdflatex_is_reported(tmp_path, monkeypatch):
     monkeypatch.setattr(runner, "ENGINE", "pdflatex-bestaat-niet")
     with pytest.raises(latex.LatexMissing):
-        latex.compile_tex(_doc(tmp_path, "x"))
+        runner.compile_tex(_doc(tmp_path, "x"))

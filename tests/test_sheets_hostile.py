@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from viewcalc import latex
+from viewcalc.latex import runner
 from viewcalc.sheets import build, content
 from viewcalc.table import COLUMNS, parse_table
 
@@ -35,7 +36,12 @@ HOSTILE = {
     "D'Hondt": "D'Hondt",
     "O'Neill \"Jr\" -- ``x''": "O'Neill \"Jr\" -- ``x''",
     "Çelik-Ünal Ærøskøbing Łukasz Dvořák Şahin": "Çelik-Ünal Ærøskøbing Łukasz Dvořák Şahin",
-    "Ngô Bảo Châu": None,  # Vietnamese: letters T1 lacks become visible codes (below)
+    "Ngô Bảo Châu": None,  # Vietnamese: accents T1 lacks become visible codes (below)
+    "Жанна Ёлкина-Щукина": "Жанна Ёлкина-Щукина",  # Cyrillic (T2A)
+    "Γιώργος Παπαδόπουλος": "Γιώργος Παπαδόπουλος",  # Greek (LGR)
+    "محمد عبد الله": None,  # Arabic: no pdflatex font here, codes
+    "王小明 김민준": None,  # CJK: codes
+    "Spin\u0308al Zoe\u0308 A\u0301\u0327": None,  # combining accents: stacked or codes
     "Moh\u200fammed \u202eevil": "Moh⟨U+200F⟩ammed ⟨U+202E⟩evil",
     "Vanden" + "Bossche" * 40: "Vanden" + "Bossche" * 40,
 }
@@ -47,6 +53,21 @@ def norm(text: str) -> str:
                  ("\u3008", "⟨"), ("\u3009", "⟩")):
         text = text.replace(a, b)
     return re.sub(r"\s+", "", text)
+
+
+def shown(char: str, text: str) -> bool:
+    """``char`` in a PDF's text: itself, its code, or its base letter with each accent
+    (pdftotext gives a stacked accent as a spacing one) or the accent's code."""
+    if char in text or f"U+{ord(char):04X}" in text:
+        return True
+    parts = unicodedata.normalize("NFD", char)
+    if not unicodedata.category(parts[0]).startswith("M"):
+        if len(parts) == 1 or parts[0] not in text:
+            return False
+        parts = parts[1:]
+    names = {unicodedata.name(c, "") for c in text}
+    return all(f"U+{ord(m):04X}" in text or unicodedata.name(m).replace("COMBINING ", "")
+               in names for m in parts)
 
 
 @pytest.fixture(scope="module")
@@ -76,9 +97,9 @@ def test_every_hostile_name_typesets_literally(hostile):
         text = norm(subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True,
                                    text=True, check=True).stdout)
         want = norm(expected) if expected is not None else None
-        if want is None:  # every letter is there, as itself or as its code point
+        if want is None:  # every letter is there, as itself, its parts or its code point
             for char in st.naam.replace(" ", ""):
-                assert char in text or f"U+{ord(char):04X}" in text, (st.naam, char)
+                assert shown(char, text), (st.naam, char)
         else:
             assert want in text, (st.naam, text[:300])
             assert want in key_text, st.naam
@@ -91,7 +112,7 @@ def test_no_file_is_read_and_nothing_runs(hostile):
              "/usr/share/texmf-dist/")
     for st in students:
         stem = content.file_stem(st.nr, st.naam)
-        result = latex.compile_tex(keep / stem / f"{stem}.tex")
+        result = runner.compile_tex(keep / stem / f"{stem}.tex")
         assert result.ok, result.log_lines
         for path in result.files_read:
             in_workdir = not path.startswith("/") and ".." not in path

@@ -142,12 +142,17 @@ def _without_cycle_collector():
     """For a run of seconds: the collector's passes over sympy's objects cost `sheets` 0.03 s
     and would free some 7000 objects (2.5 MB). Switched back on after, for a caller in the
     same process (the tests)."""
-    collecting = gc.isenabled()
+    from .interrupt import Interrupted
+
+    collecting, interrupted = gc.isenabled(), False
     gc.disable()
     try:
         yield
+    except Interrupted:  # the process ends now: a full collection would cost up to a second
+        interrupted = True
+        raise
     finally:
-        if collecting:
+        if collecting and not interrupted:
             gc.enable()
 
 

@@ -2,7 +2,8 @@
 
 What is kept there runs: jinja2's compiled templates are Python code, a TeX format
 is TeX code that every document starts from.  So a cache is used only where no one
-else can have put a file: every directory from ``viewcalc`` down is a real directory
+else can have put a file: no one else can write in the directories above it (or
+they are sticky, as ``/tmp``), every directory from ``viewcalc`` down is a real directory
 (no symlink) owned by this user with no access for group or others (mode 0700), and
 a file is read only when it is a regular file owned by this user that group and
 others cannot write.  Otherwise :class:`UnsafeCache` says why and the caller runs
@@ -40,6 +41,20 @@ def _check_dir(path: Path) -> None:
                           f"{stat.S_IMODE(st.st_mode):04o} (others can write in it)")
 
 
+def _check_ancestors(path: Path) -> None:
+    """No one else can rename or swap the directories above the cache (its path is safe):
+    each is this user's or root's, and others cannot write in it unless it is sticky
+    (``/tmp``)."""
+    for directory in (path, *path.parents):
+        st = os.stat(directory)
+        if st.st_uid not in (0, os.geteuid()):
+            raise UnsafeCache(f"{directory}: van een andere gebruiker (owned by uid "
+                              f"{st.st_uid})")
+        if st.st_mode & 0o022 and not st.st_mode & stat.S_ISVTX:
+            raise UnsafeCache(f"{directory}: anderen kunnen erin schrijven, mode "
+                              f"{stat.S_IMODE(st.st_mode):04o} (others can write in it)")
+
+
 def private_dir(name: str) -> Path:
     """``<cache>/viewcalc/<name>``, made (mode 0700) where missing, checked where present.
 
@@ -50,6 +65,7 @@ def private_dir(name: str) -> Path:
     except RuntimeError as exc:  # Path.home() finds no home directory
         raise UnsafeCache(f"geen cachemap (no cache directory): {exc}") from exc
     root.parent.mkdir(parents=True, exist_ok=True)
+    _check_ancestors(root.parent.resolve())
     path = root
     for part in (None, name):
         if part is not None:

@@ -51,13 +51,81 @@ LONG_RUN = 24
 _HIDDEN = ("Cf", "Co", "Cn", "Zl", "Zp")
 
 
+def _ranges(*pairs) -> frozenset:
+    return frozenset(chr(c) for lo, hi in pairs for c in range(lo, hi + 1)
+                     if unicodedata.category(chr(c)).startswith("L"))
+
+
+#: Letters set in another font encoding (``preamble.tex.j2`` loads them with fontenc): the
+#: Cyrillic letters of T2A (those ``t2aenc.dfu`` declares, from texlive-lang-cyrillic,
+#: fonts from cm-super) and the Greek of LGR (``lgrenc.dfu``, texlive-lang-greek, cbfonts).
+SCRIPTS = {
+    "T2A": _ranges((0x0400, 0x045F), (0x0490, 0x0493), (0x0496, 0x049D), (0x04A0, 0x04A5),
+                   (0x04AA, 0x04AB), (0x04AE, 0x04B3), (0x04B6, 0x04BB), (0x04C0, 0x04C2),
+                   (0x04D0, 0x04DF), (0x04E2, 0x04E9), (0x04EC, 0x04F5), (0x04F8, 0x04F9)),
+    "LGR": _ranges((0x0386, 0x038A), (0x038C, 0x038C), (0x038E, 0x03A1), (0x03A3, 0x03CE),
+                   (0x1F00, 0x1F15), (0x1F18, 0x1F1D), (0x1F20, 0x1F45), (0x1F48, 0x1F4D),
+                   (0x1F50, 0x1F57), (0x1F59, 0x1F59), (0x1F5B, 0x1F5B), (0x1F5D, 0x1F5D),
+                   (0x1F5F, 0x1F7D), (0x1F80, 0x1FB4), (0x1FB6, 0x1FBC), (0x1FC2, 0x1FC4),
+                   (0x1FC6, 0x1FCC), (0x1FD0, 0x1FD3), (0x1FD6, 0x1FDB), (0x1FE0, 0x1FEC),
+                   (0x1FF2, 0x1FF4), (0x1FF6, 0x1FFC)),
+}
+_ENCODING_OF = {char: enc for enc, chars in SCRIPTS.items() for char in chars}
+
+#: Combining marks left after NFC (no precomposed letter) as T1 accents, stacked.
+_ACCENTS = {"\u0300": "`", "\u0301": "'", "\u0302": "^", "\u0303": "~", "\u0304": "=",
+            "\u0306": "u", "\u0307": ".", "\u0308": '"', "\u030A": "r", "\u030B": "H",
+            "\u030C": "v", "\u0323": "d", "\u0327": "c", "\u0328": "k", "\u0331": "b"}
+
+
+def _clusters(text: str) -> list[str]:
+    """``text`` as base characters each with the combining marks that follow it."""
+    out = []
+    for char in text:
+        if out and unicodedata.category(char).startswith("M"):
+            out[-1] += char
+        else:
+            out.append(char)
+    return out
+
+
+def _latin(cluster: str) -> str:
+    """One base character and its marks in T1: pylatexenc, else accents, else ``⟨U+…⟩``."""
+    base, marks = cluster[0], cluster[1:]
+    if unicodedata.category(base) in _HIDDEN or unicodedata.category(base).startswith("M"):
+        return "".join(_unihex(c) for c in cluster)
+    if not marks:
+        out = _ENCODER.unicode_to_latex(base)
+        decomposed = unicodedata.normalize("NFD", base)
+        if "U+" not in out or len(decomposed) == 1:
+            return out
+        base, marks = decomposed[0], decomposed[1:]  # ễ: e with two accents T1 can stack
+    out = _ENCODER.unicode_to_latex(base)
+    for mark in marks:
+        accent = _ACCENTS.get(mark)
+        out = f"\\{accent}{{{out}}}" if accent else out + _unihex(mark)
+    return out
+
+
 def _encode_chunk(chunk: str) -> str:
-    parts, start = [], 0
-    for i, char in enumerate(chunk):
-        if unicodedata.category(char) in _HIDDEN:
-            parts.append(_ENCODER.unicode_to_latex(chunk[start:i]) + _unihex(char))
-            start = i + 1
-    return "".join(parts) + _ENCODER.unicode_to_latex(chunk[start:])
+    """Runs of Cyrillic or Greek letters in their encoding (a lone Greek letter stays the
+    maths symbol, as in "tan θ"), the rest in T1."""
+    clusters = _clusters(chunk)
+    parts = []
+    i = 0
+    while i < len(clusters):
+        enc = _ENCODING_OF.get(clusters[i][0])
+        j = i + 1
+        while j < len(clusters) and _ENCODING_OF.get(clusters[j][0]) == enc:
+            j += 1
+        run = clusters[i:j]
+        if enc is None or (enc == "LGR" and len(run) == 1):
+            parts.extend(_latin(c) for c in run)
+        else:
+            text = "".join(c[0] + "".join(_unihex(m) for m in c[1:]) for c in run)
+            parts.append(f"\\mbox{{\\fontencoding{{{enc}}}\\selectfont {text}}}")
+        i = j
+    return "".join(parts)
 
 
 def _encode_run(run: str, every: int) -> str:
@@ -72,7 +140,9 @@ def escape(text, every: int = LONG_RUN) -> str:
 
     ``escape(r"\\input{/etc/passwd}") == r"{\\textbackslash}input{\\{}/etc/passwd{\\}}"``;
     whitespace runs (newlines, tabs) become one space; ``D'Hondt`` keeps its
-    straight apostrophe; characters no font here has become ``⟨U+XXXX⟩``.  A run
+    straight apostrophe; Cyrillic and Greek names are set in T2A and LGR (:data:`SCRIPTS`),
+    accents T1 lacks stacked (``ễ``); characters no font here has (Arabic, CJK) become
+    ``⟨U+XXXX⟩``.  A run
     of more than ``every`` characters without a space may break after each
     ``every`` characters (a narrow column takes a small ``every``).
     """

@@ -159,7 +159,7 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
                 pool.shutdown(wait=False, cancel_futures=True)
                 if not isinstance(exc, Exception):
                     latex.stop()
-                    worker.close()
+                    worker.kill()
                 raise
     result.written.sort()
     result.failures.sort(key=lambda f: f.label)

@@ -30,6 +30,7 @@ class PictureWorker:
 
     def __init__(self):
         self._readings = None
+        self._killed = False
         self._read_readings = threading.Event()
         self._done = {}
         self._finished = threading.Event()
@@ -82,11 +83,22 @@ class PictureWorker:
 
     def _wait_for(self, done: threading.Event) -> None:
         while not done.wait(0.05):
+            if self._killed:
+                raise PictureError("OpenGL-tekenproces gestopt (stopped)")
             if self._finished.is_set() and not done.is_set():
                 raise self._failure()
 
+    def kill(self) -> None:
+        """Stop the worker now, without waiting for it to go (an interrupted run: the
+        system reaps it; tearing down its GL memory takes up to seconds under load)."""
+        self._killed = True
+        if self._proc.poll() is None:
+            self._proc.kill()
+
     def close(self) -> None:
         """Stop the worker (if still running) and release its pipes."""
+        if self._killed:
+            return
         if self._proc.poll() is None:
             self._proc.kill()
         self._proc.wait()
