@@ -12,6 +12,7 @@ APT_PACKAGES=(
   xvfb xauth xdotool                         # a real GLUT window on a virtual screen (tests)
   texlive-latex-recommended texlive-lang-european
   texlive-fonts-recommended lmodern latexmk  # the answer sheets
+  texlive-lang-cyrillic texlive-lang-greek cm-super  # names in Cyrillic (T2A) and Greek (LGR), Type 1 at every size
   poppler-utils imagemagick                  # pdftotext, pdftoppm; import (window screenshots in tests)
   tesseract-ocr tesseract-ocr-nld tesseract-ocr-eng ocrmypdf   # scanned reports (OCR)
 )

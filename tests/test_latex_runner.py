@@ -1,17 +1,19 @@
-"""The locked-down pdflatex runner (viewcalc.latex), with the real pdflatex.
+"""The locked-down pdflatex runner (viewcalc.latex.runner), with the real pdflatex.
 
 Defence in depth: these documents are raw LaTeX, not escaped table text, so they
 show what pdflatex itself refuses (reading /etc/passwd, writing outside its
 directory, running a shell command), whatever the templates do.
 """
+import os
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 from viewcalc import latex
-from viewcalc.latex import runner
+from viewcalc.latex import runner, templates
 
 pytestmark = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex missing")
 
@@ -95,3 +97,49 @@ def test_missing_pdflatex_is_reported(tmp_path, monkeypatch):
     monkeypatch.setattr(runner, "ENGINE", "pdflatex-bestaat-niet")
     with pytest.raises(latex.LatexMissing):
         runner.compile_tex(_doc(tmp_path, "x"))
+
+
+# ---------------------------------------------------------------- a broken TeX: one error, exit 3
+def _fake_pdflatex(tmp_path: Path, script: str | None, mode: int = 0o755) -> dict:
+    """An environment whose PATH has only a ``pdflatex`` of ours (None: a file that is not
+    executable; the real one must not be found after it)."""
+    bin_dir = tmp_path / "fake-bin"
+    bin_dir.mkdir()
+    fake = bin_dir / "pdflatex"
+    fake.write_text(script if script is not None else "not a program\n")
+    fake.chmod(mode)
+    return dict(os.environ, PATH=str(bin_dir),
+                XDG_CACHE_HOME=str(tmp_path / "cache"))
+
+
+#: exits 0 and writes a "PDF" that is none (the last argument is the .tex)
+NOT_A_PDF = '#!/bin/sh\nfor last; do :; done\necho "geen pdf" > "${last%.tex}.pdf"\nexit 0\n'
+
+
+@pytest.mark.parametrize("script,mode", [(None, 0o644), (NOT_A_PDF, 0o755)],
+                         ids=["not-executable", "not-a-pdf"])
+def test_a_broken_pdflatex_stops_the_class_once_with_exit_3(tmp_path, script, mode):
+    env = _fake_pdflatex(tmp_path, script, mode)
+    out = tmp_path / "out"
+    done = subprocess.run([sys.executable, "-m", "viewcalc", "sheets", "--all", "--out",
+                           str(out)], capture_output=True, text=True, env=env, timeout=300)
+    assert done.returncode == 3, done.stderr
+    assert done.stderr.count("apt-get install") == 1, done.stderr  # once, not 25 times
+    assert "Traceback" not in done.stderr
+    assert not list(out.glob("*.pdf")) and not list(out.glob(".*"))
+
+
+def test_a_missing_package_is_named_once(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path / "cache"))
+    tex = (templates.preamble("nl").replace(r"\usepackage{fancyhdr}",
+                                            r"\usepackage{fancyhdr}\usepackage{vc-bestaat-niet}")
+           + "\\begin{document}x\\end{document}\n")
+    with pytest.raises(latex.LatexMissing, match="vc-bestaat-niet.sty"):
+        latex.compile_pdf(tex, tmp_path / "a.pdf")  # the format's build meets it
+    with pytest.raises(latex.LatexMissing, match="vc-bestaat-niet.sty"):
+        latex.compile_all([(tex, tmp_path / f"{i}.pdf") for i in range(5)])
+    assert not list(tmp_path.glob("*.pdf"))
+    # a document's own missing picture is that document's failure, not a missing component
+    picture = tex.replace("x\\end", "\\includegraphics{geen-plaatje.png}\\end")
+    result = latex.compile_pdf(picture.replace("vc-bestaat-niet", "array"), tmp_path / "p.pdf")
+    assert not result.ok and any("geen-plaatje.png" in line for line in result.log_lines)

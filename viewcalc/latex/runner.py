@@ -3,7 +3,8 @@
 One run per document (the templates need no second pass: no references, no
 page totals).  pdflatex runs
 
-- with ``-no-shell-escape`` (``\\write18`` runs nothing),
+- with ``-no-shell-escape`` (``\\write18`` runs nothing) and ``-no-mktex=pk`` (a font
+  without its Type 1 outlines is an error, never a bitmap without text),
 - with ``openin_any=p`` and ``openout_any=p`` (kpathsea's paranoid mode: no
   absolute paths, no ``..``, no dot files, for reading as for writing), and
   ``TEXMFOUTPUT`` removed so that no other directory is opened up,
@@ -43,14 +44,16 @@ _UMASK = os.umask(0)
 os.umask(_UMASK)
 INSTALL_HINT = ("installeer TeX Live (install TeX Live): apt-get install "
                 "texlive-latex-recommended texlive-lang-european texlive-lang-cyrillic "
-                "texlive-lang-greek texlive-fonts-recommended lmodern cm-super-minimal")
+                "texlive-lang-greek texlive-fonts-recommended lmodern cm-super")
 #: The Debian package of each file the templates' preamble needs beyond the LaTeX base.
 PACKAGE_OF = {"lmodern.sty": "lmodern", "t2aenc.def": "texlive-lang-cyrillic",
               "lgrenc.def": "texlive-lang-greek", "dutch.ldf": "texlive-lang-european"}
+FONT_HINT = "apt-get install cm-super texlive-lang-cyrillic texlive-lang-greek"
 #: Input files LaTeX may miss that are part of TeX Live, never of a document.
 _COMPONENT_FILE = re.compile(r"^! LaTeX Error: File `([^']+\.(?:sty|cls|def|fd|cfg|ldf))' "
                              r"not found\.")
-_MISSING_FONT = re.compile(r"^! Font (\S+)=\S+ not loadable: Metric \(TFM\) file not found")
+_MISSING_FONT = re.compile(r"^! Font (\S+)=\S+ not loadable: Metric \(TFM\) file not found"
+                           r"|^!pdfTeX error: .*Font (\S+) at \d+ not found")
 
 
 class LatexMissing(RuntimeError):
@@ -81,8 +84,8 @@ class LatexResult:
 def command(tex_name: str, fmt: Path | None = None) -> list[str]:
     """The pdflatex command line for ``tex_name`` in the current directory (from ``fmt``)."""
     start = [f"-fmt={fmt}"] if fmt is not None else []
-    return [ENGINE, *start, "-no-shell-escape", "-interaction=nonstopmode", "-halt-on-error",
-            "-recorder", tex_name]
+    return [ENGINE, *start, "-no-shell-escape", "-no-mktex=pk", "-interaction=nonstopmode",
+            "-halt-on-error", "-recorder", tex_name]
 
 
 def environment() -> dict:
@@ -158,9 +161,10 @@ def missing_component(log_lines) -> LatexMissing | None:
     for line in log_lines:
         found = _COMPONENT_FILE.match(line) or _MISSING_FONT.match(line)
         if found:
-            name = found.group(1)
+            name = next(g for g in found.groups() if g)
             package = PACKAGE_OF.get(name)
-            hint = f"apt-get install {package}" if package else INSTALL_HINT
+            hint = (f"apt-get install {package}" if package else
+                    FONT_HINT if found.re is _MISSING_FONT else INSTALL_HINT)
             return LatexMissing(f"TeX Live mist {name} (TeX Live lacks {name}); {hint}")
     return None
 
