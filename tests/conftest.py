@@ -21,6 +21,20 @@ def pytest_runtest_makereport(item, call):
         report.longrepr = f"skipped under VIEWCALC_REQUIRE_ALL=1 (CI): {report.longrepr}"
 
 
+@pytest.fixture(scope="session", autouse=True)
+def session_cache(tmp_path_factory):
+    """One private cache for the whole session, never the user's: the preamble's formats
+    are built once for every test (and every viewcalc process the tests start)."""
+    home = tmp_path_factory.mktemp("xdg-cache")
+    previous = os.environ.get("XDG_CACHE_HOME")
+    os.environ["XDG_CACHE_HOME"] = str(home)
+    yield home
+    if previous is None:
+        del os.environ["XDG_CACHE_HOME"]
+    else:
+        os.environ["XDG_CACHE_HOME"] = previous
+
+
 @pytest.fixture
 def broken_osmesa_env(tmp_path):
     """An environment where a real shared library that is no OSMesa comes first on the

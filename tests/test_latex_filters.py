@@ -27,6 +27,15 @@ ESCAPES = [
     ("x\n\ty  z", "x y z"),
     ("a\u200fb", r"a\ensuremath{\langle}\texttt{U+200F}\ensuremath{\rangle}\allowbreak{}b"),
     ("\x01", r"{\ensuremath{\langle}\texttt{U+0001}\ensuremath{\rangle}\allowbreak{}}"),
+    # every alphabet: Cyrillic and Greek in their encodings, accents stacked, or codes
+    ("Жанна", r"\mbox{\fontencoding{T2A}\selectfont Жанна}"),
+    ("Γιώργος", r"\mbox{\fontencoding{LGR}\selectfont Γιώργος}"),
+    ("tan θ", r"tan {\ensuremath{\theta}}"),  # a lone Greek letter: the maths symbol
+    ("Nguye\u0302\u0303n", r"Nguy\~{\^{e}}n"),  # NFC: ễ, which T1 has not: stacked
+    ("Spin\u0308al", r'Spi\"{n}al'),  # no precomposed n̈ at all
+    ("Ba\u0309o", r"Ba\ensuremath{\langle}\texttt{U+0309}\ensuremath{\rangle}\allowbreak{}o"),
+    ("김", r"\ensuremath{\langle}\texttt{U+AE40}\ensuremath{\rangle}\allowbreak{}"),
+    ("\u0645", r"\ensuremath{\langle}\texttt{U+0645}\ensuremath{\rangle}\allowbreak{}"),
 ]
 
 

@@ -13,7 +13,6 @@ from pathlib import Path
 
 import pytest
 
-from viewcalc import latex
 from viewcalc.latex import runner
 from viewcalc.sheets import build, content
 from viewcalc.table import COLUMNS, parse_table
@@ -58,7 +57,7 @@ def norm(text: str) -> str:
 def shown(char: str, text: str) -> bool:
     """``char`` in a PDF's text: itself, its code, or its base letter with each accent
     (pdftotext gives a stacked accent as a spacing one) or the accent's code."""
-    if char in text or f"U+{ord(char):04X}" in text:
+    if char in unicodedata.normalize("NFD", text) or f"U+{ord(char):04X}" in text:
         return True
     parts = unicodedata.normalize("NFD", char)
     if not unicodedata.category(parts[0]).startswith("M"):

@@ -97,8 +97,9 @@ def _latin(cluster: str) -> str:
     if not marks:
         out = _ENCODER.unicode_to_latex(base)
         decomposed = unicodedata.normalize("NFD", base)
-        if "U+" not in out or len(decomposed) == 1:
-            return out
+        if "U+" not in out or len(decomposed) == 1 or not all(
+                unicodedata.category(m).startswith("M") for m in decomposed[1:]):
+            return out  # known, or no letter with accents (a Hangul syllable: its code)
         base, marks = decomposed[0], decomposed[1:]  # ễ: e with two accents T1 can stack
     out = _ENCODER.unicode_to_latex(base)
     for mark in marks:
