@@ -53,26 +53,33 @@ def split(tex: str) -> tuple[str, str] | None:
 
 
 @lru_cache(maxsize=1)
-def _tex_identity() -> str:
-    """pdftex's version line and the base format's path, size and time (one string)."""
+def _tex_identity() -> str | NoFormat:
+    """pdftex's version line and the base format's path, size and time (one string), or
+    why there is none (kept too: asked once per process).  Raises
+    :class:`~.runner.LatexMissing` when pdflatex cannot run at all."""
     try:
         version = subprocess.run([runner.ENGINE, "--version"], capture_output=True, text=True,
                                  env=runner.environment(), timeout=runner.TIMEOUT)
+    except OSError as exc:
+        raise runner.cannot_run(runner.ENGINE, exc) from exc
+    except subprocess.TimeoutExpired as exc:
+        return NoFormat(f"{runner.ENGINE} --version: {exc}")
+    try:
         base = subprocess.run(["kpsewhich", "-engine=pdftex", "pdflatex.fmt"],
                               capture_output=True, text=True, env=runner.environment(),
-                              timeout=runner.TIMEOUT)
+                              timeout=runner.TIMEOUT).stdout.strip()
+        st = os.stat(base) if base else None
     except (OSError, subprocess.TimeoutExpired) as exc:
-        raise NoFormat(f"TeX Live niet te bevragen (cannot query TeX Live): {exc}") from exc
+        return NoFormat(f"pdflatex.fmt niet gevonden (not found): {exc}")
     first = version.stdout.partition("\n")[0]
-    path = base.stdout.strip()
-    if not first.startswith("pdfTeX") or not path:
-        raise NoFormat(f"{runner.ENGINE} --version: {first!r}, pdflatex.fmt: {path!r}")
-    st = os.stat(path)
-    return f"{first}\n{path} {st.st_size} {st.st_mtime_ns}"
+    if not first.startswith("pdfTeX") or st is None:
+        return NoFormat(f"{runner.ENGINE} --version: {first!r}, pdflatex.fmt: {base!r}")
+    return f"{first}\n{base} {st.st_size} {st.st_mtime_ns}"
 
 
 _locks: dict = {}
 _locks_lock = threading.Lock()
+_failed: dict = {}
 
 
 def _lock_for(key: str) -> threading.Lock:
@@ -90,9 +97,14 @@ def format_for(preamble: str, timeout: float = runner.TIMEOUT) -> Path:
         directory = cache.private_dir("formats")
     except OSError as exc:
         raise NoFormat(f"geen privé cache (no private cache): {exc}") from exc
-    key = hashlib.sha256(f"{_tex_identity()}\n{preamble}".encode()).hexdigest()[:24]
+    identity = _tex_identity()
+    if isinstance(identity, NoFormat):
+        raise identity
+    key = hashlib.sha256(f"{identity}\n{preamble}".encode()).hexdigest()[:24]
     path = directory / f"{key}.fmt"
     with _lock_for(key):
+        if key in _failed:  # one failed build per process, not one per document
+            raise _failed[key]
         f = cache.open_trusted(path)
         if f is not None:
             f.close()
@@ -100,7 +112,11 @@ def format_for(preamble: str, timeout: float = runner.TIMEOUT) -> Path:
         if path.exists() or path.is_symlink():
             raise NoFormat(f"{path}: niet van deze gebruiker (not this user's)")
         workdirs.sweep(directory, ".build-*")
-        _build(preamble, key, path, timeout)
+        try:
+            _build(preamble, key, path, timeout)
+        except NoFormat as exc:
+            _failed[key] = exc
+            raise
     return path
 
 

@@ -112,6 +112,12 @@ def stop() -> None:
                 pass
 
 
+def cannot_run(program: str, exc: OSError) -> LatexMissing:
+    """The error for a TeX program that cannot start (not found, not executable)."""
+    return LatexMissing(f"{program} kan niet starten (cannot run): {exc.strerror}; "
+                        f"{INSTALL_HINT}")
+
+
 def run(args: list, cwd: Path, timeout: float) -> int | None:
     """``args`` in ``cwd`` with pdflatex's environment; its exit status, None on a timeout.
 
@@ -127,8 +133,7 @@ def run(args: list, cwd: Path, timeout: float) -> int | None:
                                     start_new_session=True)
             _running.add(proc)
     except OSError as exc:  # not found, not executable, not a program
-        raise LatexMissing(f"{args[0]} kan niet starten (cannot run): {exc.strerror}; "
-                           f"{INSTALL_HINT}") from exc
+        raise cannot_run(args[0], exc) from exc
     try:
         return proc.wait(timeout=timeout)
     except subprocess.TimeoutExpired:
