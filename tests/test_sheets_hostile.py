@@ -57,7 +57,8 @@ def norm(text: str) -> str:
 def shown(char: str, text: str) -> bool:
     """``char`` in a PDF's text: itself, its code, or its base letter with each accent
     (pdftotext gives a stacked accent as a spacing one) or the accent's code."""
-    if char in unicodedata.normalize("NFD", text) or f"U+{ord(char):04X}" in text:
+    if (char in text or char in unicodedata.normalize("NFD", text)
+            or f"U+{ord(char):04X}" in text):
         return True
     parts = unicodedata.normalize("NFD", char)
     if not unicodedata.category(parts[0]).startswith("M"):
@@ -107,8 +108,11 @@ def test_every_hostile_name_typesets_literally(hostile):
 def test_no_file_is_read_and_nothing_runs(hostile):
     students, _, _, keep = hostile
     assert not MARKER.exists()
+    # TeX Live's trees, and its own cache of generated font metrics (TEXMFVAR: mktextfm)
+    var = subprocess.run(["kpsewhich", "-var-value=TEXMFVAR"], capture_output=True,
+                         text=True).stdout.strip()
     texmf = ("/usr/share/texlive/", "/usr/share/texmf/", "/var/lib/texmf/", "/etc/texmf/",
-             "/usr/share/texmf-dist/")
+             "/usr/share/texmf-dist/", f"{var}/fonts/tfm/")
     for st in students:
         stem = content.file_stem(st.nr, st.naam)
         result = runner.compile_tex(keep / stem / f"{stem}.tex")
