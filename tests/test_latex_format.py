@@ -8,8 +8,10 @@ import io
 import marshal
 import os
 import pickle
+import shutil
 import subprocess
 import sys
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -204,3 +206,19 @@ def test_the_format_identity_names_the_tex_live_version():
     identity = formats._tex_identity()
     assert identity.startswith("pdfTeX") and "TeX Live" in identity
     assert "pdflatex.fmt" in identity
+
+
+def test_a_cache_on_another_filesystem_than_the_run(tmp_path, monkeypatch):
+    """kpathsea names a run's recorder file after its program: with the format's path as
+    that name, the file would land beside the format and not come back across filesystems
+    (no files_read, litter in the cache)."""
+    other = Path(tempfile.mkdtemp(dir="/dev/shm" if Path("/dev/shm").is_dir() else None))
+    try:
+        monkeypatch.setenv("XDG_CACHE_HOME", str(other))
+        result = pdf.compile_pdf(document(), tmp_path / "doc.pdf", tmp_path)
+        assert result.ok
+        formats_dir = other / "viewcalc" / "formats"
+        assert any(f.startswith(str(formats_dir)) for f in result.files_read)
+        assert [p.suffix for p in formats_dir.iterdir()] == [".fmt"]
+    finally:
+        shutil.rmtree(other)

@@ -82,8 +82,12 @@ class LatexResult:
 
 
 def command(tex_name: str, fmt: Path | None = None) -> list[str]:
-    """The pdflatex command line for ``tex_name`` in the current directory (from ``fmt``)."""
-    start = [f"-fmt={fmt}"] if fmt is not None else []
+    """The pdflatex command line for ``tex_name`` in the current directory (from ``fmt``).
+
+    With a format, ``-progname`` keeps kpathsea's program name pdflatex (it would take the
+    format's path: other search paths, and the recorder's file put beside the format).
+    """
+    start = [f"-progname={ENGINE}", f"-fmt={fmt}"] if fmt is not None else []
     return [ENGINE, *start, "-no-shell-escape", "-no-mktex=pk", "-interaction=nonstopmode",
             "-halt-on-error", "-recorder", tex_name]
 
