@@ -20,7 +20,7 @@ from jinja2.bccache import bc_magic
 from viewcalc import latex
 from viewcalc.latex import cache, formats, pdf, runner, templates
 
-pytestmark = pytest.mark.skipif(not runner.shutil.which("pdflatex"), reason="pdflatex missing")
+pytestmark = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex missing")
 
 BODY = "\\begin{document}\nHallo {\\bfseries wereld}, \\VAR\n\\end{document}\n"
 
