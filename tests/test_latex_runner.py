@@ -113,7 +113,8 @@ def _fake_pdflatex(tmp_path: Path, script: str | None, mode: int = 0o755) -> dic
 
 
 #: exits 0 and writes a "PDF" that is none (the last argument is the .tex)
-NOT_A_PDF = '#!/bin/sh\nfor last; do :; done\necho "geen pdf" > "${last%.tex}.pdf"\nexit 0\n'
+NOT_A_PDF = ('#!/bin/sh\nfor last; do :; done\n'
+             'case "$last" in *.tex) echo "geen pdf" > "${last%.tex}.pdf";; esac\nexit 0\n')
 
 
 @pytest.mark.parametrize("script,mode", [(None, 0o644), (NOT_A_PDF, 0o755)],
@@ -122,11 +123,13 @@ def test_a_broken_pdflatex_stops_the_class_once_with_exit_3(tmp_path, script, mo
     env = _fake_pdflatex(tmp_path, script, mode)
     out = tmp_path / "out"
     done = subprocess.run([sys.executable, "-m", "viewcalc", "sheets", "--all", "--out",
-                           str(out)], capture_output=True, text=True, env=env, timeout=300)
+                           str(out)], capture_output=True, text=True, env=env, timeout=300,
+                          cwd=tmp_path)
     assert done.returncode == 3, done.stderr
     assert done.stderr.count("apt-get install") == 1, done.stderr  # once, not 25 times
     assert "Traceback" not in done.stderr
     assert not list(out.glob("*.pdf")) and not list(out.glob(".*"))
+    assert not list(tmp_path.glob("*.pdf"))  # nor anywhere else
 
 
 def test_a_missing_package_is_named_once(tmp_path, monkeypatch):
