@@ -176,42 +176,51 @@ def _without_cycle_collector():
     """For a run of seconds: the collector's passes over sympy's objects cost `sheets` 0.03 s
     and would free some 7000 objects (2.5 MB). Switched back on after, for a caller in the
     same process (the tests)."""
-    collecting = gc.isenabled()
+    from .interrupt import Interrupted
+
+    collecting, interrupted = gc.isenabled(), False
     gc.disable()
     try:
         yield
+    except Interrupted:  # the process ends now: a full collection would cost up to a second
+        interrupted = True
+        raise
     finally:
-        if collecting:
+        if collecting and not interrupted:
             gc.enable()
 
 
 def _run_sheets(args) -> int:
-    from . import files
+    from . import files, latex
     from .glcontext import ContextError
-    from .sheets import latex
+    from .interrupt import Interrupted, signals_raise
     from .sheets.pictures import PictureWorker
 
     if args.command == "sheet" and not args.student:
         print("viewcalc sheet: --student NAAM|NR is verplicht (required)", file=sys.stderr)
         return 2
-    # first the GL worker: its OpenGL start-up overlaps sympy's import and the table
-    with _without_cycle_collector(), PictureWorker() as worker:
-        from .sheets import build
+    try:
+        # first the GL worker: its OpenGL start-up overlaps sympy's import and the table
+        with signals_raise(), _without_cycle_collector(), PictureWorker() as worker:
+            from .sheets import build
 
-        students = _load_students(args)
-        files.out_dir(args.out)  # a file, a device or an unwritable place: refused first
-        if args.keep_tex:
-            files.out_dir(args.keep_tex)
-        try:
-            result = build.build(students, args.out, lang=args.lang, convention=args.convention,
-                                 jobs=args.jobs, key=not args.no_key, keep_tex=args.keep_tex,
-                                 progress=sys.stderr.isatty(), worker=worker)
-        except (latex.LatexMissing, ContextError) as exc:
-            print("viewcalc: " + visible(exc, keep="\n"), file=sys.stderr)
-            return 3
+            students = _load_students(args)
+            files.out_dir(args.out)  # a file, a device or an unwritable place: refused first
+            if args.keep_tex:
+                files.out_dir(args.keep_tex)
+            try:
+                result = build.build(students, args.out, lang=args.lang,
+                                     convention=args.convention, jobs=args.jobs,
+                                     key=not args.no_key, keep_tex=args.keep_tex,
+                                     progress=sys.stderr.isatty(), worker=worker)
+            except (latex.LatexMissing, ContextError) as exc:
+                print("viewcalc: " + visible(exc, keep="\n"), file=sys.stderr)
+                return 3
+    except Interrupted as stop:
+        print(f"viewcalc: onderbroken door {stop.name} (interrupted)", file=sys.stderr)
+        return stop.exit_status
     build.report(result, sys.stderr)
     return 0 if result.ok else 1
-
 
 
 # ---------------------------------------------------------------- form, grade

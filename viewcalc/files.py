@@ -27,10 +27,10 @@ class OutputError(OSError):
         return f"{self.path}: {self.message}"
 
 
-def _umask() -> int:
-    mask = os.umask(0)
-    os.umask(mask)
-    return mask
+# read once, at import: os.umask can only be read by setting it, and a thread writing a
+# file meanwhile would get umask 0 (a world-writable file)
+_UMASK = os.umask(0)
+os.umask(_UMASK)
 
 
 def check_target(path) -> None:
@@ -75,7 +75,7 @@ def write_atomic(path, data: bytes) -> None:
         fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name[:200]}.", suffix=".part")
         with os.fdopen(fd, "wb") as out:
             out.write(data)
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes 0600; output is for sharing
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; output is for sharing
         os.replace(tmp, path)
     except BaseException as exc:
         if tmp is not None and os.path.exists(tmp):

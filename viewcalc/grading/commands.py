@@ -16,7 +16,7 @@ from ..neutralise import visible
 from .. import gradebook
 from ..gradebook import GradebookError
 from ..sheets.content import file_stem
-from ..sheets.latex import LatexMissing
+from ..latex import LatexMissing
 from ..table import read_table
 from . import batch, report
 from .compare import Tolerance

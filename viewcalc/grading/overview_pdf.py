@@ -3,7 +3,7 @@
 The PDF (one A4 page) has two plots drawn with matplotlib (Agg, PDF figures without dates:
 running twice gives the same bytes) — the score histogram (stacked by camera plane), and per
 item the shares right / follow-through / wrong / missing as stacked bars — and, typeset by the
-sheets' locked-down LaTeX runner (``templates/latex/overview.tex.j2``), the flagged students,
+project's locked-down LaTeX runner (:mod:`viewcalc.latex`) (``templates/latex/overview.tex.j2``), the flagged students,
 the named mistakes per plane and convention, and per item the share right per plane and
 convention as a table coloured from red (0 %) to green (100 %). Every file is written
 atomically.
@@ -14,15 +14,13 @@ import json
 import tempfile
 from pathlib import Path
 
-from ..sheets import latex as latex_runner
+from .. import latex
 from ..sheets.geometry import POINT_COLOURS
-from ..sheets.render import render
 from . import items as it
 from ..files import write_atomic
 from .overview import (VERDICTS, class_overview, flag_text, group_columns, markdown,
                        mistake_title, right_share, summary_line)
 from .overview_words import word
-from .report import BABEL
 from .texts import verdict as verdict_name
 
 NAME = "klasoverzicht"
@@ -113,7 +111,7 @@ def latex_context(data: dict, lang: str) -> dict:
     heat = [{"item": item, "cells": [{"colour": heat_colour(x := right_share(g["items"][item])),
                                       "text": "---" if x is None else f"{100 * x:.0f}"}
                                      for _, g in cols]} for item in it.ITEMS]
-    return {"babel": BABEL[lang], "colours": POINT_COLOURS, "w": lambda k, **p: word(k, lang, **p),
+    return {"babel": latex.BABEL[lang], "colours": POINT_COLOURS, "w": lambda k, **p: word(k, lang, **p),
             "summary": summary_line(data, lang), "mistakes": mistakes, "flagged": flagged,
             "group_heads": [h for h, _ in cols[1:]], "not_graded": data["not_graded"],
             "heat_heads": [{"head": h, "n": g["n"],
@@ -124,7 +122,7 @@ def latex_context(data: dict, lang: str) -> dict:
 def write_overview(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -> str | None:
     """``klasoverzicht.json`` and ``.md`` (and ``.pdf``) in ``out_dir``; a LaTeX error or None.
 
-    Raises :class:`~viewcalc.sheets.latex.LatexMissing` without pdflatex (after the JSON and
+    Raises :class:`~viewcalc.latex.LatexMissing` without pdflatex (after the JSON and
     Markdown are written)."""
     data = class_overview(outcomes)
     out_dir = Path(out_dir)
@@ -137,10 +135,8 @@ def write_overview(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) 
         work = Path(work)
         plot_histogram(data, work / "histogram.pdf", lang)
         plot_items(data, work / "items.pdf", lang)
-        tex = work / f"{NAME}.tex"
-        tex.write_text(render("overview.tex.j2", latex_context(data, lang)), encoding="utf-8")
-        result = latex_runner.compile_tex(tex)
+        result = latex.compile_pdf(latex.render("overview.tex.j2", latex_context(data, lang)),
+                                   out_dir / f"{NAME}.pdf", work)
         if not result.ok:
             return f"{NAME}.pdf: LaTeX: " + " | ".join(result.log_lines[:8])
-        latex_runner.publish(result.pdf, out_dir / f"{NAME}.pdf")
     return None
