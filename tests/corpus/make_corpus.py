@@ -1,0 +1,112 @@
+"""Make the report corpus: one report per student of the bundled table, each in one style,
+typeset by the real tools, with its truth (reading-shared.md).
+
+    .venv/bin/python tests/corpus/make_corpus.py            # every report
+    .venv/bin/python tests/corpus/make_corpus.py --only 01-latex-bmatrix --only 07-latex-table
+
+Writes ``tests/corpus/reports/<id>.pdf`` and ``<id>.truth.json``; ``items`` in the truth are
+exactly the numbers the report prints, as printed (a deliberate mistake as printed).  Needs
+pdflatex; LibreOffice, Octave and the pip packages of ``scripts/corpus-tools.sh`` for the
+other styles.  Same input, same PDFs: the reports are committed, regenerate only to change.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import random
+import re
+import sys
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+from printed import exact_items, printed_items  # noqa: E402
+from student_work import work  # noqa: E402
+from viewcalc.solution import solve  # noqa: E402
+from viewcalc.table import read_table  # noqa: E402
+
+REPORTS = HERE / "reports"
+
+#: One report per student: (nr, style, convention, options).  ``style`` is ``tool-layout``.
+SPECS = [
+    (1, "latex-bmatrix", "opengl", {"decimals": 4}),
+    (2, "latex-pmatrix", "cursus", {"decimals": 3, "mistakes": ["forgot_divide"]}),
+    (4, "latex-array", "kijkrichting", {"decimals": 5, "mistakes": ["tr_order"]}),
+    (7, "latex-table", "opengl", {"decimals": 4, "mistakes": ["closest_inverted"]}),
+    (5, "latex-table_t", "cursus", {"decimals": 2, "point_size": 3}),
+    (8, "latex-frac", "opengl", {"decimals": 4, "exact": True}),
+    (10, "latex-chain", "cursus", {"decimals": 4, "mistakes": ["single_entry"]}),
+    (13, "latex-english", "opengl", {"decimals": 6, "lang": "en", "r3": True,
+                                     "mistakes": ["viewport_homogeneous"]}),
+    (16, "latex-lower", "kijkrichting", {"decimals": 3, "keep_zeros": False,
+                                         "mistakes": ["transposed"]}),
+    (19, "latex-arrow", "opengl", {"decimals": 4, "dc2": True, "mistakes": ["degrees_radians"]}),
+    (14, "latex-sidebyside", "cursus", {"decimals": 4, "mistakes": ["coarse_rounding"]}),
+    (11, "latex-enline", "kijkrichting", {"decimals": 4, "vp3": True,
+                                          "mistakes": ["mixed_conventions"]}),
+]
+
+
+def theta_text(student, convention: str, spec: dict):
+    """(tan θ, θ in degrees) as a student of the syllabus's §5.4 writes them, else None."""
+    if convention == "opengl":
+        return None
+    theta = solve(student, convention, exact=False).view.theta
+    return theta.formula, f"{math.degrees(theta.radians):.2f}"
+
+
+def make(spec_row, table) -> dict:
+    nr, style, convention, options = spec_row
+    student = next(s for s in table.students if s.nr == nr)
+    tool, layout = style.split("-", 1)
+    spec = dict(options, layout=layout, style=style, convention=convention)
+    rid = f"{nr:02d}-{style}"
+    values = work(student, convention, spec.get("mistakes", ()))
+    exact_values = exact_items(student, convention) if spec.get("exact") else None
+    printed = printed_items(values, spec, exact_values)
+    pdf = REPORTS / f"{rid}.pdf"
+    if tool == "latex":
+        import latex_report
+        tex = latex_report.build(spec, student, printed, theta_text(student, convention, spec))
+        latex_report.compile_pdf(tex, pdf)
+        tool_name = "pdflatex"
+    else:
+        raise ValueError(f"unknown tool {tool}")
+    truth = {"id": rid, "style": style, "tool": tool_name, "student": nr, "naam": student.naam,
+             "convention": convention, "lang": spec.get("lang", "nl"),
+             "mistakes": list(spec.get("mistakes", ())), "items": printed}
+    write_json(REPORTS / f"{rid}.truth.json", truth)
+    return truth
+
+
+def write_json(path: Path, data) -> None:
+    tmp = path.with_suffix(".tmp")
+    text = json.dumps(data, ensure_ascii=False, indent=1)
+    # innermost lists (a row, a point) on one line each, so a truth file reads as the report
+    text = re.sub(r'\[\s*((?:"[^"]*",\s*)*"[^"]*")\s*\]',
+                  lambda m: "[" + re.sub(r",\s*", ", ", m.group(1)) + "]", text)
+    tmp.write_text(text + "\n", encoding="utf-8")
+    os.replace(tmp, path)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--only", action="append", default=[], help="report id (repeatable)")
+    args = ap.parse_args(argv)
+    REPORTS.mkdir(parents=True, exist_ok=True)
+    table = read_table(None)
+    random.seed(10)
+    for row in SPECS:
+        rid = f"{row[0]:02d}-{row[1]}"
+        if args.only and rid not in args.only:
+            continue
+        make(row, table)
+        print(rid)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
