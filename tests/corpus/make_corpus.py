@@ -47,6 +47,20 @@ SPECS = [
     (14, "latex-sidebyside", "cursus", {"decimals": 4, "mistakes": ["coarse_rounding"]}),
     (11, "latex-enline", "kijkrichting", {"decimals": 4, "vp3": True,
                                           "mistakes": ["mixed_conventions"]}),
+    (3, "docx-above", "cursus", {"decimals": 4}),
+    (6, "docx-caption", "opengl", {"decimals": 4, "comma": True, "minus": "\u2212",
+                                   "mistakes": ["forgot_divide"]}),
+    (12, "docx-tabs", "opengl", {"decimals": 6}),
+    (15, "docx-omml", "kijkrichting", {"decimals": 3, "r3": True}),
+    (18, "octave-short", "opengl", {"mistakes": ["viewport_homogeneous"]}),
+    (20, "octave-long", "cursus", {"dc2": True}),
+    (17, "octave-short", "kijkrichting", {"r3": True, "vp3": True}),
+    (21, "latex-frac", "cursus", {"decimals": 3, "exact": True, "lmodern": True}),
+    (22, "numpy-print", "opengl", {"mistakes": ["tr_order"]}),
+    (23, "numpy-repr", "kijkrichting", {"r3": True}),
+    (24, "numpy-jupyter", "cursus", {"dc2": True, "mistakes": ["degrees_radians"]}),
+    (9, "odt-odt", "cursus", {"decimals": 4, "comma": True, "dc2": True,
+                              "mistakes": ["closest_inverted"]}),
 ]
 
 
@@ -73,6 +87,16 @@ def make(spec_row, table) -> dict:
         tex = latex_report.build(spec, student, printed, theta_text(student, convention, spec))
         latex_report.compile_pdf(tex, pdf)
         tool_name = "pdflatex"
+    elif tool in ("docx", "odt"):
+        import office_report
+        office_report.build(spec, student, printed, pdf)
+        tool_name = "libreoffice"
+    elif tool in ("octave", "numpy"):
+        import numpy_report
+        import octave_report
+        module = octave_report if tool == "octave" else numpy_report
+        printed = module.build(spec, student, values, list(printed), pdf)
+        tool_name = "octave" if tool == "octave" else "ipython" if layout == "jupyter" else "numpy"
     else:
         raise ValueError(f"unknown tool {tool}")
     truth = {"id": rid, "style": style, "tool": tool_name, "student": nr, "naam": student.naam,
