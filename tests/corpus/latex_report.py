@@ -150,11 +150,14 @@ def build(spec: dict, student, printed: dict, theta=None) -> str:
     w = WORDS[lang]
     layout = spec["layout"]
     label_style = {"pmatrix": "sub", "arrow": "arrow", "lower": "lower", "english": "sub",
-                   "table": "sub", "table_t": "sub", "chain": "sub"}.get(layout, "plain")
+                   "table": "sub", "table_t": "sub", "chain": "sub",
+                   "compact": "sub"}.get(layout, "plain")
     labels = LABELS[label_style]
     env = {"pmatrix": "pmatrix", "array": "array", "chain": "pmatrix"}.get(layout, "bmatrix")
     fonts = r"\usepackage[T1]{fontenc}\usepackage{lmodern}" if spec.get("lmodern") else ""
     out = [PREAMBLE % (fonts, "dutch" if lang == "nl" else "english")]
+    if layout == "compact":  # everything on one page: smaller type, sections run on
+        out[0] = out[0].replace("11pt", "10pt").replace("margin=2.3cm", "margin=1.8cm")
     out.append(rf"\begin{{center}}{{\Large {w['title']}}}\\[4pt]"
                rf"{{\large {student.naam} --- nr.\ {student.nr}}}\end{{center}}")
     out.append(rf"\section*{{{w['data']}}}" + "\n" + _data_sentence(w, student))
@@ -167,7 +170,8 @@ def build(spec: dict, student, printed: dict, theta=None) -> str:
         lead = (text + "\n") if text else ""
         return lead + rf"\[ {labels[item]} = {matrix_tex(printed[item], env)} \]"
 
-    out.append(rf"\section*{{{w['view']}}}")
+    if layout != "compact":
+        out.append(rf"\section*{{{w['view']}}}")
     out.append(eq("T", w["t_text"]))
     out.append(eq("R", w["r_text"]))
     if layout == "chain" and {"T", "R", "WC_VC"} <= printed.keys():
@@ -176,14 +180,16 @@ def build(spec: dict, student, printed: dict, theta=None) -> str:
                    + matrix_tex(printed["WC_VC"], env) + r" \]")
     else:
         out.append(eq("WC_VC", w["m_text"]))
-    out.append(rf"\section*{{{w['persp']}}}")
-    out.append(eq("VC_PC", w["p_text"]))
-    out.append(rf"\section*{{{w['norm']}}}" + "\n" + w["n_text"])
+    if layout != "compact":
+        out.append(rf"\section*{{{w['persp']}}}")
+        out.append(eq("VC_PC", w["p_text"]))
+        out.append(rf"\section*{{{w['norm']}}}" + "\n" + w["n_text"])
     out.append(eq("T_n"))
     out.append(eq("S_n"))
     out.append(eq("PC_NC"))
     out.append(eq("VC_NC", w["vc_nc_text"]))
-    out.append(rf"\section*{{{w['vp']}}}")
+    if layout != "compact":
+        out.append(rf"\section*{{{w['vp']}}}")
     out.append(eq("NC_DC", w["vp_text"] % (student.b, student.h)))
     out.append(rf"\section*{{{w['points']}}}" + "\n" + w["pt_text"])
     out.append(_points(layout, label_style, w, printed))
@@ -196,7 +202,7 @@ def build(spec: dict, student, printed: dict, theta=None) -> str:
 
 def _points(layout: str, label_style: str, w, printed: dict) -> str:
     stages = [s for s in STAGES if any(f"{p}.{s}" in printed for p in ("P1", "P2"))]
-    if layout in ("table", "table_t"):
+    if layout in ("table", "table_t", "compact"):
         return _results_table(layout, w, printed, stages)
     if layout == "sidebyside":
         cols = []
@@ -240,7 +246,7 @@ def _results_table(layout: str, w, printed: dict, stages) -> str:
         item = f"{p}.{s}"
         return rf"${tuple_tex(printed[item])}$" if item in printed else ""
 
-    if layout == "table":
+    if layout in ("table", "compact"):
         head = " & ".join([""] + [rf"${p[0]}_{p[1]}$" for p in points]) + r" \\ \midrule"
         rows = [" & ".join([STAGE_TEX[s].replace("_h", r"$_h$")] + [cell(p, s) for p in points])
                 + r" \\" for s in stages]

@@ -29,6 +29,7 @@ from viewcalc.solution import solve  # noqa: E402
 from viewcalc.table import read_table  # noqa: E402
 
 REPORTS = HERE / "reports"
+SHUFFLED = HERE / "shuffled"
 
 #: One report per student: (nr, style, convention, options).  ``style`` is ``tool-layout``.
 SPECS = [
@@ -36,6 +37,9 @@ SPECS = [
     (2, "latex-pmatrix", "cursus", {"decimals": 3, "mistakes": ["forgot_divide"]}),
     (4, "latex-array", "kijkrichting", {"decimals": 5, "mistakes": ["tr_order"]}),
     (7, "latex-table", "opengl", {"decimals": 4, "mistakes": ["closest_inverted"]}),
+    (7, "latex-compact", "opengl", {"decimals": 3, "point_size": 3, "items": [
+        "WC_VC", "VC_NC", "NC_DC", "P1.VC", "P1.PC", "P1.NC", "P1.DC", "P2.VC", "P2.PC", "P2.NC",
+        "P2.DC", "closest"]}),
     (5, "latex-table_t", "cursus", {"decimals": 2, "point_size": 3}),
     (8, "latex-frac", "opengl", {"decimals": 4, "exact": True}),
     (10, "latex-chain", "cursus", {"decimals": 4, "mistakes": ["single_entry"]}),
@@ -64,6 +68,27 @@ SPECS = [
 ]
 
 
+#: Reports made again with their numbers shuffled over the same layout (READING.md's test that
+#: identity never comes from values): written to ``shuffled/<id>-shuffled.pdf``.
+SHUFFLE = ("01-latex-bmatrix", "03-docx-above")
+
+
+def shuffled(printed: dict, seed: int) -> dict:
+    """The same items and shapes, the numbers of all of them permuted among their places."""
+    places = [(item, r, c) for item, v in printed.items() if item != "closest"
+              for r, row in enumerate(v) for c in (range(len(row)) if isinstance(row, list)
+                                                   else [None])]
+    texts = [printed[i][r] if c is None else printed[i][r][c] for i, r, c in places]
+    random.Random(seed).shuffle(texts)
+    out = json.loads(json.dumps(printed))
+    for (i, r, c), t in zip(places, texts):
+        if c is None:
+            out[i][r] = t
+        else:
+            out[i][r][c] = t
+    return out
+
+
 def theta_text(student, convention: str, spec: dict):
     """(tan θ, θ in degrees) as a student of the syllabus's §5.4 writes them, else None."""
     if convention == "opengl":
@@ -72,7 +97,7 @@ def theta_text(student, convention: str, spec: dict):
     return theta.formula, f"{math.degrees(theta.radians):.2f}"
 
 
-def make(spec_row, table) -> dict:
+def make(spec_row, table, shuffle: bool = False) -> dict:
     nr, style, convention, options = spec_row
     student = next(s for s in table.students if s.nr == nr)
     tool, layout = style.split("-", 1)
@@ -81,7 +106,10 @@ def make(spec_row, table) -> dict:
     values = work(student, convention, spec.get("mistakes", ()))
     exact_values = exact_items(student, convention) if spec.get("exact") else None
     printed = printed_items(values, spec, exact_values)
-    pdf = REPORTS / f"{rid}.pdf"
+    folder = REPORTS
+    if shuffle:
+        printed, rid, folder = shuffled(printed, nr), f"{rid}-shuffled", SHUFFLED
+    pdf = folder / f"{rid}.pdf"
     if tool == "latex":
         import latex_report
         tex = latex_report.build(spec, student, printed, theta_text(student, convention, spec))
@@ -102,7 +130,9 @@ def make(spec_row, table) -> dict:
     truth = {"id": rid, "style": style, "tool": tool_name, "student": nr, "naam": student.naam,
              "convention": convention, "lang": spec.get("lang", "nl"),
              "mistakes": list(spec.get("mistakes", ())), "items": printed}
-    write_json(REPORTS / f"{rid}.truth.json", truth)
+    if shuffle:
+        truth["shuffled_from"] = rid[:-len("-shuffled")]
+    write_json(folder / f"{rid}.truth.json", truth)
     return truth
 
 
@@ -121,14 +151,17 @@ def main(argv=None) -> int:
     ap.add_argument("--only", action="append", default=[], help="report id (repeatable)")
     args = ap.parse_args(argv)
     REPORTS.mkdir(parents=True, exist_ok=True)
+    SHUFFLED.mkdir(exist_ok=True)
     table = read_table(None)
-    random.seed(10)
     for row in SPECS:
         rid = f"{row[0]:02d}-{row[1]}"
         if args.only and rid not in args.only:
             continue
         make(row, table)
         print(rid)
+        if rid in SHUFFLE:
+            make(row, table, shuffle=True)
+            print(f"{rid}-shuffled")
     return 0
 
 

@@ -48,7 +48,7 @@ def script(spec: dict, values: dict, printed_items: list) -> tuple[str, dict]:
                 v = reduced(item, v, 3)
             if item == "S_n" and spec["layout"] == "short":
                 diag = " ".join(repr(float(x)) for x in np.diag(v))
-                lines.append(f"disp('>> {name} = diag([{diag}])')")
+                lines.append(f"disp('>> {name} = diag([2/(xwmax-xwmin) 2/(ywmax-ywmin) 1 1])')")
                 lines.append(f"{name} = diag([{diag}])")
             elif item == "VC_NC" and spec["layout"] == "short":
                 lines.append("disp('>> Sn*Tn*Mp')")  # a product not assigned: Octave says ans
