@@ -35,7 +35,7 @@ sys.path.insert(0, str(HERE))
 from make_corpus import REPORTS, write_json  # noqa: E402
 
 SCANS = HERE / "scans"
-JPEG_QUALITY = 55
+JPEG_QUALITY = 50
 EXTRA_DPI = {150: ["02-latex-pmatrix", "06-docx-caption", "18-octave-short"],
              300: ["01-latex-bmatrix", "12-docx-tabs"]}
 UPSIDE_DOWN = ("10-latex-chain", 1)  # report, page (from 0) fed the wrong way round
@@ -69,7 +69,7 @@ def copier(page: Image.Image, rng: random.Random, dpi: int, upside_down: bool = 
     size = nprng.integers(1, 4, n)
     for y, x, s in zip(ys, xs, size):
         a[y:y + s, x:x + s] = nprng.uniform(0, 90)
-    a += nprng.normal(0, 4, a.shape).astype(np.float32)
+    a += nprng.normal(0, 2.5, a.shape).astype(np.float32)
     img = Image.fromarray(np.clip(a, 0, 255).astype(np.uint8), "L")
     if upside_down:
         img = img.rotate(180)

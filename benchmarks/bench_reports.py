@@ -1,0 +1,162 @@
+"""Benchmark: read every report of the corpus and score it against its truth.
+
+For each typed report, scan and photo of ``tests/corpus`` (see its README paragraph):
+``viewcalc.reading.read_report`` (a JPEG photo: ``ocr.ocr_image`` + ``read_pages``), then
+:mod:`scoring` per item: right, misread, missed, spurious.  Prints per style (typed) or
+resolution (scans) and in total, with the seconds per report (wall and CPU of this process;
+OCR runs in tesseract's own processes, counted in wall time only) and per scanned page; then
+grades a few typed reports end to end through the CLI in a fresh process each
+(``viewcalc grade X.pdf --no-pdf --format json``).  Targets beside: typed ≥ 95 % read and 0
+misread; scans at 200 dpi ≥ 85 % read and 0 misread; < 1 s per typed report (graded end to
+end), < 5 s per scanned page.  Exit status 1 when a bar is missed.
+
+    .venv/bin/python benchmarks/bench_reports.py                     # everything
+    .venv/bin/python benchmarks/bench_reports.py --only typed --details
+    PYTHONPATH=/work/wt-reader /work/wt-reader/.venv/bin/python benchmarks/bench_reports.py \\
+        --corpus /work/wt-corpus/tests/corpus                        # another tree's reader
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+DEFAULT_CORPUS = Path(__file__).resolve().parent.parent / "tests" / "corpus"
+KINDS = ("typed", "shuffled", "scan", "photo")
+BARS = {"typed": (0.95, "≥ 95 % read, 0 misread"),
+        "scan-200dpi": (0.85, "≥ 85 % read, 0 misread, < 5 s per page")}
+TYPED_SECONDS, SCAN_PAGE_SECONDS = 1.0, 5.0
+
+
+def read(doc):
+    """item → values read from one corpus document, and the number of pages."""
+    from viewcalc.reading import read_pages, read_report
+    if doc.path.suffix.lower() in (".jpg", ".jpeg", ".png"):
+        from viewcalc.reading.ocr import ocr_image
+        pages = ocr_image(doc.path)
+        reading = read_pages(str(doc.path), pages)
+    else:
+        reading = read_report(doc.path)
+    return reading.values(), len(reading.pages)
+
+
+def grade_end_to_end(paths, repeats: int) -> list[tuple[str, float, str]]:
+    """(file, wall seconds, outcome) of ``viewcalc grade FILE --no-pdf --format json``, each in
+    a fresh process (imports included, as a teacher runs it)."""
+    out = []
+    for path in paths:
+        times, outcome = [], ""
+        for _ in range(repeats):
+            t0 = time.perf_counter()
+            done = subprocess.run([sys.executable, "-m", "viewcalc", "grade", str(path),
+                                   "--no-pdf", "--format", "json"], capture_output=True,
+                                  text=True, timeout=120)
+            times.append(time.perf_counter() - t0)
+            if done.returncode == 0:
+                try:
+                    graded = json.loads(done.stdout)
+                    graded = graded[0] if isinstance(graded, list) else graded
+                    outcome = f"{graded.get('score')}/{graded.get('max')}"
+                except (ValueError, AttributeError, IndexError):
+                    outcome = "ok (no JSON score)"
+            else:
+                outcome = f"exit {done.returncode}: {done.stderr.strip().splitlines()[-1:]}"
+        out.append((path.name, min(times), outcome))
+    return out
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--corpus", type=Path, default=DEFAULT_CORPUS, help="the corpus folder")
+    ap.add_argument("--only", action="append", choices=KINDS, help="kinds to read (repeatable)")
+    ap.add_argument("--details", action="store_true", help="list the items behind the counts")
+    ap.add_argument("--grade-repeats", type=int, default=3,
+                    help="runs per end-to-end grading (the best is printed); 0: none")
+    args = ap.parse_args(argv)
+    sys.path.insert(0, str(args.corpus))
+    from scoring import Score, documents, score
+
+    docs = [d for d in documents(args.corpus) if not args.only or d.kind in args.only]
+    groups: dict[str, dict] = {}
+    failures = []
+    for doc in docs:
+        g = groups.setdefault(doc.group, {"kind": doc.kind, "score": Score(), "wall": [],
+                                          "cpu": [], "pages": 0})
+        t0, c0 = time.perf_counter(), time.process_time()
+        try:
+            values, pages = read(doc)
+        except Exception as exc:  # a failed read counts as every item missed, and is listed
+            values, pages = {}, 0
+            failures.append(f"{doc.path.name}: {type(exc).__name__}: {exc}")
+        g["wall"].append(time.perf_counter() - t0)
+        g["cpu"].append(time.process_time() - c0)
+        g["pages"] += pages
+        g["score"].add(score(doc.truth["items"], values, doc.path.stem))
+
+    print(f"{'group':22} {'n':>3} {'items':>5} {'right':>5} {'misrd':>5} {'missed':>6} "
+          f"{'spur':>5} {'read':>8} {'s/report':>9} {'cpu-s':>6} {'s/page':>8}")
+    totals = {k: Score() for k in KINDS}
+    wall_by_kind = {k: [] for k in KINDS}
+    pages_by_kind = {k: 0 for k in KINDS}
+    for name in sorted(groups, key=lambda n: (KINDS.index(groups[n]["kind"]), n)):
+        g = groups[name]
+        s = g["score"]
+        totals[g["kind"]].add(s)
+        wall_by_kind[g["kind"]].extend(g["wall"])
+        pages_by_kind[g["kind"]] += g["pages"]
+        per_page = sum(g["wall"]) / g["pages"] if g["pages"] else float("nan")
+        print(f"{name:22} {len(g['wall']):3} {s.truth_items:5} {s.right:5} {s.misread:5} "
+              f"{s.missed:6} {s.spurious:5} {100 * s.read_rate:7.1f}% "
+              f"{statistics.mean(g['wall']):9.2f} {statistics.mean(g['cpu']):6.2f} "
+              f"{per_page:8.2f}")
+    print()
+    ok = True
+    for kind in KINDS:
+        s = totals[kind]
+        if not wall_by_kind[kind]:
+            continue
+        pages = pages_by_kind[kind]
+        per_page = sum(wall_by_kind[kind]) / pages if pages else float("nan")
+        print(f"total {kind:16} {len(wall_by_kind[kind]):3} {s.truth_items:5} {s.right:5} "
+              f"{s.misread:5} {s.missed:6} {s.spurious:5} {100 * s.read_rate:7.1f}% "
+              f"{statistics.mean(wall_by_kind[kind]):9.2f} {'':6} {per_page:8.2f}")
+    for key, (bar, text) in BARS.items():
+        s = totals["typed"] if key == "typed" else groups.get(key, {}).get("score")
+        if s is None or not s.truth_items:
+            continue
+        met = s.read_rate >= bar and s.misread == 0
+        if key == "scan-200dpi":
+            g = groups[key]
+            met = met and g["pages"] and sum(g["wall"]) / g["pages"] < SCAN_PAGE_SECONDS
+        ok &= bool(met)
+        print(f"target {key}: {text} -> {100 * s.read_rate:.1f} %, {s.misread} misread: "
+              f"{'met' if met else 'NOT met'}")
+
+    if args.grade_repeats and (not args.only or "typed" in args.only):
+        sample = [d.path for d in docs if d.kind == "typed"][::8]
+        print(f"\nviewcalc grade X.pdf --no-pdf --format json (a fresh process, best of "
+              f"{args.grade_repeats}; target < {TYPED_SECONDS:g} s):")
+        for name, seconds, outcome in grade_end_to_end(sample, args.grade_repeats):
+            met = seconds < TYPED_SECONDS and not outcome.startswith("exit")
+            ok &= met
+            print(f"  {name:32} {seconds:6.2f} s  {outcome}")
+    if failures:
+        print("\nnot read:")
+        for f in failures:
+            print("  " + f)
+    if args.details:
+        for kind in KINDS:
+            for verdict in ("misread", "missed", "spurious"):
+                items = totals[kind].details[verdict]
+                if items:
+                    print(f"\n{kind} {verdict} ({len(items)}): " + ", ".join(items))
+    print("\n(2 cores, no GPU, Debian 12; under load from parallel work, times are noisy)")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
