@@ -141,7 +141,7 @@ def write_json(path: Path, data) -> None:
     text = json.dumps(data, ensure_ascii=False, indent=1)
     # innermost lists (a row, a point) on one line each, so a truth file reads as the report
     text = re.sub(r'\[\s*((?:"[^"]*",\s*)*"[^"]*")\s*\]',
-                  lambda m: "[" + re.sub(r",\s*", ", ", m.group(1)) + "]", text)
+                  lambda m: json.dumps(json.loads(f"[{m.group(1)}]"), ensure_ascii=False), text)
     tmp.write_text(text + "\n", encoding="utf-8")
     os.replace(tmp, path)
 
