@@ -3,8 +3,8 @@
 For each typed report, scan and photo of ``tests/corpus`` (see its README paragraph):
 ``viewcalc.reading.read_report`` (a JPEG photo: ``ocr.ocr_image`` + ``read_pages``), then
 :mod:`scoring` per item: right, misread, missed, spurious.  Prints per style (typed) or
-resolution (scans) and in total, with the seconds per report (wall and CPU of this process;
-OCR runs in tesseract's own processes, counted in wall time only) and per scanned page; then
+resolution (scans) and in total, with the seconds per report (wall, and CPU of this process
+and its finished children: a reader's worker, tesseract) and per page; then
 grades a few typed reports end to end through the CLI in a fresh process each
 (``viewcalc grade X.pdf --no-pdf --format json``).  Targets beside: typed ≥ 95 % read and 0
 misread; scans at 200 dpi ≥ 85 % read and 0 misread; < 1 s per typed report (graded end to
@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import resource
 import statistics
 import subprocess
 import sys
@@ -27,6 +28,7 @@ from pathlib import Path
 
 DEFAULT_CORPUS = Path(__file__).resolve().parent.parent / "tests" / "corpus"
 KINDS = ("typed", "shuffled", "scan", "photo")
+CHOICES = KINDS + ("pile",)
 BARS = {"typed": (0.95, "≥ 95 % read, 0 misread"),
         "scan-200dpi": (0.85, "≥ 85 % read, 0 misread, < 5 s per page")}
 TYPED_SECONDS, SCAN_PAGE_SECONDS = 1.0, 5.0
@@ -42,6 +44,12 @@ def read(doc):
     else:
         reading = read_report(doc.path)
     return reading.values(), len(reading.pages)
+
+
+def cpu_seconds() -> float:
+    """CPU time of this process and of its finished children (a reader's worker, tesseract)."""
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
 
 
 def grade_end_to_end(paths, repeats: int) -> list[tuple[str, float, str]]:
@@ -69,10 +77,41 @@ def grade_end_to_end(paths, repeats: int) -> list[tuple[str, float, str]]:
     return out
 
 
+def pile(corpus: Path) -> bool:
+    """Split ``scans/stapel.pdf`` per student (OCR, ``reading.pile.split_pile``) and print per
+    page right / wrong / left unattributed against its truth; True when none is wrong."""
+    from viewcalc.reading.ocr import ocr_pdf_pages
+    from viewcalc.reading.pile import split_pile
+    from viewcalc.table import read_table
+    truth = json.loads((corpus / "scans" / "stapel.truth.json").read_text(encoding="utf-8"))
+    t0, c0 = time.perf_counter(), cpu_seconds()
+    pages = ocr_pdf_pages(corpus / "scans" / "stapel.pdf", list(range(len(truth["pages"]))))
+    split = split_pile(pages, read_table(None))
+    wall, cpu = time.perf_counter() - t0, cpu_seconds() - c0
+    given = {p: r.student.nr for r in split.reports for p in r.pages}
+    counts = {"right": 0, "wrong": 0, "unattributed": 0}
+    wrong = []
+    for page, owner in enumerate(truth["pages"]):
+        got = given.get(page)
+        if got == owner:
+            counts["right"] += 1
+        elif got is None:
+            counts["unattributed"] += 1
+        else:
+            counts["wrong"] += 1
+            wrong.append(f"page {page}: {got} (truth {owner})")
+    print(f"\npile stapel.pdf, {len(truth['pages'])} pages: right {counts['right']}, wrong "
+          f"{counts['wrong']}, left unattributed {counts['unattributed']} (target: 0 wrong); "
+          f"{wall / len(truth['pages']):.2f} s/page, {cpu:.1f} CPU-s"
+          + "".join(f"\n  {w}" for w in wrong))
+    return counts["wrong"] == 0
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--corpus", type=Path, default=DEFAULT_CORPUS, help="the corpus folder")
-    ap.add_argument("--only", action="append", choices=KINDS, help="kinds to read (repeatable)")
+    ap.add_argument("--only", action="append", choices=CHOICES,
+                    help="kinds to read (repeatable)")
     ap.add_argument("--details", action="store_true", help="list the items behind the counts")
     ap.add_argument("--grade-repeats", type=int, default=3,
                     help="runs per end-to-end grading (the best is printed); 0: none")
@@ -86,14 +125,14 @@ def main(argv=None) -> int:
     for doc in docs:
         g = groups.setdefault(doc.group, {"kind": doc.kind, "score": Score(), "wall": [],
                                           "cpu": [], "pages": 0})
-        t0, c0 = time.perf_counter(), time.process_time()
+        t0, c0 = time.perf_counter(), cpu_seconds()
         try:
             values, pages = read(doc)
         except Exception as exc:  # a failed read counts as every item missed, and is listed
             values, pages = {}, 0
             failures.append(f"{doc.path.name}: {type(exc).__name__}: {exc}")
         g["wall"].append(time.perf_counter() - t0)
-        g["cpu"].append(time.process_time() - c0)
+        g["cpu"].append(cpu_seconds() - c0)
         g["pages"] += pages
         g["score"].add(score(doc.truth["items"], values, doc.path.stem))
 
@@ -144,6 +183,8 @@ def main(argv=None) -> int:
             met = seconds < TYPED_SECONDS and not outcome.startswith("exit")
             ok &= met
             print(f"  {name:32} {seconds:6.2f} s  {outcome}")
+    if args.only is None or "pile" in args.only:
+        ok &= pile(args.corpus)
     if failures:
         print("\nnot read:")
         for f in failures:

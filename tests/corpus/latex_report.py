@@ -263,6 +263,12 @@ def _results_table(layout: str, w, printed: dict, stages) -> str:
             + r"\bottomrule\end{tabular}\end{center}")
 
 
+def verbatim(lines) -> str:
+    """Pasted program output, as it was printed (``\\small`` ``verbatim``)."""
+    body = "\n".join(lines).strip("\n")
+    return r"{\small\begin{verbatim}" + "\n" + body + "\n" + r"\end{verbatim}}"
+
+
 def compile_pdf(tex: str, out: Path) -> None:
     """pdflatex once in a temporary directory; the PDF moved to ``out`` (atomically)."""
     with tempfile.TemporaryDirectory() as tmp:

@@ -19,7 +19,7 @@ import re
 
 import numpy as np
 
-from latex_report import PREAMBLE, compile_pdf
+from latex_report import PREAMBLE, compile_pdf, verbatim
 from student_work import reduced
 
 NAMES = {"T": "T", "R": "R", "WC_VC": "M_wcvc", "VC_PC": "M_vcpc", "T_n": "T_n", "S_n": "S_n",
@@ -103,8 +103,7 @@ def build(spec: dict, student, values: dict, items: list, out) -> dict:
 
     def flush():
         if block:
-            tex.append(r"{\small\begin{verbatim}" + "\n" + "\n".join(block) + "\n"
-                       + r"\end{verbatim}}")
+            tex.append(verbatim(block))
             block.clear()
 
     for item, label, text in shown:

@@ -16,7 +16,7 @@ import subprocess
 
 import numpy as np
 
-from latex_report import PREAMBLE, compile_pdf
+from latex_report import PREAMBLE, compile_pdf, verbatim
 from student_work import STAGES, reduced
 
 #: item → the variable name a student gives it in Octave.
@@ -137,23 +137,19 @@ def build(spec: dict, student, values: dict, printed_items: list, out) -> dict:
     tex = [PREAMBLE % ("", "dutch"),
            r"\section*{Project Computergrafieken: deel 1}",
            f"{student.naam} (nummer {student.nr}). Alle berekeningen zijn gedaan in Octave; "
-           "hieronder de uitvoer uit het command window.",
-           r"\begin{small}"]
+           "hieronder de uitvoer uit het command window."]
     parts = output.split("\n")
     block = []
     for line in parts:
         if line.startswith(MARK):
             if block:
-                tex.append(r"\begin{verbatim}" + "\n" + "\n".join(block).strip("\n") + "\n"
-                           + r"\end{verbatim}")
+                tex.append(verbatim(block))
             block = []
             tex.append(rf"\subsection*{{{line[len(MARK):]}}}")
         else:
             block.append(line)
     if block:
-        tex.append(r"\begin{verbatim}" + "\n" + "\n".join(block).strip("\n") + "\n"
-                   + r"\end{verbatim}")
-    tex.append(r"\end{small}")
+        tex.append(verbatim(block))
     if "closest" in printed_items:
         tex.append(rf"\textbf{{Besluit:}} {values['closest']} ligt het dichtst bij de camera "
                    "(kleinste $z$ in NC).")
