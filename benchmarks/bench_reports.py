@@ -134,7 +134,10 @@ def main(argv=None) -> int:
         g["wall"].append(time.perf_counter() - t0)
         g["cpu"].append(cpu_seconds() - c0)
         g["pages"] += pages
-        g["score"].add(score(doc.truth["items"], values, doc.path.stem))
+        doc_score = score(doc.truth["items"], values, doc.path.stem)
+        g["score"].add(doc_score)
+        print(f"{doc.path.name}: {doc_score.right}/{doc_score.truth_items} right, "
+              f"{doc_score.misread} misread, {g['wall'][-1]:.1f} s", file=sys.stderr, flush=True)
 
     print(f"{'group':22} {'n':>3} {'items':>5} {'right':>5} {'misrd':>5} {'missed':>6} "
           f"{'spur':>5} {'read':>8} {'s/report':>9} {'cpu-s':>6} {'s/page':>8}")

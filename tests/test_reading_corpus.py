@@ -17,6 +17,8 @@ sys.path.insert(0, str(CORPUS))
 
 from scoring import Score, documents, same, score, truth_number  # noqa: E402
 from viewcalc.grading import items as it  # noqa: E402
+from viewcalc.grading.grade import grade  # noqa: E402
+from viewcalc.grading.submission import Submission, parse_value  # noqa: E402
 from viewcalc.table import read_table  # noqa: E402
 
 DOCS = documents(CORPUS)
@@ -82,6 +84,32 @@ def test_every_printed_number_is_in_the_text_layer(doc):
         for t in flat:
             if "/" not in t and "√" not in t:
                 assert t.replace("\u2212", "-") in text, (item, t)
+
+
+def _graded(doc):
+    """The grader's verdict on the truth itself, as if typed into a form."""
+    def numbers(value):
+        if isinstance(value, str):
+            return value
+        if isinstance(value[0], list):
+            return [[truth_number(t) for t in row] for row in value]
+        return [truth_number(t) for t in value]
+
+    values = {i: parse_value(i, numbers(v)) for i, v in doc.truth["items"].items()}
+    student = next(s for s in read_table(None).students if s.nr == doc.truth["student"])
+    return grade(Submission(doc.path.name, str(student.nr), values), student)
+
+
+@pytest.mark.parametrize("doc", TYPED, ids=lambda d: d.truth["id"])
+def test_the_grader_names_each_deliberate_mistake(doc):
+    """The numbers are a student's: each mistake made on purpose is the one the grader names,
+    and a report without one loses nothing but for rounding to 2 decimals."""
+    g = _graded(doc)
+    named = {d.code for d in g.diagnoses}
+    assert set(doc.truth["mistakes"]) <= named
+    if not doc.truth["mistakes"]:
+        assert all(r.verdict in ("correct", "follow_through") or r.mistakes == ("coarse_rounding",)
+                   for r in g.items if r.item in doc.truth["items"])
 
 
 def test_scans_carry_their_typed_reports_truth():

@@ -7,7 +7,8 @@ typeset by the real tools, with its truth (reading-shared.md).
 Writes ``tests/corpus/reports/<id>.pdf`` and ``<id>.truth.json``; ``items`` in the truth are
 exactly the numbers the report prints, as printed (a deliberate mistake as printed).  Needs
 pdflatex; LibreOffice, Octave and the pip packages of ``scripts/corpus-tools.sh`` for the
-other styles.  Same input, same PDFs: the reports are committed, regenerate only to change.
+other styles.  The reports are committed; regenerate them only to change them (pdflatex's PDFs
+come out byte-identical, LibreOffice's carry the date they were made).
 """
 from __future__ import annotations
 
@@ -31,7 +32,9 @@ from viewcalc.table import read_table  # noqa: E402
 REPORTS = HERE / "reports"
 SHUFFLED = HERE / "shuffled"
 
-#: One report per student: (nr, style, convention, options).  ``style`` is ``tool-layout``.
+#: The reports: (student nr, style, convention, options), every student at least once (7 also
+#: on one page, for the phone photo).  ``style`` is ``tool-layout``; the options are
+#: :func:`printed.printed_items`'s, ``mistakes`` :mod:`student_work`'s and ``lang``.
 SPECS = [
     (1, "latex-bmatrix", "opengl", {"decimals": 4}),
     (2, "latex-pmatrix", "cursus", {"decimals": 3, "mistakes": ["forgot_divide"]}),
@@ -49,8 +52,8 @@ SPECS = [
                                          "mistakes": ["transposed"]}),
     (19, "latex-arrow", "opengl", {"decimals": 4, "dc2": True, "mistakes": ["degrees_radians"]}),
     (14, "latex-sidebyside", "cursus", {"decimals": 4, "mistakes": ["coarse_rounding"]}),
-    (11, "latex-enline", "kijkrichting", {"decimals": 4, "vp3": True,
-                                          "mistakes": ["mixed_conventions"]}),
+    (11, "latex-enline", "opengl", {"decimals": 4, "vp3": True,
+                                    "mistakes": ["mixed_conventions"]}),
     (3, "docx-above", "cursus", {"decimals": 4}),
     (6, "docx-caption", "opengl", {"decimals": 4, "comma": True, "minus": "\u2212",
                                    "mistakes": ["forgot_divide"]}),

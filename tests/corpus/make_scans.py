@@ -77,7 +77,7 @@ def copier(page: Image.Image, rng: random.Random, dpi: int, upside_down: bool = 
 
 
 def phone_photo(page: Image.Image, rng: random.Random) -> Image.Image:
-    """A phone photo of a page on a desk: perspective, light falling off, soft, JPEG."""
+    """A phone photo of a page on a desk: perspective, light falling off, warm light, soft."""
     w, h = page.size
     canvas_w, canvas_h = int(w * 1.12), int(h * 1.1)
     desk = Image.new("L", (canvas_w, canvas_h), 95)
@@ -97,8 +97,10 @@ def phone_photo(page: Image.Image, rng: random.Random) -> Image.Image:
     cx, cy = canvas_w * rng.uniform(0.3, 0.5), canvas_h * rng.uniform(0.2, 0.4)
     falloff = 1 - 0.35 * np.hypot((xx - cx) / canvas_w, (yy - cy) / canvas_h)
     a = a * falloff + np.random.default_rng(7).normal(0, 5, a.shape)
-    img = Image.fromarray(np.clip(a, 0, 255).astype(np.uint8), "L")
-    return img.filter(ImageFilter.GaussianBlur(0.9))
+    grey = np.clip(a, 0, 255)
+    # a phone sees colour: warm indoor light, blue weakest
+    rgb = np.stack([grey, grey * 0.95, grey * 0.82], axis=-1).astype(np.uint8)
+    return Image.fromarray(rgb, "RGB").filter(ImageFilter.GaussianBlur(0.9))
 
 
 def _perspective_coefficients(dst, src):
@@ -120,7 +122,8 @@ def jpeg(img: Image.Image, dpi: int) -> bytes:
 def write_pdf(path: Path, pages: list[bytes]) -> None:
     import img2pdf
     tmp = path.with_suffix(".pdf.tmp")
-    tmp.write_bytes(img2pdf.convert(pages, nodate=True))
+    # img2pdf's own writer: pikepdf's would give the PDF another /ID every run
+    tmp.write_bytes(img2pdf.convert(pages, nodate=True, engine=img2pdf.Engine.internal))
     os.replace(tmp, path)
 
 

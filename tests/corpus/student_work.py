@@ -17,7 +17,7 @@ Mistake codes (as the grader names them)::
     degrees_radians       cos θ, sin θ of θ in degrees fed to radian mode (§5.4's R)
     closest_inverted      the other point named closest
     coarse_rounding       every number to 1 decimal
-    mixed_conventions     R and M_WC,VC of ``cursus``/``opengl``, the rest of the other
+    mixed_conventions     R and M_WC,VC of another convention (one with another R)
 """
 from __future__ import annotations
 
@@ -26,6 +26,7 @@ import math
 import numpy as np
 
 from viewcalc.grading.diagnose import rotation_form
+from viewcalc.conventions import CONVENTIONS
 from viewcalc.solution import solve
 
 MISTAKES = ("forgot_divide", "viewport_homogeneous", "tr_order", "transposed", "single_entry",
@@ -47,8 +48,12 @@ def work(student, convention: str, mistakes=()) -> dict:
     sol = solve(student, convention, exact=False)
     m = {k: _floats(v) for k, v in sol.matrices.items()}
     if "mixed_conventions" in mistakes:
-        other = "cursus" if convention == "opengl" else "opengl"
-        view = solve(student, other, exact=False)
+        # R of the first other convention whose R differs (for a yz camera cursus's R is
+        # OpenGL's: taking it would be the consistent cursus reading, no mix)
+        for other in CONVENTIONS:
+            view = solve(student, other, exact=False)
+            if not np.allclose(_floats(view.matrices["R"]), m["R"]):
+                break
         m["R"], m["WC_VC"] = _floats(view.matrices["R"]), _floats(view.matrices["WC_VC"])
     if "degrees_radians" in mistakes:
         theta = sol.view.theta
