@@ -10,6 +10,7 @@ points on one line: "… en …").  ``build(spec, student, printed)`` returns th
 """
 from __future__ import annotations
 
+import re
 import subprocess
 import tempfile
 from pathlib import Path
@@ -40,6 +41,7 @@ LABELS = {
               "T_n": r"T\mathit{n}", "S_n": r"S\mathit{n}", "PC_NC": r"M\mathit{pc,nc}",
               "VC_NC": r"M\mathit{vc,nc}", "NC_DC": r"M\mathit{nc,dc}"},
 }
+BREAKABLE_COMMA = r", \allowbreak "
 STAGE_TEX = {"VC": "VC", "PC_h": "PC_h", "PC": "PC", "NC": "NC", "DC": "DC"}
 
 WORDS = {
@@ -98,7 +100,6 @@ def _num(text: str) -> str:
 
 def _exact_tex(text: str) -> str:
     """``-5√34/34`` → ``-\\frac{5\\sqrt{34}}{34}``; ``√41`` → ``\\sqrt{41}``."""
-    import re
     sign = "-" if text.startswith("-") else ""
     body = text.lstrip("-")
     num, _, den = body.partition("/")
@@ -217,7 +218,9 @@ def _points(layout: str, label_style: str, w, printed: dict) -> str:
     if layout == "enline":
         lines = []
         for s in stages:
-            parts = [rf"${point_label(p, s, label_style)} = {tuple_tex(printed[f'{p}.{s}'])}$"
+            # a break may fall after a comma: two points on one line are wider than the page
+            parts = [rf"${point_label(p, s, label_style)} = "
+                     rf"{tuple_tex(printed[f'{p}.{s}'], sep=BREAKABLE_COMMA)}$"
                      for p in ("P1", "P2") if f"{p}.{s}" in printed]
             lines.append(f"{w['stage'][s].capitalize()}: " + f" {w['and']} ".join(parts) + ".")
         return "\n\n".join(lines)
@@ -269,6 +272,10 @@ def verbatim(lines) -> str:
     return r"{\small\begin{verbatim}" + "\n" + body + "\n" + r"\end{verbatim}}"
 
 
+#: How far a line may run into the margin (a matrix a little wide is fine; 30 pt is not).
+MAX_OVERFULL_PT = 20.0
+
+
 def compile_pdf(tex: str, out: Path) -> None:
     """pdflatex once in a temporary directory; the PDF moved to ``out`` (atomically)."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -280,6 +287,11 @@ def compile_pdf(tex: str, out: Path) -> None:
         if done.returncode != 0:
             tail = "\n".join(done.stdout.splitlines()[-25:])
             raise RuntimeError(f"pdflatex failed for {out.name}:\n{tail}")
+        # a line past the margin may be cut off at the page edge: its numbers not printed
+        wide = [float(w) for w in re.findall(r"Overfull \\hbox \((\d+\.\d+)pt too wide",
+                                               done.stdout)]
+        if wide and max(wide) > MAX_OVERFULL_PT:
+            raise RuntimeError(f"{out.name}: a line {max(wide):.0f} pt past the margin")
         tmp_out = out.with_suffix(".pdf.tmp")
         tmp_out.write_bytes((Path(tmp) / "verslag.pdf").read_bytes())
         tmp_out.replace(out)
