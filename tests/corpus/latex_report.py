@@ -272,6 +272,12 @@ def verbatim(lines) -> str:
     return r"{\small\begin{verbatim}" + "\n" + body + "\n" + r"\end{verbatim}}"
 
 
+def finish(tex: list, closing: str | None, out: Path) -> None:
+    """A pasted-output report's last words (its conclusion, when it draws one), typeset."""
+    compile_pdf("\n\n".join(tex + ([closing] if closing else []) + [r"\end{document}"]) + "\n",
+                out)
+
+
 #: How far a line may run into the margin (a matrix a little wide is fine; 30 pt is not).
 MAX_OVERFULL_PT = 20.0
 

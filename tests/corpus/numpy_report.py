@@ -19,7 +19,7 @@ import re
 
 import numpy as np
 
-from latex_report import PREAMBLE, compile_pdf, verbatim
+from latex_report import PREAMBLE, finish, verbatim
 from student_work import reduced
 
 NAMES = {"T": "T", "R": "R", "WC_VC": "M_wcvc", "VC_PC": "M_vcpc", "T_n": "T_n", "S_n": "S_n",
@@ -112,11 +112,11 @@ def build(spec: dict, student, values: dict, items: list, out) -> dict:
             tex.append(rf"\subsection*{{{HEADINGS[item]}}}")
         block.extend([label, text, ""] if spec["layout"] != "repr" else [label, text])
     flush()
+    closing = None
     if "closest" in items:
-        tex.append(f"Conclusie: {values['closest']} ligt het dichtst bij de camera, want zijn "
+        closing = (f"Conclusie: {values['closest']} ligt het dichtst bij de camera, want zijn "
                    "$z$ in NC is het kleinst.")
         truth["closest"] = values["closest"]
-    tex.append(r"\end{document}")
-    compile_pdf("\n\n".join(tex) + "\n", out)
+    finish(tex, closing, out)
     return truth
 

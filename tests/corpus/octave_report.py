@@ -16,7 +16,7 @@ import subprocess
 
 import numpy as np
 
-from latex_report import PREAMBLE, compile_pdf, verbatim
+from latex_report import PREAMBLE, finish, verbatim
 from student_work import STAGES, reduced
 
 #: item → the variable name a student gives it in Octave.
@@ -150,10 +150,10 @@ def build(spec: dict, student, values: dict, printed_items: list, out) -> dict:
             block.append(line)
     if block:
         tex.append(verbatim(block))
+    closing = None
     if "closest" in printed_items:
-        tex.append(rf"\textbf{{Besluit:}} {values['closest']} ligt het dichtst bij de camera "
+        closing = (rf"\textbf{{Besluit:}} {values['closest']} ligt het dichtst bij de camera "
                    "(kleinste $z$ in NC).")
         items["closest"] = values["closest"]
-    tex.append(r"\end{document}")
-    compile_pdf("\n\n".join(tex) + "\n", out)
+    finish(tex, closing, out)
     return items
