@@ -120,11 +120,17 @@ def test_feedback_markdown_has_no_forged_markup(tmp_path):
     assert main(["grade", *subs, "--table", tab, "--out", str(outdir), "--no-pdf"]) == 0
     md = MarkdownIt("commonmark").enable("table")
     for feedback in sorted(outdir.glob("*.md")):
-        tokens = md.parse(feedback.read_text(encoding="utf-8"))
+        text = feedback.read_text(encoding="utf-8")
+        tokens = md.parse(text)
+        html = md.render(text)
+        assert "<img" not in html and "<a " not in html and "<b>" not in html, feedback.name
+        if feedback.name == "klasoverzicht.md":  # the class overview: its own headings only
+            titles = [tokens[i + 1].content for i, t in enumerate(tokens)
+                      if t.type == "heading_open"]
+            assert not any(f in t for t in titles for f in ("Score", "Titel", "Kop"))
+            continue
         headings = [t for t in tokens if t.type == "heading_open"]
         assert [h.tag for h in headings] == ["h1", "h2", "h2", "h2"], feedback.name
-        html = md.render(feedback.read_text(encoding="utf-8"))
-        assert "<img" not in html and "<a " not in html and "<b>" not in html, feedback.name
         rows = [t for t in tokens if t.type == "tr_open"]
         cells = [t for t in tokens if t.type in ("td_open", "th_open")]
         assert len(cells) == 6 * len(rows), feedback.name  # no cell added by a '|'

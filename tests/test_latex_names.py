@@ -75,7 +75,7 @@ def test_feedback_pdfs_of_names_from_every_alphabet(tmp_path, monkeypatch):
         forms.append(str(form))
     out = tmp_path / "out"
     assert main(["grade", *forms, "--table", str(table_path), "--out", str(out)]) == 0
-    pdfs = sorted(out.glob("*.pdf"))
+    pdfs = sorted(p for p in out.glob("*.pdf") if p.name != "klasoverzicht.pdf")
     assert len(pdfs) == len(NAMES)
     for st, pdf in zip(table.students, pdfs):
         # the codes shown for what no font has, read back as the characters they stand for

@@ -148,13 +148,12 @@ def _fill_gradebook(args, export, column, outcomes) -> int:
     print(label("gradebook_done", lang, n=len(found.placed), column=export.header[column],
                 out=args.gradebook_out), file=sys.stderr)
     if found.unmatched:
-        print(label("gradebook_unmatched", lang,
-                    students=", ".join(report.student_label(s) for s in found.unmatched)),
-              file=sys.stderr)
+        print(visible(label("gradebook_unmatched", lang, students=", ".join(
+            report.student_label(s) for s in found.unmatched))), file=sys.stderr)
     if found.ambiguous:
-        print(label("gradebook_ambiguous", lang, students="; ".join(
+        print(visible(label("gradebook_ambiguous", lang, students="; ".join(
             f"{report.student_label(s)} → " + (", ".join(p.label for p in people) or "?")
-            for s, people in found.ambiguous)), file=sys.stderr)
+            for s, people in found.ambiguous))), file=sys.stderr)
     return 1 if found.unmatched or found.ambiguous else 0
 
 

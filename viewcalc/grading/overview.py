@@ -22,6 +22,7 @@ from __future__ import annotations
 import statistics
 from collections import Counter
 
+from ..neutralise import markdown as md
 from . import items as it
 from .overview_words import word
 from .report import copied_who
@@ -187,9 +188,9 @@ def markdown(data: dict, lang: str = "nl") -> str:
         out.append(word("no_flagged", lang))
     for f in data["flagged"]:
         for flag in f["flags"]:
-            out.append(f"- **{f['nr']} {f['naam']}**: {flag_text(flag, lang)}")
+            out.append(f"- **{f['nr']} {md(f['naam'])}**: {md(flag_text(flag, lang))}")
     if data["not_graded"]:
         out += ["", f"## {word('not_graded', lang)}", ""]
-        out += [f"- {e['error']}" for e in data["not_graded"]]
+        out += [f"- {md(e['error'])}" for e in data["not_graded"]]
     return "\n".join(out) + "\n"
 
