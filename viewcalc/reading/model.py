@@ -56,13 +56,18 @@ class Word:
 
 @dataclass(frozen=True)
 class Page:
-    """One page's size (points) and words; ``ocr`` when the words came from tesseract."""
+    """One page's size (points) and words; ``ocr`` when the words came from tesseract.
+
+    ``rules`` are the page's thin lines and rectangles (fraction bars, table
+    rules) when the source knows them (a text layer; not OCR).
+    """
 
     number: int
     width: float
     height: float
     words: tuple[Word, ...]
     ocr: bool = False
+    rules: tuple[Box, ...] = ()
 
 
 #: What a reading holds, per item kind (as :mod:`viewcalc.grading.submission` parses it):
