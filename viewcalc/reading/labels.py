@@ -1,0 +1,138 @@
+"""What a label names, from its words alone: a matrix item, a point, a stage.  Pure.
+
+A label is normalised once (:func:`symbol_key`): Unicode folded, case
+folded, arrows and the words "to"/"naar" made commas, then only letters and
+digits kept.  So ``M_{WC→VC}``, ``MW C,V C`` (pdftotext's split subscripts),
+``Mwc,vc`` and ``M_WC,VC`` all become ``mwcvc``.  The tables below are the
+data; ``tests/test_reading_labels.py`` holds the styles they were made for.
+"""
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass
+
+#: normalised symbol → matrix item (the assignment's names and the ones students use)
+MATRIX_SYMBOLS = {
+    "t": "T", "mt": "T", "ttrans": "T",
+    "r": "R", "mr": "R", "mrot": "R",
+    "m": "WC_VC", "mwcvc": "WC_VC", "wcvc": "WC_VC", "mview": "WC_VC",
+    "mvcpc": "VC_PC", "vcpc": "VC_PC", "mp": "VC_PC", "mper": "VC_PC", "mpersp": "VC_PC",
+    "mproj": "VC_PC",
+    "tn": "T_n", "tnorm": "T_n", "tnc": "T_n",
+    "sn": "S_n", "snorm": "S_n", "snc": "S_n",
+    "mpcnc": "PC_NC", "pcnc": "PC_NC", "mnorm": "PC_NC", "mn": "PC_NC",
+    "mvcnc": "VC_NC", "vcnc": "VC_NC",
+    "mncdc": "NC_DC", "ncdc": "NC_DC", "mvp": "NC_DC", "mviewport": "NC_DC", "mdc": "NC_DC",
+}
+
+#: stage symbols (after :func:`symbol_key`) → stage
+STAGE_SYMBOLS = {"vc": "VC", "pch": "PC_h", "pchom": "PC_h", "pc": "PC", "nc": "NC",
+                 "dc": "DC", "wc": "WC"}
+
+#: words (casefolded, accents dropped) that name a stage, checked in this order
+STAGE_WORDS = (
+    (("homogen",), "PC_h"),
+    (("viewcoordinat",), "VC"), (("view", "coordinat"), "VC"), (("oogcoordinat",), "VC"),
+    (("camera", "coordinat"), "VC"),
+    (("genormaliseerd",), "NC"), (("normalised",), "NC"), (("normalized",), "NC"),
+    (("normalisatiecoordinat",), "NC"),
+    (("projectiecoordinat",), "PC"), (("projection", "coordinat"), "PC"),
+    (("geprojecteerd",), "PC"), (("projected",), "PC"),
+    (("displaycoordinat",), "DC"), (("display", "coordinat"), "DC"),
+    (("device", "coordinat"), "DC"), (("schermcoordinat",), "DC"),
+    (("screen", "coordinat"), "DC"), (("pixelcoordinat",), "DC"),
+)
+
+_POINT_STAGE = re.compile(r"^(?:p([12]))?(vc|pch|pc|nc|dc|wc)(?:p([12]))?$")
+_POINT = re.compile(r"^(?:p|punt|point)([12])$")
+
+
+def symbol_key(text: str) -> str:
+    """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only."""
+    text = _fold(text)
+    text = re.sub(r"→|->|⟶|\bto\b|\bnaar\b", ",", text)
+    return re.sub(r"[^0-9a-z]", "", text)
+
+
+def _fold(text: str) -> str:
+    text = unicodedata.normalize("NFKD", text.casefold())
+    return "".join(c for c in text if not unicodedata.combining(c))
+
+
+@dataclass(frozen=True)
+class Meaning:
+    """What a label names: a matrix ``item``, or a ``point`` and/or a ``stage``."""
+
+    item: str | None = None
+    point: str | None = None
+    stage: str | None = None
+    points: tuple[str, ...] = ()   # every point named, in order ("P1 en P2")
+
+    @property
+    def empty(self) -> bool:
+        return not (self.item or self.point or self.stage)
+
+
+def meaning(text: str) -> Meaning:
+    """The meaning of a label text (the words before its ``=`` or ``:``)."""
+    text = text.strip().rstrip("=:").strip()
+    if not text:
+        return Meaning()
+    key = symbol_key(text)
+    if key in MATRIX_SYMBOLS:
+        return Meaning(item=MATRIX_SYMBOLS[key])
+    words = text.split()
+    last = symbol_key(words[-1]) if words else ""
+    if len(words) > 1 and last in MATRIX_SYMBOLS and not _names_point(words[:-1]):
+        return Meaning(item=MATRIX_SYMBOLS[last])
+    return _point_stage(words)
+
+
+def _names_point(words) -> bool:
+    return any(_POINT_STAGE.match(symbol_key(w)) or _POINT.match(symbol_key(w)) for w in words)
+
+
+def _point_stage(words) -> Meaning:
+    points, stages = [], []
+    keys = [symbol_key(w) for w in words]
+    for i, key in enumerate(keys):
+        m = _POINT_STAGE.match(key)
+        if m and key:
+            p = m.group(1) or m.group(3)
+            if p:
+                points.append(f"P{p}")
+            stages.append(STAGE_SYMBOLS[m.group(2)])
+            continue
+        m = _POINT.match(key)
+        if m:
+            points.append(f"P{m.group(1)}")
+        elif key in ("punt", "point") and i + 1 < len(keys) and keys[i + 1] in ("1", "2"):
+            points.append(f"P{keys[i + 1]}")
+    folded = " ".join(_fold(w) for w in words)
+    if not stages:
+        for needles, stage in STAGE_WORDS:
+            if all(n in folded for n in needles):
+                stages.append(stage)
+                break
+    distinct_points = tuple(dict.fromkeys(points))
+    distinct_stages = set(stages)
+    if len(distinct_stages) > 1:
+        return Meaning()
+    stage = stages[0] if stages else None
+    point = distinct_points[0] if len(distinct_points) == 1 else None
+    return Meaning(point=point, stage=stage, points=distinct_points)
+
+
+_CLOSEST = re.compile(r"dichtst|dichtbij|closest|nearest|closer|dichter", re.IGNORECASE)
+_EQUAL = re.compile(r"even\s*ver|even\s*dicht|gelijk|equal|same distance|both", re.IGNORECASE)
+
+
+def closest_claim(text: str) -> str | None:
+    """``"P1"``/``"P2"``/``"equal"`` when a sentence says which point is closest, else None."""
+    if not _CLOSEST.search(text):
+        return None
+    named = set(re.findall(r"(?<![a-z0-9])p_?\{?([12])\b", _fold(text)))
+    if _EQUAL.search(text) and len(named) != 1:
+        return "equal"
+    return f"P{named.pop()}" if len(named) == 1 else None

@@ -1,0 +1,341 @@
+"""Items from the structures of :mod:`.layout` and the labels of :mod:`.labels`.  Pure.
+
+Where a structure's label is looked for, in this order:
+
+1. **left of it**, on the lines its rows span (``T =``, ``P1VC = (…)``, numpy's
+   ``T = [[1. 0. …``), back to the nearest structure on its left;
+   a **product chain** ``M = R·T = (…)(…) = (…)``: structures joined only by
+   ``=``, ``·``, ``×`` are one chain whose result (the structure after the last
+   ``=``) takes the label before the first ``=``; the factors are not items;
+2. on the **line above** it (Writer, Word, Octave's ``T =``, ``Diagonal Matrix``
+   skipped), within about two lines;
+3. for a tuple whose label names only a stage or only a point: the **column
+   header** above it (a results table, rows stages × columns points or the
+   other way round), else the heading ``Punt P1`` it stands under.
+
+Octave splits wide matrices (``Columns 1 through 3:`` … ``Column 4:``); the
+pieces are joined before labelling.  What a structure *is* comes only from
+its label, its shape and these positions — never from its numbers.  An item
+read twice with different numbers, a label with the wrong shape, a product
+without a result: nothing is guessed, it is listed as :class:`~.model.Unplaced`.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from ..grading import items as it
+from ..grading.numbers_text import NumberError, parse_number
+from .labels import Meaning, closest_claim, meaning, symbol_key
+from .layout import Line, Structure, lines_of, structures
+from .model import Box, Page, Reading, ReportReading, Unplaced
+
+_OPERATORS = {"=", "·", "×", "*", "⋅", "∗", "x"}
+_OCTAVE_COLUMNS = re.compile(r"^columns?\s+(\d+)(?:\s+(?:through|and|to|tot|en)\s+(\d+))?:?$",
+                             re.IGNORECASE)
+_SKIP_ABOVE = re.compile(r"^(diagonal matrix|ans\s*=|out\[\d+\]:?)$", re.IGNORECASE)
+#: labels of numbers that are data, not answers (never listed as unplaced)
+_DATA = {"c", "camera", "up", "upvector", "wc", "p1", "p2", "p1wc", "p2wc", "window"}
+
+
+@dataclass
+class _Candidate:
+    item: str
+    values: tuple
+    box: Box
+    label_box: Box | None
+    evidence: str
+    words: tuple
+
+
+def read_pages(source: str, pages) -> ReportReading:
+    """Every item the pages show, with its page, box and evidence; the rest as unplaced."""
+    pages = tuple(pages)
+    candidates: list[_Candidate] = []
+    unplaced: list[Unplaced] = []
+    context = {"point": None}
+    for page in pages:
+        _read_page(page, candidates, unplaced, context)
+    readings, clashes = _resolve(candidates)
+    return ReportReading(source, pages, tuple(readings), tuple(unplaced + clashes))
+
+
+# ---------------------------------------------------------------- one page
+def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
+    lines = lines_of(page)
+    found = structures(page, lines)
+    in_structure = {id(t.word) for s in found for t in s.tokens}
+    headings = _headings(lines, in_structure)
+    found = _join_octave_columns(found, lines, in_structure)
+    left = {id(s): _left_of(s, found, lines, in_structure) for s in found}
+    factors, chain_labels = _chains(found, left)
+    for s in found:
+        if id(s) in factors:
+            continue
+        _place(s, page, lines, found, left, chain_labels, headings, in_structure, out, unplaced)
+    for line in lines:
+        text = " ".join(t.text for t in line.tokens)
+        claim = closest_claim(text)
+        if claim:
+            out.append(_Candidate("closest", (claim,), line.box, line.box,
+                                  f"zin (sentence): {text[:60]}", tuple(t.word for t in line.tokens)))
+
+
+def _headings(lines: list[Line], in_structure) -> list[tuple[float, str | None]]:
+    """(centre, point) of heading lines that name one point only: ``Punt P1``, ``Point 2``."""
+    out = []
+    for line in lines:
+        if any(id(t.word) in in_structure for t in line.tokens) or len(line.tokens) > 3:
+            continue
+        m = meaning(" ".join(t.text for t in line.tokens))
+        if m.point and not m.stage and not m.item and \
+                line.tokens[0].text.casefold() in ("punt", "point", "p1", "p2"):
+            out.append((line.centre, m.point))
+    return out
+
+
+def _vertical_overlap(a: Box, b: Box) -> float:
+    return min(a.bottom, b.bottom) - max(a.top, b.top)
+
+
+def _left_of(s: Structure, found, lines, in_structure):
+    """(structure just left of ``s`` on its band or None, the words between, left to right)."""
+    box = s.box
+    height = min(box.bottom - box.top, 12.0)
+    neighbours = [o for o in found if o is not s and o.box.x1 <= box.x0 + 0.5 and
+                  _vertical_overlap(o.box, box) > 0.5 * min(height, o.box.bottom - o.box.top)]
+    near = max(neighbours, key=lambda o: o.box.x1) if neighbours else None
+    limit = near.box.x1 if near else -1.0
+    tokens = [t for line in lines if box.top - 1 <= line.centre <= box.bottom + 1
+              for t in line.tokens if id(t.word) not in in_structure
+              and limit - 0.5 <= t.box.x0 and t.box.x1 <= box.x0 + 0.5]
+    tokens.sort(key=lambda t: t.box.x0)
+    # a big gap ends a label (text far to the left is not about this structure)
+    kept: list = []
+    for t in reversed(tokens):
+        edge = kept[-1].box.x0 if kept else box.x0
+        if edge - t.box.x1 > 6 * (t.box.bottom - t.box.top):
+            break
+        kept.append(t)
+    return near, kept[::-1]
+
+
+def _chains(found, left):
+    """Factors of product chains (not items) and each chain result's label tokens."""
+    factors, labels = set(), {}
+    for s in found:
+        near, tokens = left[id(s)]
+        if s.kind != "grid" or near is None or near.kind != "grid" or \
+                not all(t.text in _OPERATORS for t in tokens):
+            continue
+        members = [s]
+        while True:
+            near_left, between = left[id(members[-1])]
+            if near_left is None or near_left.kind != "grid" or \
+                    not all(t.text in _OPERATORS for t in between):
+                break
+            members.append(near_left)
+        head_tokens = left[id(members[-1])][1]
+        if any(left[id(o)][0] is s for o in found):  # not the right end of its chain
+            continue
+        joins = [any(t.text == "=" for t in left[id(m)][1]) for m in members[:-1]]
+        factors.update(id(m) for m in members[1:])
+        if any(joins):
+            labels[id(s)] = _before_first_equals(head_tokens)
+        else:  # juxtaposed matrices, no result: not an item
+            factors.add(id(s))
+    return factors, labels
+
+
+def _before_first_equals(tokens):
+    out = []
+    for t in tokens:
+        if t.text == "=":
+            break
+        out.append(t)
+    return out
+
+
+def _label_text(tokens) -> str:
+    return " ".join(t.text for t in tokens)
+
+
+def _above(s: Structure, lines, in_structure):
+    """The label tokens on the nearest line above ``s`` (Octave's header lines skipped)."""
+    box = s.box
+    height = s.tokens[0].box.bottom - s.tokens[0].box.top
+    above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
+    for line in above[:3]:
+        if box.top - line.box.bottom > 2.8 * height:
+            return []
+        tokens = [t for t in line.tokens if id(t.word) not in in_structure and t.box.x0 < box.x1
+                  and t.box.x1 > box.x0 - 200]
+        if not tokens:
+            if any(t.box.x0 < box.x1 and t.box.x1 > box.x0 for t in line.tokens):
+                return []  # numbers right above: part of something else
+            continue
+        text = _label_text(tokens)
+        if _SKIP_ABOVE.match(text) or _OCTAVE_COLUMNS.match(text):
+            continue
+        return tokens
+    return []
+
+
+def _column_header(s: Structure, lines, in_structure):
+    """The words heading ``s``'s column: the nearest line above with words over its x-range."""
+    box = s.box
+    above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
+    for line in above[:8]:
+        over = [t for t in line.tokens if min(t.box.x1, box.x1) - max(t.box.x0, box.x0) > 0]
+        if not over:
+            continue
+        if all(id(t.word) in in_structure for t in over):
+            continue  # another row of the same table
+        return [t for t in over if id(t.word) not in in_structure]
+    return []
+
+
+def _point_of_heading(s: Structure, headings) -> str | None:
+    before = [p for centre, p in headings if centre < s.box.top]
+    return before[-1] if before else None
+
+
+def _place(s, page, lines, found, left, chain_labels, headings, in_structure, out, unplaced):
+    near, tokens = left[id(s)]
+    where = "links (left)"
+    if id(s) in chain_labels:
+        tokens, where = chain_labels[id(s)], "keten (product chain)"
+    elif near is not None and not tokens and s.kind == "tuple":
+        # a second tuple on a table row: the row's label is that of its first tuple
+        first = near
+        while left[id(first)][0] is not None and not left[id(first)][1]:
+            first = left[id(first)][0]
+        tokens, where = left[id(first)][1], "tabelrij (table row)"
+    else:
+        tokens = _before_first_equals(tokens) if tokens and tokens[-1].text == "=" and \
+            sum(t.text == "=" for t in tokens) > 1 else tokens
+    m = meaning(_label_text(tokens)) if tokens else Meaning()
+    if m.empty:
+        above = _above(s, lines, in_structure)
+        if above:
+            tokens, where = above, "erboven (above)"
+            m = meaning(_label_text(above))
+    if not m.item and (m.point is None) != (m.stage is None) and len(m.points) < 2:
+        header = _column_header(s, lines, in_structure)
+        h = meaning(_label_text(header)) if header else Meaning()
+        if (h.point is None) != (h.stage is None) and not h.item and \
+                (h.point is None) != (m.point is None):
+            m = Meaning(point=m.point or h.point, stage=m.stage or h.stage)
+            tokens, where = list(tokens) + list(header), "tabel (table: row and column)"
+        elif m.stage and not m.point and _point_of_heading(s, headings):
+            m = Meaning(point=_point_of_heading(s, headings), stage=m.stage)
+            where += ", onder kop (under heading)"
+    label = _label_text(tokens)
+    label_box = Box.around(t.box for t in tokens) if tokens else None
+    words = tuple(t.word for t in s.tokens)
+    evidence = f"{where}: {label}" if label else where
+    if m.item:
+        n = s.shape[0]
+        if s.kind == "grid" and s.shape[0] == s.shape[1] and n in it.MATRIX_SIZES[m.item]:
+            out.append(_Candidate(m.item, s.rows, s.box, label_box, evidence, words))
+        else:
+            unplaced.append(Unplaced(s.box, _text(s), f"{label}: vorm {s.shape[0]}×{s.shape[1]} "
+                                     f"past niet (shape does not fit {m.item})"))
+        return
+    if m.point and m.stage and m.stage != "WC":
+        values = _vector(s)
+        if values is not None and len(values) in it.VECTOR_LENGTHS[m.stage]:
+            out.append(_Candidate(f"{m.point}.{m.stage}", values, s.box, label_box, evidence,
+                                  words))
+        else:
+            unplaced.append(Unplaced(s.box, _text(s), f"{label}: geen punt van 2-4 getallen "
+                                     "(not a point of 2-4 numbers)"))
+        return
+    if _worth_listing(s, label):
+        why = f"label '{label}' onbekend (unknown label)" if label else "geen label (no label)"
+        unplaced.append(Unplaced(s.box, _text(s), why))
+
+
+def _vector(s: Structure):
+    if s.kind == "tuple" or s.shape[0] == 1:
+        return s.rows[0]
+    if s.shape[1] == 1:
+        return tuple(r[0] for r in s.rows)
+    return None
+
+
+def _text(s: Structure) -> str:
+    return " ; ".join(" ".join(r) for r in s.rows)
+
+
+def _worth_listing(s: Structure, label: str) -> bool:
+    """Grids of 3+ rows and tuples of 3-4 numbers that are not the exercise's data."""
+    if symbol_key(label) in _DATA or symbol_key(label.split("=")[0]) in _DATA:
+        return False
+    rows, cols = s.shape
+    return rows >= 3 and cols >= 3 or s.kind == "tuple" and cols in (3, 4) and bool(label)
+
+
+def _join_octave_columns(found, lines, in_structure):
+    """Octave's ``Columns 1 through 3:`` … ``Column 4:`` pieces joined into one grid."""
+    out, pending = [], None
+    for s in found:
+        header = _header_line_text(s, lines)
+        m = _OCTAVE_COLUMNS.match(header) if header else None
+        if m and int(m.group(1)) == 1 or not m:
+            if pending:
+                out.append(pending)
+            pending = s if m else None
+            if not m:
+                out.append(s)
+            continue
+        if pending and s.kind == pending.kind == "grid" and s.shape[0] == pending.shape[0]:
+            pending = Structure("grid", tuple(a + b for a, b in zip(pending.rows, s.rows)),
+                                pending.tokens + s.tokens, pending.lines)
+        else:
+            out.append(s)
+    if pending:
+        out.append(pending)
+    return out
+
+
+def _header_line_text(s: Structure, lines) -> str:
+    above = [ln for ln in lines if ln.box.bottom <= s.box.top + 1]
+    if not above:
+        return ""
+    line = max(above, key=lambda ln: ln.centre)
+    height = s.tokens[0].box.bottom - s.tokens[0].box.top
+    if s.box.top - line.box.bottom > 2.8 * height:
+        return ""
+    return " ".join(t.text for t in line.tokens)
+
+
+# ---------------------------------------------------------------- all pages
+def _resolve(candidates):
+    """One reading per item; an item read twice with different numbers is not read."""
+    by_item: dict[str, list[_Candidate]] = {}
+    for c in candidates:
+        by_item.setdefault(c.item, []).append(c)
+    readings, clashes = [], []
+    for item in it.ITEMS:
+        found = by_item.get(item, [])
+        if not found:
+            continue
+        if len({_same_key(c.values) for c in found}) == 1:
+            c = found[0]
+            readings.append(Reading(item, c.values, c.box, c.label_box, c.evidence, c.words))
+        else:
+            for c in found:
+                clashes.append(Unplaced(c.box, " ; ".join(map(str, c.values)),
+                                        f"{item} staat er {len(found)} keer, verschillend "
+                                        f"({item} appears {len(found)} times, different)"))
+    return readings, clashes
+
+
+def _same_key(values) -> tuple:
+    def one(v):
+        try:
+            return round(parse_number(v), 9)
+        except (NumberError, TypeError):
+            return v
+    return tuple(tuple(one(x) for x in v) if isinstance(v, tuple) else one(v) for v in values)
