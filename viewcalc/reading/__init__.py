@@ -4,8 +4,18 @@ Layers (``shared/READING.md``), one module each:
 
 - :mod:`.model` — the shared types: :class:`~.model.Word`, :class:`~.model.Page`,
   :class:`~.model.Reading`, :class:`~.model.ReportReading`;
-- the page sources: a PDF's text layer, and OCR (tesseract) for pages without one;
-- grids from the words' geometry, labels from the words alone, items from both
-  (never from the expected answer);
+- the page sources: a PDF's text layer (:mod:`.pdf_layer`), and OCR
+  (:mod:`.ocr`, tesseract) for pages without one;
+- :mod:`.layout` — lines, tuples and grids from the words' geometry;
+- :mod:`.labels` — what a label names, from its words (the label table as data);
+- :mod:`.place` — items from structures and labels by position (never from
+  the expected answer): :func:`read_pages`;
+- :mod:`.document` — one file: :func:`read_report`;
+- :mod:`.identify` — whose report: :func:`identify_student`;
 - the annotated copy of a report (``NN-Naam.nagekeken.pdf``).
 """
+from .document import read_report
+from .identify import identify_student
+from .place import read_pages
+
+__all__ = ["read_report", "read_pages", "identify_student"]

@@ -65,6 +65,8 @@ def token(word: Word) -> Token:
     core = core.lstrip(_OPEN)
     separator = core.endswith((",", ";"))
     core = core.rstrip(",;")
+    if core.endswith((").", "].")):  # a sentence ends after the tuple
+        core = core[:-1]
     closes = bool(core) and core[-1] in _CLOSE
     core = core.rstrip(_CLOSE + ",;")
     if core.endswith(".") and core[:-1].lstrip("-−").isdigit():
@@ -108,7 +110,37 @@ def lines_of(page: Page) -> list[Line]:
             groups[-1].append(t)
         else:
             groups.append([t])
-    return [Line(tuple(sorted(g, key=lambda t: t.box.x0))) for g in groups]
+    return [Line(tuple(_glue(sorted(g, key=lambda t: t.box.x0)))) for g in groups]
+
+
+def _glue(tokens: list[Token]) -> list[Token]:
+    """Lone brackets, separators and signs (TeX sets them apart from a fraction) join their number.
+
+    ``(`` before a number opens it; ``,`` ``;`` ``)`` after one end it; a lone
+    ``−`` right before a number (closer than half the text height) is its sign.
+    """
+    out: list[Token] = []
+    for t in tokens:
+        prev = out[-1] if out else None
+        near = prev is not None and t.box.x0 - prev.box.x1 < 0.5 * (t.box.bottom - t.box.top)
+        if prev is not None and prev.numbers and t.text in (",", ";", ")", "]", "),", ");", ")."):
+            out[-1] = Token(_joined(prev.word, t.word), prev.numbers, prev.opens,
+                            prev.closes or ")" in t.text or "]" in t.text,
+                            prev.separator or "," in t.text or ";" in t.text)
+        elif prev is not None and t.numbers and not prev.numbers and near and \
+                prev.text in ("(", "[", "(−", "(-", "−", "-", "[−", "[-"):
+            sign = "-" if prev.text[-1] in "−-" else ""
+            numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
+            out[-1] = Token(_joined(prev.word, t.word), numbers,
+                            prev.text[0] in _OPEN or t.opens, t.closes, t.separator)
+        else:
+            out.append(t)
+    return out
+
+
+def _joined(a: Word, b: Word) -> Word:
+    return Word(Box.around((a.box, b.box)), a.text + b.text, min(a.confidence, b.confidence),
+                a.source)
 
 
 def _centre(group) -> float:
@@ -164,19 +196,38 @@ def _runs(line: Line, obstacles) -> list[list[Token]]:
 def structures(page: Page, lines: list[Line]) -> list[Structure]:
     """Every tuple and grid of one page, top to bottom."""
     brackets = bracket_columns(page)
-    obstacles = brackets + [r for r in page.rules if r.bottom - r.top > r.x1 - r.x0]
+    obstacles = brackets  # not a table's vertical rules: they stand between a row's cells
     out, loose = [], []   # loose: (line index, run) candidates for grids
+    opened: dict[int, list] = {}   # line index → runs that open a bracket and do not close it
     for i, line in enumerate(lines):
         for run in _runs(line, obstacles):
-            if run[0].opens and run[-1].closes and len(run) >= 2 and \
-                    (all(t.separator for t in run[:-1]) or len(run[0].numbers) > 1):
-                nums = tuple(n for t in run for n in t.numbers)
-                out.append(Structure("tuple", (nums,), tuple(run), (i,)))
-            else:
+            if run[0].opens and not run[-1].closes:
+                opened.setdefault(i, []).append(run)
+                continue
+            if run[-1].closes and not run[0].opens:
+                # a tuple wrapped in a table cell: its start on the line above, left-aligned
+                start = next((r for r in opened.get(i - 1, ())
+                              if abs(r[0].box.x0 - run[0].box.x0) < 4), None)
+                if start is not None and run[0].box.top - start[0].box.bottom < \
+                        start[0].box.bottom - start[0].box.top:
+                    opened[i - 1].remove(start)
+                    run = start + run
+                else:
+                    continue  # a broken piece: no tuple, no grid
+            nums = tuple(n for t in run for n in t.numbers)
+            if run[0].opens and run[-1].closes and len(nums) >= 2 and \
+                    (all(t.separator for t in run[:-1]) or len(run) == 1):
+                out.append(Structure("tuple", (nums,), tuple(run), (_line_of(run, i),)))
+            elif not run[0].opens:
                 loose.append((i, run))
     out.extend(_grids(lines, loose, brackets))
     out.sort(key=lambda s: (s.box.top, s.box.x0))
     return out
+
+
+def _line_of(run, i: int) -> int:
+    """A wrapped tuple belongs to the line it starts on."""
+    return i - 1 if run[0].box.bottom < run[-1].box.top else i
 
 
 def bracket_columns(page: Page) -> list[Box]:

@@ -191,10 +191,11 @@ class _Run:
         return Box(page, self.x0, self.top, self.x1, self.bottom)
 
 
-def _is_delimiter(c: dict) -> bool:
-    """A piece of a big bracket (TeX's CMEX, private-use code points)."""
+def _is_delimiter(c: dict, body: float) -> bool:
+    """A big bracket or a piece of one (TeX's CMEX, private-use code points, a stretched ``[``)."""
     code = ord(c["text"][0]) if c["text"] else 0
-    return 0xE000 <= code <= 0xF8FF or "CMEX" in c.get("fontname", "") or 0x239B <= code <= 0x23AE
+    return 0xE000 <= code <= 0xF8FF or "CMEX" in c.get("fontname", "") or \
+        0x239B <= code <= 0x23AE or c["text"] in "[](){}|" and float(c["size"]) > 1.4 * body
 
 
 def words_from_chars(chars, page: int, rules=()) -> list[Word]:
@@ -204,8 +205,10 @@ def words_from_chars(chars, page: int, rules=()) -> list[Word]:
     superscripts join their host (``M`` + ``WC,VC`` → ``"MWC,VC"``,
     ``P`` + ``1`` + ``VC`` → ``"P1VC"``); a stacked fraction becomes ``"a/b"``.
     """
-    delimiters = [c for c in chars if _is_delimiter(c)]
-    text_chars = [c for c in chars if not _is_delimiter(c) and c["text"].strip() != ""]
+    sizes = sorted(float(c["size"]) for c in chars)
+    body = sizes[len(sizes) // 2] if sizes else 0.0
+    delimiters = [c for c in chars if _is_delimiter(c, body)]
+    text_chars = [c for c in chars if not _is_delimiter(c, body) and c["text"].strip() != ""]
     spaces = [c for c in chars if c["text"].strip() == ""]
     runs = _runs(text_chars, spaces)
     runs = _fractions(runs, rules)
@@ -230,8 +233,9 @@ def _runs(chars, spaces) -> list[_Run]:
             base = nxt["baseline"] if nxt else base
         for line in lines:
             last = line[-1]
+            gap = (0.35 if c["text"] == "√" else _GAP) * size  # display maths: 2 √5
             if abs(last["_size"] - size) < 0.3 and abs(last["_base"] - base) < 0.2 * size \
-                    and -0.35 * size < c["x0"] - last["x1"] < _GAP * size \
+                    and -0.35 * size < c["x0"] - last["x1"] < gap \
                     and not any(last["x1"] - 0.2 <= s["x0"] and s["x1"] <= c["x0"] + 0.2 and
                                 s["top"] < c["bottom"] and s["bottom"] > c["top"]
                                 for s in spaces):

@@ -33,6 +33,7 @@ from .model import Box, Page, Reading, ReportReading, Unplaced
 _OPERATORS = {"=", "·", "×", "*", "⋅", "∗", "x"}
 _OCTAVE_COLUMNS = re.compile(r"^columns?\s+(\d+)(?:\s+(?:through|and|to|tot|en)\s+(\d+))?:?$",
                              re.IGNORECASE)
+_CAPTION = re.compile(r"^(?:tabel|table|figuur|figure|fig\.)\s*\d+\s*[:.]", re.IGNORECASE)
 _SKIP_ABOVE = re.compile(r"^(diagonal matrix|ans\s*=|out\[\d+\]:?)$", re.IGNORECASE)
 #: labels of numbers that are data, not answers (never listed as unplaced)
 _DATA = {"c", "camera", "up", "upvector", "wc", "p1", "p2", "p1wc", "p2wc", "window"}
@@ -68,11 +69,12 @@ def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
     headings = _headings(lines, in_structure)
     found = _join_octave_columns(found, lines, in_structure)
     left = {id(s): _left_of(s, found, lines, in_structure) for s in found}
-    factors, chain_labels = _chains(found, left)
+    factors, labels = _chains(found, left)
+    captions = _captions(lines, found)
     for s in found:
         if id(s) in factors:
             continue
-        _place(s, page, lines, found, left, chain_labels, headings, in_structure, out, unplaced)
+        _place(s, lines, left, labels, captions, headings, in_structure, out, unplaced)
     for line in lines:
         text = " ".join(t.text for t in line.tokens)
         claim = closest_claim(text)
@@ -94,6 +96,38 @@ def _headings(lines: list[Line], in_structure) -> list[tuple[float, str | None]]
     return out
 
 
+def _captions(lines: list[Line], found) -> dict:
+    """Captions (``Tabel 3: viewmatrix M_WC,VC = R·T``) → the nearest structure above or below.
+
+    Returns ``id(structure)`` → the caption's label words (after ``Tabel 3:``, before any
+    ``=``), and ``id(line)`` → ``None`` for every caption line (no one else's label).
+    """
+    out: dict = {}
+    for line in lines:
+        text = " ".join(t.text for t in line.tokens)
+        m = _CAPTION.match(text)
+        if not m:
+            continue
+        out[id(line)] = None
+        box = line.box
+        height = box.bottom - box.top
+        gaps = []
+        for s in found:
+            if min(s.box.x1, box.x1) - max(s.box.x0, box.x0) <= 0:
+                continue
+            gap = box.top - s.box.bottom if s.box.bottom <= box.top + 1 else \
+                s.box.top - box.bottom if s.box.top >= box.bottom - 1 else None
+            if gap is not None and gap <= 3 * height:
+                gaps.append((gap, s))
+        gaps.sort(key=lambda g: g[0])
+        if gaps and (len(gaps) == 1 or gaps[1][0] - gaps[0][0] > 0.5 * height):
+            words = _before_first_equals(
+                [t for t in line.tokens if t.box.x0 > line.tokens[0].box.x0 + 0.1 and
+                 not _CAPTION.match(" ".join(x.text for x in line.tokens if x.box.x0 <= t.box.x0))])
+            out[id(gaps[0][1])] = words
+    return out
+
+
 def _vertical_overlap(a: Box, b: Box) -> float:
     return min(a.bottom, b.bottom) - max(a.top, b.top)
 
@@ -110,14 +144,7 @@ def _left_of(s: Structure, found, lines, in_structure):
               for t in line.tokens if id(t.word) not in in_structure
               and limit - 0.5 <= t.box.x0 and t.box.x1 <= box.x0 + 0.5]
     tokens.sort(key=lambda t: t.box.x0)
-    # a big gap ends a label (text far to the left is not about this structure)
-    kept: list = []
-    for t in reversed(tokens):
-        edge = kept[-1].box.x0 if kept else box.x0
-        if edge - t.box.x1 > 6 * (t.box.bottom - t.box.top):
-            break
-        kept.append(t)
-    return near, kept[::-1]
+    return near, tokens
 
 
 def _chains(found, left):
@@ -160,19 +187,21 @@ def _label_text(tokens) -> str:
     return " ".join(t.text for t in tokens)
 
 
-def _above(s: Structure, lines, in_structure):
-    """The label tokens on the nearest line above ``s`` (Octave's header lines skipped)."""
+def _above(s: Structure, lines, in_structure, captions):
+    """The label tokens on the nearest line above ``s`` (Octave's header lines skipped).
+
+    Another structure's caption ends the search.
+    """
     box = s.box
     height = s.tokens[0].box.bottom - s.tokens[0].box.top
     above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
     for line in above[:3]:
-        if box.top - line.box.bottom > 2.8 * height:
+        if box.top - line.box.bottom > 2.8 * height or id(line) in captions:
             return []
-        tokens = [t for t in line.tokens if id(t.word) not in in_structure and t.box.x0 < box.x1
-                  and t.box.x1 > box.x0 - 200]
+        if any(id(t.word) in in_structure for t in line.tokens):
+            return []  # a row of numbers above: a table's row, not a label
+        tokens = [t for t in line.tokens if t.box.x0 < box.x1 and t.box.x1 > box.x0 - 120]
         if not tokens:
-            if any(t.box.x0 < box.x1 and t.box.x1 > box.x0 for t in line.tokens):
-                return []  # numbers right above: part of something else
             continue
         text = _label_text(tokens)
         if _SKIP_ABOVE.match(text) or _OCTAVE_COLUMNS.match(text):
@@ -200,11 +229,13 @@ def _point_of_heading(s: Structure, headings) -> str | None:
     return before[-1] if before else None
 
 
-def _place(s, page, lines, found, left, chain_labels, headings, in_structure, out, unplaced):
+def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, unplaced):
     near, tokens = left[id(s)]
     where = "links (left)"
     if id(s) in chain_labels:
         tokens, where = chain_labels[id(s)], "keten (product chain)"
+    elif not tokens and captions.get(id(s)):
+        tokens, where = captions[id(s)], "bijschrift (caption)"
     elif near is not None and not tokens and s.kind == "tuple":
         # a second tuple on a table row: the row's label is that of its first tuple
         first = near
@@ -215,8 +246,8 @@ def _place(s, page, lines, found, left, chain_labels, headings, in_structure, ou
         tokens = _before_first_equals(tokens) if tokens and tokens[-1].text == "=" and \
             sum(t.text == "=" for t in tokens) > 1 else tokens
     m = meaning(_label_text(tokens)) if tokens else Meaning()
-    if m.empty:
-        above = _above(s, lines, in_structure)
+    if m.empty and id(s) not in captions:
+        above = _above(s, lines, in_structure, captions)
         if above:
             tokens, where = above, "erboven (above)"
             m = meaning(_label_text(above))
