@@ -102,7 +102,9 @@ def lines_of(page: Page) -> list[Line]:
         return []
     height = statistics.median(t.box.bottom - t.box.top for t in tokens)
     tol = 0.34 * height
-    tokens.sort(key=lambda t: (t.box.top + t.box.bottom) / 2)
+    tall = [t for t in tokens if t.box.bottom - t.box.top > 1.4 * height]
+    tokens = sorted((t for t in tokens if t.box.bottom - t.box.top <= 1.4 * height),
+                    key=lambda t: (t.box.top + t.box.bottom) / 2)
     groups: list[list[Token]] = []
     for t in tokens:
         c = (t.box.top + t.box.bottom) / 2
@@ -110,6 +112,17 @@ def lines_of(page: Page) -> list[Line]:
             groups[-1].append(t)
         else:
             groups.append([t])
+    # a displayed fraction is tall: it joins the line nearest its middle that it spans
+    centres = [_centre(g) for g in groups]
+    for t in tall:
+        c = (t.box.top + t.box.bottom) / 2
+        spanned = [k for k, gc in enumerate(centres) if t.box.top < gc < t.box.bottom]
+        if spanned:
+            groups[min(spanned, key=lambda k: abs(centres[k] - c))].append(t)
+        else:
+            groups.append([t])
+            centres.append(c)
+    groups.sort(key=_centre)
     return [Line(tuple(_glue(sorted(g, key=lambda t: t.box.x0)))) for g in groups]
 
 

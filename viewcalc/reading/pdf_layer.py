@@ -194,6 +194,8 @@ class _Run:
 def _is_delimiter(c: dict, body: float) -> bool:
     """A big bracket or a piece of one (TeX's CMEX, private-use code points, a stretched ``[``)."""
     code = ord(c["text"][0]) if c["text"] else 0
+    if c["text"] == "√":  # a display radical is a CMEX glyph, but part of its number
+        return False
     return 0xE000 <= code <= 0xF8FF or "CMEX" in c.get("fontname", "") or \
         0x239B <= code <= 0x23AE or c["text"] in "[](){}|" and float(c["size"]) > 1.4 * body
 
@@ -228,8 +230,9 @@ def _runs(chars, spaces) -> list[_Run]:
         size = float(c["size"]) or (c["bottom"] - c["top"])
         base = c["baseline"]
         if c["text"] == "√":  # the radical hangs above: it belongs to what follows it
-            nxt = next((d for d in chars if 0 <= d["x0"] - c["x1"] < 1.0 and d["text"] != "√"
-                        and abs(float(d["size"]) - size) < 0.3), None)
+            nxt = next((d for d in chars if -0.5 <= d["x0"] - c["x1"] < 1.0 and d["text"] != "√"
+                        and abs(float(d["size"]) - size) < 0.3
+                        and abs(d["top"] - c["top"]) < 1.5 * size), None)
             base = nxt["baseline"] if nxt else base
         for line in lines:
             last = line[-1]
@@ -268,6 +271,9 @@ def _fractions(runs: list[_Run], rules) -> list[_Run]:
         if len(over) != 1 or len(under) != 1:
             continue
         num, den = over[0], under[0]
+        widest = max(num.x1, den.x1) - min(num.x0, den.x0)
+        if not widest - 1 <= bar.x1 - bar.x0 <= widest + 0.8 * num.size:
+            continue  # a table's rule between two cells, not a fraction bar
         merged = _Run(f"{num.text}/{den.text}", min(num.x0, den.x0, bar.x0), num.top,
                       max(num.x1, den.x1, bar.x1), den.bottom, max(num.size, den.size),
                       (bar.top + bar.bottom) / 2, [])
