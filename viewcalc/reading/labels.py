@@ -32,7 +32,7 @@ STAGE_SYMBOLS = {"vc": "VC", "pch": "PC_h", "pchom": "PC_h", "pc": "PC", "nc": "
 
 #: words (casefolded, accents dropped) that name a stage, checked in this order
 STAGE_WORDS = (
-    (("homogen",), "PC_h"),
+    (("homoge",), "PC_h"),
     (("viewcoordinat",), "VC"), (("view", "coordinat"), "VC"), (("oogcoordinat",), "VC"),
     (("camera", "coordinat"), "VC"),
     (("genormaliseerd",), "NC"), (("normalised",), "NC"), (("normalized",), "NC"),
@@ -110,6 +110,8 @@ def _point_stage(words) -> Meaning:
         elif key in ("punt", "point") and i + 1 < len(keys) and keys[i + 1] in ("1", "2"):
             points.append(f"P{keys[i + 1]}")
     folded = " ".join(_fold(w) for w in words)
+    if stages == ["PC"] and any(n in folded for n in ("homoge", "(h)", "voor de deling")):
+        stages = ["PC_h"]  # "PC (homogeen)"
     if not stages:
         for needles, stage in STAGE_WORDS:
             if all(n in folded for n in needles):

@@ -226,13 +226,16 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
                     opened[i - 1].remove(start)
                     run = start + run
                 else:
-                    continue  # a broken piece: no tuple, no grid
+                    loose.append((i, run))  # numpy's last row "0. 1.]]", or a broken piece
+                    continue
             nums = tuple(n for t in run for n in t.numbers)
             if run[0].opens and run[-1].closes and len(nums) >= 2 and \
                     (all(t.separator for t in run[:-1]) or len(run) == 1):
                 out.append(Structure("tuple", (nums,), tuple(run), (_line_of(run, i),)))
-            elif not run[0].opens:
+            else:
                 loose.append((i, run))
+    loose += [(i, run) for i, runs in opened.items() for run in runs]
+    loose.sort(key=lambda r: (r[0], r[1][0].box.x0))
     out.extend(_grids(lines, loose, brackets))
     out.sort(key=lambda s: (s.box.top, s.box.x0))
     return out
@@ -244,19 +247,20 @@ def _line_of(run, i: int) -> int:
 
 
 def bracket_columns(page: Page) -> list[Box]:
-    """Tall brackets: pieces stacked in one column joined into one box.
+    """Tall brackets: pieces stacked in one column (same right edge: numpy's ``[[`` over `` [``)
+    joined into one box.
 
     A TeX bracket piece (a private-use glyph) is drawn about one size below
     its font box, so its box is lengthened by that much.
     """
     pieces = sorted((w for w in page.words if is_delimiter(w.text)),
-                    key=lambda w: (round(w.box.x0), w.box.top))
+                    key=lambda w: (round(w.box.x1), w.box.top))
     out: list[Box] = []
     for w in pieces:
         b, size = w.box, w.box.bottom - w.box.top
         foot = b.bottom + (size if 0xE000 <= ord(w.text[0]) <= 0xF8FF else 0)
         last = out[-1] if out else None
-        if last and abs(last.x0 - b.x0) < 0.6 and b.top <= last.bottom + 0.5 * size:
+        if last and abs(last.x1 - b.x1) < 0.6 and b.top <= last.bottom + 0.5 * size:
             out[-1] = Box(b.page, min(last.x0, b.x0), last.top, max(last.x1, b.x1),
                           max(last.bottom, foot))
         else:
@@ -327,6 +331,8 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
             used.add(id(below[0]))
             j += 1
         rows = tuple(tuple(n for t in r for n in t.numbers) for r in block)
+        if len(block) == 1 and run[0].opens != run[-1].closes:
+            continue  # "(1, 2" alone: a piece of a tuple broken by something unread
         if len({len(r) for r in rows}) == 1:
             out.append(Structure("grid", rows, tuple(t for r in block for t in r), tuple(idx)))
     return out
