@@ -31,7 +31,11 @@ _BRACKET_PIECES = set("[]()|{}⎡⎢⎣⎤⎥⎦⎛⎜⎝⎞⎟⎠⎧⎨⎩⎫�
 
 
 def is_delimiter(text: str) -> bool:
-    """A bracket or a piece of a big one (TeX's private-use glyphs) and nothing else."""
+    """A bracket or a piece of a big one (TeX's private-use glyphs) and nothing else.
+
+    numpy's ``array([[`` counts as one: it opens the matrix as ``[[`` does.
+    """
+    text = text[len("array("):] if text.startswith("array(") else text
     return bool(text) and all(c in _BRACKET_PIECES or 0xE000 <= ord(c) <= 0xF8FF for c in text)
 
 
@@ -57,10 +61,7 @@ class Token:
 def token(word: Word) -> Token:
     """Classify one word: a number word (one or two numbers) or text."""
     text = word.text.strip()
-    core = text
-    for prefix in ("array(", "Out["):
-        if core.startswith(prefix) and prefix == "array(":
-            core = core[len(prefix):]
+    core = text[len("array("):] if text.startswith("array(") else text  # numpy's repr
     opens = bool(core) and core[0] in _OPEN
     core = core.lstrip(_OPEN)
     separator = core.endswith((",", ";"))
@@ -136,7 +137,8 @@ def _glue(tokens: list[Token]) -> list[Token]:
     for t in tokens:
         prev = out[-1] if out else None
         near = prev is not None and t.box.x0 - prev.box.x1 < 0.5 * (t.box.bottom - t.box.top)
-        if prev is not None and prev.numbers and t.text in (",", ";", ")", "]", "),", ");", ")."):
+        if prev is not None and prev.numbers and t.text and \
+                all(c in _CLOSE + ",;." for c in t.text) and t.text != ".":
             out[-1] = Token(_joined(prev.word, t.word), prev.numbers, prev.opens,
                             prev.closes or ")" in t.text or "]" in t.text,
                             prev.separator or "," in t.text or ";" in t.text)
@@ -232,11 +234,16 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
             if run[0].opens and run[-1].closes and len(nums) >= 2 and \
                     (all(t.separator for t in run[:-1]) or len(run) == 1):
                 out.append(Structure("tuple", (nums,), tuple(run), (_line_of(run, i),)))
+                if run[0].text.removeprefix("array(").startswith("["):
+                    loose.append((i, run))  # or a row of numpy's [[…], […]]
             else:
                 loose.append((i, run))
     loose += [(i, run) for i, runs in opened.items() for run in runs]
     loose.sort(key=lambda r: (r[0], r[1][0].box.x0))
-    out.extend(_grids(lines, loose, brackets))
+    grids = [g for g in _grids(lines, loose, brackets)
+             if g.shape[0] > 1 or not any(t.tokens == g.tokens for t in out)]
+    in_grid = {id(t) for g in grids if g.shape[0] > 1 for t in g.tokens}
+    out = [t for t in out if id(t.tokens[0]) not in in_grid] + grids
     out.sort(key=lambda s: (s.box.top, s.box.x0))
     return out
 
@@ -323,9 +330,12 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
                     break
                 j += 1
                 continue
-            if len(below) != 1 or not _aligned(block[-1], below[0]) or \
-                    _bracket_left(below[0], brackets) != _bracket_left(block[-1], brackets):
+            if len(below) != 1 or not _aligned(block[-1], below[0]):
                 break
+            glued = below[0][0].opens or block[-1][0].opens   # numpy's "[-0.6," row
+            if not glued and _bracket_left(below[0], brackets) != \
+                    _bracket_left(block[-1], brackets):
+                break  # the rows stand in different brackets: two matrices
             block.append(below[0])
             idx.append(j)
             used.add(id(below[0]))
