@@ -279,29 +279,3 @@ def test_real_entry_point(tmp_path):
     done = subprocess.run([str(VIEWCALC), "grade", str(tmp_path / "nope.yaml")],
                           capture_output=True, text=True, timeout=120)
     assert done.returncode == 2 and "nope.yaml" in done.stderr
-
-
-def test_find_answers_reads_a_layout_and_refuses_the_ambiguous():
-    from viewcalc.grading.extract import find_answers
-
-    layout = "\n".join([
-        "Translatie:      \uf8ee          \uf8f9",
-        "                  1 0 0 0",
-        "                 \uf8ef0 1 0 \u22122\uf8fa",
-        "            T =\uf8ef          \uf8fa",
-        "                 \uf8f00 0 1 \u22125\uf8fb",
-        "                  0 0 0 1",
-        "Normalisatie:",
-        "          1 0 0 0",
-        "  T_n =   0 1 0 0",   # the label on row 2 of 4: ambiguous with row 3 of 4? no: centred
-        "          0 0 1 0",
-        "          0 0 0 1",
-        "          2 2 2 2",   # a fifth row: the block is not a 4×4 matrix beside its label
-        "NC van P2 = (0,5; 0,25; 0,75)",
-        "P1 en P2: PC = (1, 2, 3)",
-    ])
-    found, missing = find_answers(layout)
-    assert found["T"] == [["1", "0", "0", "0"], ["0", "1", "0", "-2"], ["0", "0", "1", "-5"],
-                          ["0", "0", "0", "1"]]
-    assert found["P2.NC"] == ["0,5", "0,25", "0,75"]
-    assert "T_n" in missing and "P1.PC" in missing and "P2.PC" in missing

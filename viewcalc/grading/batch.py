@@ -26,10 +26,35 @@ from . import report
 from .compare import DEFAULT_TOLERANCE, Tolerance
 from .grade import Grade, grade
 from .score import Weights
-from .submission import Problem, SubmissionError, read_submissions
+from .submission import Problem, Submission, SubmissionError, from_reading, read_submissions
 from .texts import label
 
 CLASS_CSV = "klas.csv"
+#: Files read as reports (typed PDFs, scans, photos) rather than as forms or class sheets.
+REPORT_SUFFIXES = (".pdf", ".jpg", ".jpeg", ".png", ".tif", ".tiff")
+
+
+def read_report_submission(path: Path, table, student=None) -> Submission:
+    """A report file read by its layout, its student ``student`` or the one named on its pages.
+
+    Raises :class:`SubmissionError` naming the file for a PDF that cannot be
+    read and for a report that names no student, or more than one; lets
+    ``viewcalc.reading.ocr.OcrMissing`` through (no tesseract: exit 3).
+    """
+    from ..reading import identify_student, read_report
+    from ..reading.pdf_layer import PdfError
+
+    try:
+        reading = read_report(path)
+    except PdfError as exc:
+        raise SubmissionError(str(exc)) from exc
+    except ValueError as exc:  # the OCR's OcrError: a page that could not be rasterised
+        raise SubmissionError(str(exc)) from exc
+    found, why = (student, "") if student is not None else \
+        identify_student(reading.pages, table)
+    if found is None:
+        raise SubmissionError(f"{path}: {why}")
+    return from_reading(reading, str(found.nr))
 
 
 @dataclass(frozen=True)
@@ -70,7 +95,8 @@ def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weigh
     outcomes = []
     for path in paths:
         try:
-            subs = read_submissions(Path(path))
+            subs = [read_report_submission(Path(path), table)] \
+                if Path(path).suffix.lower() in REPORT_SUFFIXES else read_submissions(Path(path))
         except SubmissionError as exc:
             outcomes.append(Outcome(str(path), error=str(exc)))
             continue

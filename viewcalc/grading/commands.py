@@ -2,7 +2,8 @@
 
 Exit codes (as :mod:`viewcalc.cli`): 0 everything done; 2 bad input (a
 submission that could not be graded, a bad weights file, a PDF that cannot be
-read) — the other submissions are still graded and written; 3 pdflatex missing.
+read, a report naming no student) — the other submissions are still graded and
+written; 3 pdflatex missing, or tesseract missing for a scanned page.
 """
 from __future__ import annotations
 
@@ -12,11 +13,13 @@ from pathlib import Path
 
 from ..sheets.content import file_stem
 from ..sheets.latex import LatexMissing
+from ..table import Table
 from . import batch, report
+from . import items as it
 from .compare import Tolerance
-from .extract import ExtractError, find_answers, pdf_text
 from .form import class_sheet_text, form_text
 from .score import Weights, WeightsError, read_weights
+from .submission import SubmissionError
 from .texts import label
 
 
@@ -31,16 +34,7 @@ def run_form(args, students) -> int:
         text = class_sheet_text(students)
         return _emit(text, args.out)
     if args.from_pdf:
-        if len(students) != 1:
-            return _fail("--from: kies precies één student met --student "
-                         "(choose exactly one student with --student)")
-        try:
-            found, missing = find_answers(pdf_text(Path(args.from_pdf)))
-        except ExtractError as exc:
-            return _fail(str(exc))
-        print(label("not_found", args.lang, items=", ".join(missing)) if missing
-              else label("all_found", args.lang), file=sys.stderr)
-        return _emit(form_text(students[0], args.lang, found, missing), args.out)
+        return _draft(Path(args.from_pdf), students, args)
     if len(students) == 1:
         return _emit(form_text(students[0], args.lang), args.out)
     if not args.out:
@@ -49,6 +43,43 @@ def run_form(args, students) -> int:
         batch.write_atomic(Path(args.out) / f"{file_stem(st.nr, st.naam)}.yaml",
                            form_text(st, args.lang).encode("utf-8"))
     return 0
+
+
+def _draft(path: Path, students, args) -> int:
+    """A draft form from a report: each item with its page, box and evidence; the unplaced listed.
+
+    The student is the one chosen (``--student``) or, among the chosen, the one
+    the report names.
+    """
+    table = Table(str(path), tuple(students))
+    try:
+        sub = batch.read_report_submission(path, table,
+                                           students[0] if len(students) == 1 else None)
+    except SubmissionError as exc:
+        return _fail(str(exc))
+    except _ocr_missing() as exc:
+        print(f"viewcalc: {exc}", file=sys.stderr)
+        return 3
+    reading = sub.reading
+    student = next(s for s in students if str(s.nr) == sub.student)
+    found = reading.values()
+    missing = [i for i in it.ITEMS if i not in found]
+    where = {r.item: label("read_at", args.lang, page=r.box.page + 1, x0=r.box.x0, top=r.box.top,
+                           x1=r.box.x1, bottom=r.box.bottom, evidence=r.evidence)
+             for r in reading.readings}
+    unplaced = [f"p. {u.box.page + 1}: {u.text[:80]} — {u.reason}" for u in reading.unplaced]
+    print(label("not_found", args.lang, items=", ".join(missing)) if missing
+          else label("all_found", args.lang), file=sys.stderr)
+    return _emit(form_text(student, args.lang, found, missing, where, unplaced), args.out)
+
+
+def _ocr_missing():
+    """The OCR's 'tesseract missing' error type (exit 3), or a type nothing raises."""
+    try:
+        from ..reading.ocr import OcrMissing
+    except ImportError:  # no OCR module: typed PDFs only
+        return ()
+    return OcrMissing
 
 
 def _emit(text: str, out: str | None) -> int:
@@ -66,7 +97,11 @@ def run_grade(args, table) -> int:
     except WeightsError as exc:
         return _fail(str(exc))
     tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
-    outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
+    try:
+        outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
+    except _ocr_missing() as exc:
+        print(f"viewcalc: {exc}", file=sys.stderr)
+        return 3
     for o in outcomes:
         if o.error:
             print(f"viewcalc: {o.error}", file=sys.stderr)

@@ -93,28 +93,41 @@ def _header(student, lang: str) -> str:
 
 
 def form_text(student, lang: str = "nl", values: dict | None = None,
-              not_found: list | None = None) -> str:
+              not_found: list | None = None, where: dict | None = None,
+              unplaced: list | None = None) -> str:
     """The YAML form for ``student``; ``values`` (item → raw lists/strings) fills a draft.
 
-    ``not_found`` (a draft's missing items) is listed in a comment at the top.
+    ``not_found`` (a draft's missing items) is listed in a comment at the top;
+    ``where`` (item → text: page, box, evidence) is added to each item's
+    comment, and ``unplaced`` (texts: what the reader saw but could not place)
+    is listed at the end, so the teacher can check and correct a draft.
     """
-    values = values or {}
+    values, where = values or {}, where or {}
     k = _LANG_INDEX[lang]
     out = [_header(student, lang)]
     if not_found is not None:
         note = (label("not_found", lang, items=", ".join(not_found)) if not_found
                 else label("all_found", lang))
         out.append(f"# {note}\n")
+
+    def comment(item, text):
+        return f"{text}; {where[item]}" if item in where else text
+
     out.append(f"student: {student.nr}   # {student.naam}\n")
     out.append("matrices:\n")
     for m in it.MATRICES:
-        out.append(f"  {m}: {_flow(values.get(m))}   # {_COMMENTS[m][k]}\n")
+        out.append(f"  {m}: {_flow(values.get(m))}   # {comment(m, _COMMENTS[m][k])}\n")
     out.append("points:\n")
     for p in it.POINTS:
         out.append(f"  {p}:   # WC = ({', '.join(exact.decimal(c) for c in student.points[p])})\n")
         for s in it.STAGES:
-            out.append(f"    {s}: {_flow(values.get(f'{p}.{s}'))}   # {_COMMENTS[s][k]}\n")
-    out.append(f"closest: {_flow(values.get('closest'))}   # {_COMMENTS['closest'][k]}\n")
+            item = f"{p}.{s}"
+            out.append(f"    {s}: {_flow(values.get(item))}   # {comment(item, _COMMENTS[s][k])}\n")
+    out.append(f"closest: {_flow(values.get('closest'))}   "
+               f"# {comment('closest', _COMMENTS['closest'][k])}\n")
+    if unplaced:
+        out.append(f"# {label('unplaced', lang)}\n")
+        out.extend(f"#   {' '.join(text.split())}\n" for text in unplaced)
     return "".join(out)
 
 

@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from ..reading.model import ReportReading
 from . import items as it
 from .numbers_text import NumberError, parse_number, split_numbers
 from .safe_load import LoadError, load_document, read_bounded
@@ -53,6 +54,7 @@ class Submission:
     values: dict = field(default_factory=dict)
     problems: tuple = ()
     naam: str | None = None  # a class sheet's name column, checked against the student found
+    reading: ReportReading | None = None  # a report read from a PDF or scan: pages, boxes
 
 
 # ---------------------------------------------------------------- one field
@@ -201,6 +203,25 @@ def read_form(path: Path) -> Submission:
         return parse_form(load_document(path), str(path))
     except LoadError as exc:
         raise SubmissionError(str(exc)) from exc
+
+
+def from_reading(reading: ReportReading, student: str | None) -> Submission:
+    """A report read from a PDF or scan as a :class:`Submission` (``reading`` kept for its boxes).
+
+    Each item read is parsed as a form field is; what could not be placed is a
+    problem (field ``-``), so the feedback says what the reader left out.
+    """
+    values, problems = {}, []
+    for item, raw in reading.values().items():
+        try:
+            values[item] = parse_value(item, raw)
+        except NumberError as exc:
+            problems.append(Problem(item, str(exc)))
+    for u in reading.unplaced:
+        problems.append(Problem("-", f"pagina (page) {u.box.page + 1}: {u.text[:60]}: "
+                                     f"{u.reason}"))
+    return Submission(source=reading.source, student=student, values=values,
+                      problems=tuple(problems), reading=reading)
 
 
 # ---------------------------------------------------------------- class sheets

@@ -58,6 +58,10 @@ LABELS = {
     "not_found": {"nl": "Niet gevonden in het verslag (leeg gelaten): {items}",
                   "en": "Not found in the report (left empty): {items}"},
     "all_found": {"nl": "Alle items gevonden.", "en": "All items found."},
+    "unplaced": {"nl": "Gezien maar niet geplaatst (niets geraden; vul zelf in wat klopt):",
+                 "en": "Seen but not placed (nothing guessed; fill in what is right):"},
+    "read_at": {"nl": "p. {page}, ({x0:.0f}, {top:.0f})–({x1:.0f}, {bottom:.0f}) pt, {evidence}",
+                "en": "p. {page}, ({x0:.0f}, {top:.0f})–({x1:.0f}, {bottom:.0f}) pt, {evidence}"},
 }
 
 CONVENTION_NAMES = {

@@ -109,6 +109,10 @@ def _point_stage(words) -> Meaning:
             points.append(f"P{m.group(1)}")
         elif key in ("punt", "point") and i + 1 < len(keys) and keys[i + 1] in ("1", "2"):
             points.append(f"P{keys[i + 1]}")
+    whole = _POINT_STAGE.match("".join(keys))
+    if not stages and whole:  # "P Ch": a subscript set apart
+        stages.append(STAGE_SYMBOLS[whole.group(2)])
+        points += [f"P{p}" for p in (whole.group(1), whole.group(3)) if p]
     folded = " ".join(_fold(w) for w in words)
     if stages == ["PC"] and any(n in folded for n in ("homoge", "(h)", "voor de deling")):
         stages = ["PC_h"]  # "PC (homogeen)"

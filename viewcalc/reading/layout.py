@@ -64,6 +64,8 @@ def token(word: Word) -> Token:
     core = text[len("array("):] if text.startswith("array(") else text  # numpy's repr
     opens = bool(core) and core[0] in _OPEN
     core = core.lstrip(_OPEN)
+    core = core[1:] if core[:1] in (",", ";") and core[1:2].isdigit() | (core[1:2] in "-−") \
+        else core  # Word's equations set the separator before the number: ",−3"
     separator = core.endswith((",", ";"))
     core = core.rstrip(",;")
     if core.endswith((").", "].")):  # a sentence ends after the tuple

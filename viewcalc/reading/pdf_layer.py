@@ -192,12 +192,13 @@ class _Run:
 
 
 def _is_delimiter(c: dict, body: float) -> bool:
-    """A big bracket or a piece of one (TeX's CMEX, private-use code points, a stretched ``[``)."""
+    """A big bracket or a piece of one (TeX's CMEX, private-use code points, a ``[`` taller than
+    the body text ``body``)."""
     code = ord(c["text"][0]) if c["text"] else 0
     if c["text"] == "√":  # a display radical is a CMEX glyph, but part of its number
         return False
     return 0xE000 <= code <= 0xF8FF or "CMEX" in c.get("fontname", "") or \
-        0x239B <= code <= 0x23AE or c["text"] in "[](){}|" and float(c["size"]) > 1.4 * body
+        0x239B <= code <= 0x23AE or c["text"] in "[](){}|" and c["bottom"] - c["top"] > 1.4 * body
 
 
 def words_from_chars(chars, page: int, rules=()) -> list[Word]:
@@ -207,8 +208,8 @@ def words_from_chars(chars, page: int, rules=()) -> list[Word]:
     superscripts join their host (``M`` + ``WC,VC`` → ``"MWC,VC"``,
     ``P`` + ``1`` + ``VC`` → ``"P1VC"``); a stacked fraction becomes ``"a/b"``.
     """
-    sizes = sorted(float(c["size"]) for c in chars)
-    body = sizes[len(sizes) // 2] if sizes else 0.0
+    heights = sorted(c["bottom"] - c["top"] for c in chars)
+    body = heights[len(heights) // 2] if heights else 0.0
     delimiters = [c for c in chars if _is_delimiter(c, body)]
     text_chars = [c for c in chars if not _is_delimiter(c, body) and c["text"].strip() != ""]
     spaces = [c for c in chars if c["text"].strip() == ""]

@@ -36,7 +36,8 @@ _OCTAVE_COLUMNS = re.compile(r"^columns?\s+(\d+)(?:\s+(?:through|and|to|tot|en)\
 _CAPTION = re.compile(r"^(?:tabel|table|figuur|figure|fig\.)\s*\d+\s*[:.]", re.IGNORECASE)
 _SKIP_ABOVE = re.compile(r"^(diagonal matrix|ans\s*=|out\[\d+\]:?)$", re.IGNORECASE)
 #: labels of numbers that are data, not answers (never listed as unplaced)
-_DATA = {"c", "camera", "up", "upvector", "wc", "p1", "p2", "p1wc", "p2wc", "window"}
+_DATA = {"c", "camera", "up", "upvector", "wc", "p1", "p2", "p1wc", "p2wc", "window",
+         "oorsprong", "origin", "vector"}
 
 
 @dataclass
@@ -121,10 +122,9 @@ def _captions(lines: list[Line], found) -> dict:
                 gaps.append((gap, s))
         gaps.sort(key=lambda g: g[0])
         if gaps and (len(gaps) == 1 or gaps[1][0] - gaps[0][0] > 0.5 * height):
-            words = _before_first_equals(
-                [t for t in line.tokens if t.box.x0 > line.tokens[0].box.x0 + 0.1 and
-                 not _CAPTION.match(" ".join(x.text for x in line.tokens if x.box.x0 <= t.box.x0))])
-            out[id(gaps[0][1])] = words
+            number = next(k for k, t in enumerate(line.tokens)
+                          if _CAPTION.match(" ".join(x.text for x in line.tokens[:k + 1])))
+            out[id(gaps[0][1])] = _before_first_equals(line.tokens[number + 1:])
     return out
 
 
@@ -261,6 +261,9 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         elif m.stage and not m.point and _point_of_heading(s, headings):
             m = Meaning(point=_point_of_heading(s, headings), stage=m.stage)
             where += ", onder kop (under heading)"
+    if not m.item and not (m.point and m.stage) and \
+            not _worth_listing(s, _label_text(left[id(s)][1])):
+        return  # the exercise's data (camera C, up-vector, P1 in WC)
     label = _label_text(tokens)
     label_box = Box.around(t.box for t in tokens) if tokens else None
     words = tuple(t.word for t in s.tokens)
@@ -274,7 +277,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
                                      f"past niet (shape does not fit {m.item})"))
         return
     if m.point and m.stage and m.stage != "WC":
-        values = _vector(s)
+        values = _vector(s, lines)
         if values is not None and len(values) in it.VECTOR_LENGTHS[m.stage]:
             out.append(_Candidate(f"{m.point}.{m.stage}", values, s.box, label_box, evidence,
                                   words))
@@ -287,9 +290,14 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         unplaced.append(Unplaced(s.box, _text(s), why))
 
 
-def _vector(s: Structure):
-    if s.kind == "tuple" or s.shape[0] == 1:
+def _vector(s: Structure, lines):
+    """A point's numbers: a tuple, a column, or a bare row with nothing after it on its line."""
+    if s.kind == "tuple":
         return s.rows[0]
+    if s.shape[0] == 1:
+        line = lines[s.lines[0]]
+        after = [t for t in line.tokens if t.box.x0 >= s.box.x1 - 0.5]
+        return s.rows[0] if not after else None
     if s.shape[1] == 1:
         return tuple(r[0] for r in s.rows)
     return None
@@ -301,7 +309,8 @@ def _text(s: Structure) -> str:
 
 def _worth_listing(s: Structure, label: str) -> bool:
     """Grids of 3+ rows and tuples of 3-4 numbers that are not the exercise's data."""
-    if symbol_key(label) in _DATA or symbol_key(label.split("=")[0]) in _DATA:
+    named = label.split("=")[0].split()
+    if any(symbol_key(w) in _DATA for w in named[-1:] + [w for w in named if len(w) > 3]):
         return False
     rows, cols = s.shape
     return rows >= 3 and cols >= 3 or s.kind == "tuple" and cols in (3, 4) and bool(label)
