@@ -8,12 +8,14 @@ from __future__ import annotations
 HELP = {
     "form": "leeg antwoordformulier (YAML) of klasblad (CSV), of een ontwerp uit een "
             "getypt PDF-verslag / blank answer form, class sheet, or a draft from a typed PDF",
-    "from": "getypt verslag (PDF) waaruit de antwoorden gehaald worden / typed report (PDF)",
+    "from": "verslag (PDF) waaruit een ontwerp gelezen wordt, met pagina en plaats per item "
+            "/ report (PDF) to read a draft from, with page and box per item",
     "form_format": "yaml: één formulier per student; csv: een klasblad / one form per "
                    "student, or a class sheet",
     "form_out": "uitvoerbestand (standaard: standaarduitvoer) / output file (default stdout)",
     "grade": "verbeter ingediende antwoorden (formulieren, klasbladen) / grade submissions",
-    "submissions": "antwoordformulieren (.yaml, .json) en/of klasbladen (.csv)",
+    "submissions": "antwoordformulieren (.yaml, .json), klasbladen (.csv) en/of verslagen "
+                   "(.pdf) / answer forms, class sheets and/or reports",
     "grade_out": "map voor feedback (Markdown, PDF, JSON) en klas.csv / output folder",
     "grade_format": "uitvoer op het scherm / what is printed: text or json",
     "weights": "gewichten per item (YAML/JSON) / weights file",

@@ -100,10 +100,14 @@ class Line:
 
 def lines_of(page: Page) -> list[Line]:
     """The page's words (bracket pieces left out) grouped into lines by vertical centre."""
-    tokens = [token(w) for w in page.words if not is_delimiter(w.text)]
-    if not tokens:
+    words = [w for w in page.words if not is_delimiter(w.text)]
+    if not words:
         return []
-    height = statistics.median(t.box.bottom - t.box.top for t in tokens)
+    height = statistics.median(w.box.bottom - w.box.top for w in words)
+    # brackets of the text's own height (numpy's "[[", a tuple's ")" set apart) are words
+    # too; tall ones and TeX's pieces are only borders (bracket_columns)
+    tokens = [token(w) for w in page.words if not is_delimiter(w.text) or
+              w.text.isascii() and w.box.bottom - w.box.top <= 1.4 * height]
     tol = 0.34 * height
     tall = [t for t in tokens if t.box.bottom - t.box.top > 1.4 * height]
     tokens = sorted((t for t in tokens if t.box.bottom - t.box.top <= 1.4 * height),
@@ -145,11 +149,11 @@ def _glue(tokens: list[Token]) -> list[Token]:
                             prev.closes or ")" in t.text or "]" in t.text,
                             prev.separator or "," in t.text or ";" in t.text)
         elif prev is not None and t.numbers and not prev.numbers and near and \
-                prev.text in ("(", "[", "(−", "(-", "−", "-", "[−", "[-"):
+                re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and prev.text:
             sign = "-" if prev.text[-1] in "−-" else ""
             numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
             out[-1] = Token(_joined(prev.word, t.word), numbers,
-                            prev.text[0] in _OPEN or t.opens, t.closes, t.separator)
+                            any(c in _OPEN for c in prev.text) or t.opens, t.closes, t.separator)
         else:
             out.append(t)
     return out

@@ -298,7 +298,8 @@ def _attach_scripts(runs: list[_Run]) -> list[_Run]:
     hosts: list[tuple[_Run, float]] = []   # (run, x1 of its own text)
     for r in runs:
         host = None
-        for h, own_x1 in reversed(hosts):
+        # the host whose baseline is nearest (a table's next row holds a P too)
+        for h, own_x1 in sorted(hosts, key=lambda h: abs(h[0].baseline - r.baseline)):
             if h.size < _BIG * r.size or "/" in h.text:
                 continue
             starts_here = -0.5 < r.x0 - own_x1 < 0.25 * h.size

@@ -65,7 +65,8 @@ def read_pages(source: str, pages) -> ReportReading:
 # ---------------------------------------------------------------- one page
 def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
     lines = lines_of(page)
-    found = structures(page, lines)
+    found = [s for s in structures(page, lines)  # "Columns 1 through 3:" holds no answer
+             if not _OCTAVE_COLUMNS.match(_line_text(lines[s.lines[0]]))]
     in_structure = {id(t.word) for s in found for t in s.tokens}
     headings = _headings(lines, in_structure)
     found = _join_octave_columns(found, lines, in_structure)
@@ -82,6 +83,10 @@ def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}", tuple(t.word for t in line.tokens)))
+
+
+def _line_text(line: Line) -> str:
+    return " ".join(t.text for t in line.tokens)
 
 
 def _headings(lines: list[Line], in_structure) -> list[tuple[float, str | None]]:
@@ -195,9 +200,11 @@ def _above(s: Structure, lines, in_structure, captions):
     box = s.box
     height = s.tokens[0].box.bottom - s.tokens[0].box.top
     above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
-    for line in above[:3]:
-        if box.top - line.box.bottom > 2.8 * height or id(line) in captions:
+    edge = box.top
+    for line in above[:4]:
+        if edge - line.box.bottom > 2.8 * height or id(line) in captions:
             return []
+        edge = line.box.top
         if any(id(t.word) in in_structure for t in line.tokens):
             return []  # a row of numbers above: a table's row, not a label
         tokens = [t for t in line.tokens if t.box.x0 < box.x1 and t.box.x1 > box.x0 - 120]
@@ -215,7 +222,7 @@ def _column_header(s: Structure, lines, in_structure):
     box = s.box
     above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
     for line in above[:8]:
-        over = [t for t in line.tokens if min(t.box.x1, box.x1) - max(t.box.x0, box.x0) > 0]
+        over = [t for t in line.tokens if box.x0 <= (t.box.x0 + t.box.x1) / 2 <= box.x1]
         if not over:
             continue
         if all(id(t.word) in in_structure for t in over):
