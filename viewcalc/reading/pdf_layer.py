@@ -119,9 +119,12 @@ def _parse(path: str) -> PdfText:
 
     try:
         pdf = pdfplumber.open(path)
-    except (PDFPasswordIncorrect, PDFEncryptionError) as exc:
-        raise _Refused("versleuteld (encrypted): geef de PDF zonder wachtwoord "
-                       "(hand in the PDF without a password)") from exc
+    except Exception as exc:  # pdfplumber wraps pdfminer's errors in its own
+        inner = exc.args[0] if exc.args and isinstance(exc.args[0], Exception) else exc
+        if isinstance(inner, (PDFPasswordIncorrect, PDFEncryptionError)):
+            raise _Refused("versleuteld (encrypted): geef de PDF zonder wachtwoord "
+                           "(hand in the PDF without a password)") from exc
+        raise
     with pdf:
         count = len(pdf.pages)
         if count == 0:

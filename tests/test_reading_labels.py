@@ -1,0 +1,83 @@
+"""The label table, per style students write (pure), and who a report belongs to."""
+import pytest
+
+from viewcalc.reading import identify_student
+from viewcalc.reading.labels import closest_claim, meaning, symbol_key
+from viewcalc.reading.model import Box, Page, Word
+from viewcalc.table import read_table
+
+MATRIX_LABELS = [
+    # LaTeX as pdfplumber joins it, pdftotext's split subscripts, lower case, arrows, words
+    ("T =", "T"), ("R=", "R"), ("M =", "WC_VC"), ("MWC,VC =", "WC_VC"), ("MW C,V C", "WC_VC"),
+    ("Mwc,vc", "WC_VC"), ("M_{WC→VC}", "WC_VC"), ("M_WC,VC:", "WC_VC"), ("M wc, vc", "WC_VC"),
+    ("Mp =", "VC_PC"), ("MVC,PC", "VC_PC"), ("M_vcpc =", "VC_PC"), ("Tn =", "T_n"),
+    ("T_norm", "T_n"), ("Tnorm", "T_n"), ("Sn", "S_n"), ("S_{norm}", "S_n"),
+    ("MPC,NC =", "PC_NC"), ("MVC→NC", "VC_NC"), ("MNC,DC =", "NC_DC"), ("M nc, dc", "NC_DC"),
+    ("viewmatrix M_WC,VC", "WC_VC"), ("translatie T", "T"), (">>> T", "T"), ("In [2]: R", "R"),
+    ("perspectiefmatrix M_VC,PC", "VC_PC"), ("schaling S_n", "S_n"),
+]
+POINT_LABELS = [
+    ("P1VC =", "P1", "VC"), ("P1V C", "P1", "VC"), ("P1P Ch", "P1", "PC_h"),
+    ("P1,PCh =", "P1", "PC_h"), ("P 1vc", "P1", "VC"), ("P2 in NC:", "P2", "NC"),
+    ("P1 in PC (homogeen):", "P1", "PC_h"), ("p2_dc", "P2", "DC"), ("P Ch", None, "PC_h"),
+    ("V C", None, "VC"), ("P1 in view coordinates", "P1", "VC"),
+    ("genormaliseerde coördinaten van P2", "P2", "NC"), ("P1 normalised", "P1", "NC"),
+    ("Viewcoördinaten: P2VC", "P2", "VC"), ("DC", None, "DC"), ("P2", "P2", None),
+    ("Punt 1", "P1", None),
+]
+
+
+@pytest.mark.parametrize("text,item", MATRIX_LABELS)
+def test_matrix_labels(text, item):
+    assert meaning(text).item == item
+
+
+@pytest.mark.parametrize("text,point,stage", POINT_LABELS)
+def test_point_labels(text, point, stage):
+    m = meaning(text)
+    assert (m.item, m.point, m.stage) == (None, point, stage)
+
+
+@pytest.mark.parametrize("text", ["De camera staat in C", "near", "ans", "x", "C", "Tabel",
+                                  "P1 en P2 in VC en NC", "Mxyz"])
+def test_other_words_name_nothing(text):
+    m = meaning(text)
+    assert m.item is None and not (m.point and m.stage)
+
+
+def test_symbol_key_folds_once():
+    assert symbol_key("M_{WC→VC}") == symbol_key("MW C,V C") == symbol_key("Mwc,vc") == "mwcvc"
+
+
+@pytest.mark.parametrize("text,claim", [
+    ("Het punt P2 ligt het dichtst bij de camera.", "P2"), ("P1 is closest to the camera", "P1"),
+    ("P1 en P2 liggen allebei even dichtbij", "equal"), ("P1 ligt verder dan P2", None),
+    ("De dichtste van P1 en P2", None)])
+def test_closest_claims(text, claim):
+    assert closest_claim(text) == claim
+
+
+def page_of(*lines):
+    words = [Word(Box(0, 10.0 * i, 20.0 * n, 10.0 * i + 8, 20.0 * n + 10), w)
+             for n, line in enumerate(lines) for i, w in enumerate(line.split())]
+    return Page(0, 595, 842, tuple(words))
+
+
+@pytest.fixture(scope="module")
+def table():
+    return read_table(None)
+
+
+def test_identify_by_name_and_number(table):
+    assert identify_student([page_of("Verslag", "Beuselinck — nr. 1")], table)[0].nr == 1
+    assert identify_student([page_of("Naam: Caerlen Studentnummer: 3")], table)[0].nr == 3
+    assert identify_student([page_of("Student: De Smedt")], table)[0].naam == "DeSmedt"
+
+
+def test_identify_never_guesses(table):
+    student, why = identify_student([page_of("Beuselinck nr. 2")], table)
+    assert student is None and "spreken elkaar tegen" in why
+    student, why = identify_student([page_of("Beuselinck en Caerlen")], table)
+    assert student is None and "meerdere studenten" in why and "1 Beuselinck" in why
+    student, why = identify_student([page_of("Verslag deel 1, 12 pagina's")], table)
+    assert student is None and "geen naam of nr" in why
