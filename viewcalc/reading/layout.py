@@ -142,14 +142,16 @@ def _glue(tokens: list[Token]) -> list[Token]:
     out: list[Token] = []
     for t in tokens:
         prev = out[-1] if out else None
-        near = prev is not None and t.box.x0 - prev.box.x1 < 0.5 * (t.box.bottom - t.box.top)
+        height = t.box.bottom - t.box.top
+        near = prev is not None and t.box.x0 - prev.box.x1 < 0.5 * height
         if prev is not None and prev.numbers and t.text and \
                 all(c in _CLOSE + ",;." for c in t.text) and t.text != ".":
             out[-1] = Token(_joined(prev.word, t.word), prev.numbers, prev.opens,
                             prev.closes or ")" in t.text or "]" in t.text,
                             prev.separator or "," in t.text or ";" in t.text)
-        elif prev is not None and t.numbers and not prev.numbers and near and \
-                re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and prev.text:
+        elif prev is not None and t.numbers and not prev.numbers and prev.text and \
+                re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and \
+                (near or prev.text[-1] in _OPEN and t.box.x0 - prev.box.x1 < 1.5 * height):
             sign = "-" if prev.text[-1] in "−-" else ""
             numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
             out[-1] = Token(_joined(prev.word, t.word), numbers,
