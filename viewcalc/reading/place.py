@@ -217,17 +217,27 @@ def _above(s: Structure, lines, in_structure, captions):
     return []
 
 
-def _column_header(s: Structure, lines, in_structure):
-    """The words heading ``s``'s column: the nearest line above with words over its x-range."""
-    box = s.box
-    above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
-    for line in above[:8]:
-        over = [t for t in line.tokens if box.x0 <= (t.box.x0 + t.box.x1) / 2 <= box.x1]
-        if not over:
-            continue
-        if all(id(t.word) in in_structure for t in over):
-            continue  # another row of the same table
-        return [t for t in over if id(t.word) not in in_structure]
+def _column_header(s: Structure, label, lines, in_structure):
+    """The words heading ``s``'s column: on the nearest line above with words over its
+    x-range that is no other row of the table; else over the label's and its own range
+    (``P1`` above ``VC: (…)`` in side-by-side columns)."""
+    spans = [s.box]
+    if label and -1 <= s.box.x0 - label[-1].box.x1 < 2 * (s.box.bottom - s.box.top):
+        spans.append(Box.around([s.box] + [t.box for t in label]))
+    above = sorted((ln for ln in lines if ln.box.bottom <= s.box.top + 1),
+                   key=lambda ln: -ln.centre)
+    for box in spans:
+        for line in above[:8]:
+            over = [t for t in line.tokens if box.x0 <= (t.box.x0 + t.box.x1) / 2 <= box.x1]
+            if not over:
+                continue
+            if any(id(t.word) in in_structure for t in line.tokens
+                   if min(t.box.x1, box.x1) > max(t.box.x0, box.x0)):
+                continue  # another row of the same table
+            m = meaning(_label_text(over))
+            if m.point or m.stage:
+                return over
+            break  # text above that heads nothing: try the wider range
     return []
 
 
@@ -259,7 +269,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
             tokens, where = above, "erboven (above)"
             m = meaning(_label_text(above))
     if not m.item and (m.point is None) != (m.stage is None) and len(m.points) < 2:
-        header = _column_header(s, lines, in_structure)
+        header = _column_header(s, tokens, lines, in_structure)
         h = meaning(_label_text(header)) if header else Meaning()
         if (h.point is None) != (h.stage is None) and not h.item and \
                 (h.point is None) != (m.point is None):
