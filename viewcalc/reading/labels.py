@@ -24,6 +24,9 @@ MATRIX_SYMBOLS = {
     "mpcnc": "PC_NC", "pcnc": "PC_NC", "mnorm": "PC_NC", "mn": "PC_NC",
     "mvcnc": "VC_NC", "vcnc": "VC_NC",
     "mncdc": "NC_DC", "ncdc": "NC_DC", "mvp": "NC_DC", "mviewport": "NC_DC", "mdc": "NC_DC",
+    # the product itself as the label (Octave's ">> Sn*Tn*Mp" above "ans =")
+    "rt": "WC_VC", "sntn": "PC_NC", "sntnmp": "VC_NC", "sntnmvcpc": "VC_NC",
+    "mpcncmp": "VC_NC", "mpcncmvcpc": "VC_NC",
 }
 
 #: stage symbols (after :func:`symbol_key`) → stage

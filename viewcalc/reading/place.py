@@ -55,15 +55,21 @@ def read_pages(source: str, pages) -> ReportReading:
     pages = tuple(pages)
     candidates: list[_Candidate] = []
     unplaced: list[Unplaced] = []
-    context = {"point": None}
+    carried = None   # a labelled grid cut off by the end of its page
     for page in pages:
-        _read_page(page, candidates, unplaced, context)
+        carried = _read_page(page, candidates, unplaced, carried)
     readings, clashes = _resolve(candidates)
     return ReportReading(source, pages, tuple(readings), tuple(unplaced + clashes))
 
 
 # ---------------------------------------------------------------- one page
-def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
+def _read_page(page: Page, out: list, unplaced: list, carried):
+    """Read one page into ``out``/``unplaced``; returns a grid its end cut off (or None).
+
+    ``carried`` is such a grid of the page before, with its meaning and label: when this
+    page begins with an unlabelled grid of the same columns that completes it, the two are
+    one matrix (a table broken by a page break).
+    """
     lines = lines_of(page)
     found = [s for s in structures(page, lines)  # "Columns 1 through 3:" holds no answer
              if not _OCTAVE_COLUMNS.match(_line_text(lines[s.lines[0]]))]
@@ -73,16 +79,63 @@ def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
     left = {id(s): _left_of(s, found, lines, in_structure) for s in found}
     factors, labels = _chains(found, left)
     captions = _captions(lines, found)
+    if carried is not None:
+        first = _first_grid(found, lines)
+        if first is not None and _continues(carried[0], first, carried[1]) and \
+                not left[id(first)][1] and not _above(first, lines, in_structure, captions):
+            s0, m, tokens, where, _ = carried
+            rows = s0.rows + first.rows
+            words = tuple(t.word for t in s0.tokens + first.tokens)
+            out.append(_Candidate(m.item, rows, s0.box, Box.around(t.box for t in tokens)
+                                  if tokens else None,
+                                  f"{where}: {_label_text(tokens)}, vervolg op pagina "
+                                  f"{page.number + 1} (continued on the next page)", words))
+            factors.add(id(first))
+        else:
+            unplaced.append(Unplaced(carried[0].box, _text(carried[0]), carried[4]))
+    cut = None
     for s in found:
         if id(s) in factors:
             continue
-        _place(s, lines, left, labels, captions, headings, in_structure, out, unplaced)
+        cut = _place(s, lines, left, labels, captions, headings, in_structure, out, unplaced,
+                     last=s is _last_grid(found, lines))
     for line in lines:
-        text = " ".join(t.text for t in line.tokens)
+        text = _line_text(line)
         claim = closest_claim(text)
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}", tuple(t.word for t in line.tokens)))
+    return cut
+
+
+def _first_grid(found, lines):
+    grids = [s for s in found if s.kind == "grid"]
+    if not grids:
+        return None
+    first = min(grids, key=lambda s: s.box.top)
+    return first if all(s.box.top >= first.box.top for s in found) else None
+
+
+def _last_grid(found, lines):
+    """The page's last structure when it is a grid with only a page number below it."""
+    if not found:
+        return None
+    last = max(found, key=lambda s: s.box.bottom)
+    below = [ln for ln in lines if ln.box.top > last.box.bottom]
+    if last.kind != "grid" or any(len(ln.tokens) > 1 or not ln.tokens[0].text.isdigit()
+                                  for ln in below):
+        return None
+    return last
+
+
+def _continues(head: Structure, tail: Structure, m: Meaning) -> bool:
+    """``tail`` completes ``head``: same columns, at the same places, rows adding up."""
+    n = len(head.rows) + len(tail.rows)
+    if tail.shape[1] != head.shape[1] or n != head.shape[1] or \
+            n not in it.MATRIX_SIZES.get(m.item, ()):
+        return False
+    return all(abs(a.box.x0 - b.box.x0) < 3 or abs(a.box.x1 - b.box.x1) < 3
+               for a, b in zip(head.tokens[-head.shape[1]:], tail.tokens[:tail.shape[1]]))
 
 
 def _line_text(line: Line) -> str:
@@ -246,7 +299,8 @@ def _point_of_heading(s: Structure, headings) -> str | None:
     return before[-1] if before else None
 
 
-def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, unplaced):
+def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, unplaced,
+           last=False):
     near, tokens = left[id(s)]
     where = "links (left)"
     if id(s) in chain_labels:
@@ -287,12 +341,14 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
     evidence = f"{where}: {label}" if label else where
     if m.item:
         n = s.shape[0]
+        why = f"{label}: vorm {s.shape[0]}×{s.shape[1]} past niet (shape does not fit {m.item})"
         if s.kind == "grid" and s.shape[0] == s.shape[1] and n in it.MATRIX_SIZES[m.item]:
             out.append(_Candidate(m.item, s.rows, s.box, label_box, evidence, words))
+        elif last and s.kind == "grid" and s.shape[0] < s.shape[1]:
+            return s, m, tokens, where, why  # perhaps continued on the next page
         else:
-            unplaced.append(Unplaced(s.box, _text(s), f"{label}: vorm {s.shape[0]}×{s.shape[1]} "
-                                     f"past niet (shape does not fit {m.item})"))
-        return
+            unplaced.append(Unplaced(s.box, _text(s), why))
+        return None
     if m.point and m.stage and m.stage != "WC":
         values = _vector(s, lines)
         if values is not None and len(values) in it.VECTOR_LENGTHS[m.stage]:
