@@ -86,7 +86,9 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
             s0, m, tokens, where, _ = carried
             rows = s0.rows + first.rows
             words = tuple(t.word for t in s0.tokens + first.tokens)
-            out.append(_Candidate(m.item, rows, s0.box, Box.around(t.box for t in tokens)
+            item, values = (m.item, rows) if m.item else \
+                (f"{m.point}.{m.stage}", tuple(r[0] for r in rows))
+            out.append(_Candidate(item, values, s0.box, Box.around(t.box for t in tokens)
                                   if tokens else None,
                                   f"{where}: {_label_text(tokens)}, vervolg op pagina "
                                   f"{page.number + 1} (continued on the next page)", words))
@@ -98,7 +100,7 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
         if id(s) in factors:
             continue
         cut = _place(s, lines, left, labels, captions, headings, in_structure, out, unplaced,
-                     last=s is _last_grid(found, lines))
+                     last=s is _last_grid(found, lines)) or cut
     for line in lines:
         text = _line_text(line)
         claim = closest_claim(text)
@@ -109,6 +111,7 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
 
 
 def _first_grid(found, lines):
+    found = [s for s in found if not _page_number(s, lines)]
     grids = [s for s in found if s.kind == "grid"]
     if not grids:
         return None
@@ -116,8 +119,14 @@ def _first_grid(found, lines):
     return first if all(s.box.top >= first.box.top for s in found) else None
 
 
+def _page_number(s: Structure, lines) -> bool:
+    """A lone integer on its line (a page number, a header's page count)."""
+    return s.shape == (1, 1) and s.rows[0][0].isdigit() and len(lines[s.lines[0]].tokens) == 1
+
+
 def _last_grid(found, lines):
     """The page's last structure when it is a grid with only a page number below it."""
+    found = [s for s in found if not _page_number(s, lines)]
     if not found:
         return None
     last = max(found, key=lambda s: s.box.bottom)
@@ -131,8 +140,9 @@ def _last_grid(found, lines):
 def _continues(head: Structure, tail: Structure, m: Meaning) -> bool:
     """``tail`` completes ``head``: same columns, at the same places, rows adding up."""
     n = len(head.rows) + len(tail.rows)
-    if tail.shape[1] != head.shape[1] or n != head.shape[1] or \
-            n not in it.MATRIX_SIZES.get(m.item, ()):
+    fits = n == head.shape[1] and n in it.MATRIX_SIZES[m.item] if m.item else \
+        head.shape[1] == 1 and n in it.VECTOR_LENGTHS[m.stage]
+    if tail.shape[1] != head.shape[1] or not fits:
         return False
     return all(abs(a.box.x0 - b.box.x0) < 3 or abs(a.box.x1 - b.box.x1) < 3
                for a, b in zip(head.tokens[-head.shape[1]:], tail.tokens[:tail.shape[1]]))
@@ -354,6 +364,9 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         if values is not None and len(values) in it.VECTOR_LENGTHS[m.stage]:
             out.append(_Candidate(f"{m.point}.{m.stage}", values, s.box, label_box, evidence,
                                   words))
+        elif last and s.kind == "grid" and s.shape[1] == 1:
+            return s, m, tokens, where, f"{label}: {s.shape[0]} getal(len), de pagina eindigt " \
+                "(the page ends)"
         else:
             unplaced.append(Unplaced(s.box, _text(s), f"{label}: geen punt van 2-4 getallen "
                                      "(not a point of 2-4 numbers)"))
