@@ -79,6 +79,12 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
     left = {id(s): _left_of(s, found, lines, in_structure) for s in found}
     factors, labels = _chains(found, left)
     captions = _captions(lines, found)
+    if carried is not None and carried[0] is None:  # a label ended the page before
+        first = _first_grid(found, lines)
+        if first is not None and not left[id(first)][1] and \
+                not _above(first, lines, in_structure, captions):
+            labels[id(first)] = (carried[2], carried[3])
+        carried = None
     if carried is not None:
         first = _first_grid(found, lines)
         if first is not None and _continues(carried[0], first, carried[1]) and \
@@ -107,7 +113,22 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}", tuple(t.word for t in line.tokens)))
-    return cut
+    return cut or _dangling_label(lines, found, in_structure)
+
+
+def _dangling_label(lines, found, in_structure):
+    """``(None, meaning, tokens, …)`` when the page ends with a matrix's label and no matrix."""
+    body = [ln for ln in lines if not (len(ln.tokens) == 1 and ln.tokens[0].text.isdigit())]
+    if not body or any(id(t.word) in in_structure for t in body[-1].tokens):
+        return None
+    tokens = list(body[-1].tokens)
+    m = meaning(_label_text(tokens))
+    if not m.item or not (tokens[-1].text.endswith(("=", ":")) or tokens[0].text in (">>>", ">>")
+                          or tokens[0].text == "In"):
+        return None
+    if any(s.box.top > body[-1].box.bottom for s in found if not _page_number(s, lines)):
+        return None
+    return None, m, tokens, "vorige pagina (previous page)", ""
 
 
 def _first_grid(found, lines):
@@ -144,7 +165,8 @@ def _continues(head: Structure, tail: Structure, m: Meaning) -> bool:
         head.shape[1] == 1 and n in it.VECTOR_LENGTHS[m.stage]
     if tail.shape[1] != head.shape[1] or not fits:
         return False
-    return all(abs(a.box.x0 - b.box.x0) < 3 or abs(a.box.x1 - b.box.x1) < 3
+    return all(abs(a.box.x0 - b.box.x0) < 3 or abs(a.box.x1 - b.box.x1) < 3 or
+               abs(a.box.x0 + a.box.x1 - b.box.x0 - b.box.x1) < 6
                for a, b in zip(head.tokens[-head.shape[1]:], tail.tokens[:tail.shape[1]]))
 
 
@@ -216,7 +238,7 @@ def _left_of(s: Structure, found, lines, in_structure):
 
 
 def _chains(found, left):
-    """Factors of product chains (not items) and each chain result's label tokens."""
+    """Factors of product chains (not items) and each chain result's (label tokens, evidence)."""
     factors, labels = set(), {}
     for s in found:
         near, tokens = left[id(s)]
@@ -236,7 +258,7 @@ def _chains(found, left):
         joins = [any(t.text == "=" for t in left[id(m)][1]) for m in members[:-1]]
         factors.update(id(m) for m in members[1:])
         if any(joins):
-            labels[id(s)] = _before_first_equals(head_tokens)
+            labels[id(s)] = (_before_first_equals(head_tokens), "keten (product chain)")
         else:  # juxtaposed matrices, no result: not an item
             factors.add(id(s))
     return factors, labels
@@ -314,7 +336,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
     near, tokens = left[id(s)]
     where = "links (left)"
     if id(s) in chain_labels:
-        tokens, where = chain_labels[id(s)], "keten (product chain)"
+        tokens, where = chain_labels[id(s)]
     elif not tokens and captions.get(id(s)):
         tokens, where = captions[id(s)], "bijschrift (caption)"
     elif near is not None and not tokens and s.kind == "tuple":
