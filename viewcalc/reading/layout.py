@@ -295,7 +295,7 @@ def _overlap(a: Box, b: Box) -> float:
     return min(a.x1, b.x1) - max(a.x0, b.x0)
 
 
-def _aligned(upper: list[Token], lower: list[Token]) -> bool:
+def aligned(upper, lower) -> bool:
     """Same count and every column of ``lower`` under its column of ``upper`` (x overlap)."""
     if len(upper) != len(lower):
         return False
@@ -338,7 +338,7 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
                     break
                 j += 1
                 continue
-            if len(below) != 1 or not _aligned(block[-1], below[0]):
+            if len(below) != 1 or not aligned(block[-1], below[0]):
                 break
             glued = below[0][0].opens or block[-1][0].opens   # numpy's "[-0.6," row
             if not glued and _bracket_left(below[0], brackets) != \

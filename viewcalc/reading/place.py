@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from ..grading import items as it
 from ..grading.numbers_text import NumberError, parse_number
 from .labels import Meaning, closest_claim, meaning, symbol_key
-from .layout import Line, Structure, lines_of, structures
+from .layout import Line, Structure, aligned, lines_of, structures
 from .model import Box, Page, Reading, ReportReading, Unplaced
 
 _OPERATORS = {"=", "·", "×", "*", "⋅", "∗", "x"}
@@ -152,8 +152,7 @@ def _last_grid(found, lines):
         return None
     last = max(found, key=lambda s: s.box.bottom)
     below = [ln for ln in lines if ln.box.top > last.box.bottom]
-    if last.kind != "grid" or any(len(ln.tokens) > 1 or not ln.tokens[0].text.isdigit()
-                                  for ln in below):
+    if any(len(ln.tokens) > 1 or not ln.tokens[0].text.isdigit() for ln in below):
         return None
     return last
 
@@ -165,9 +164,7 @@ def _continues(head: Structure, tail: Structure, m: Meaning) -> bool:
         head.shape[1] == 1 and n in it.VECTOR_LENGTHS[m.stage]
     if tail.shape[1] != head.shape[1] or not fits:
         return False
-    return all(abs(a.box.x0 - b.box.x0) < 3 or abs(a.box.x1 - b.box.x1) < 3 or
-               abs(a.box.x0 + a.box.x1 - b.box.x0 - b.box.x1) < 6
-               for a, b in zip(head.tokens[-head.shape[1]:], tail.tokens[:tail.shape[1]]))
+    return aligned(list(head.tokens[-head.shape[1]:]), list(tail.tokens[:tail.shape[1]]))
 
 
 def _line_text(line: Line) -> str:
@@ -376,7 +373,8 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         why = f"{label}: vorm {s.shape[0]}×{s.shape[1]} past niet (shape does not fit {m.item})"
         if s.kind == "grid" and s.shape[0] == s.shape[1] and n in it.MATRIX_SIZES[m.item]:
             out.append(_Candidate(m.item, s.rows, s.box, label_box, evidence, words))
-        elif last and s.kind == "grid" and s.shape[0] < s.shape[1]:
+        elif last and s.shape[0] < s.shape[1] and (s.kind == "grid" or s.tokens[0].text.lstrip(
+                "array(").startswith("[")):  # numpy's first row "[[0.4, 0., 0., 0.],"
             return s, m, tokens, where, why  # perhaps continued on the next page
         else:
             unplaced.append(Unplaced(s.box, _text(s), why))
