@@ -117,13 +117,13 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
 
 
 def _dangling_label(lines, found, in_structure):
-    """``(None, meaning, tokens, …)`` when the page ends with a matrix's label and no matrix."""
+    """``(None, meaning, tokens, …)`` when the page ends with an item's label and no numbers."""
     body = [ln for ln in lines if not (len(ln.tokens) == 1 and ln.tokens[0].text.isdigit())]
     if not body or any(id(t.word) in in_structure for t in body[-1].tokens):
         return None
     tokens = list(body[-1].tokens)
     m = meaning(_label_text(tokens))
-    if not m.item or not (tokens[-1].text.endswith(("=", ":")) or tokens[0].text in (">>>", ">>")
+    if not (m.item or m.point and m.stage) or not (tokens[-1].text.endswith(("=", ":")) or tokens[0].text in (">>>", ">>")
                           or tokens[0].text == "In"):
         return None
     if any(s.box.top > body[-1].box.bottom for s in found if not _page_number(s, lines)):
