@@ -48,6 +48,7 @@ class Token:
     opens: bool = False        # starts with ( [ {
     closes: bool = False       # ends with ) ] }
     separator: bool = False    # ends with , or ;
+    glued: bool = False        # numbers written together by a tab stop: "00.928477-0.371391"
 
     @property
     def box(self) -> Box:
@@ -80,7 +81,68 @@ def token(word: Word) -> Token:
     parts = core.split(",")
     if len(parts) == 2 and "." in core and all(_NUMBER.fullmatch(p) for p in parts):
         return Token(word, tuple(parts), opens, closes, separator)
-    return Token(word, (), opens, closes, separator)
+    glued = bool(_GLUED.fullmatch(core)) and (core.count(".") > 1 or bool(re.search(r"\d[-−]", core)))
+    return Token(word, (), opens, closes, separator, glued)
+
+
+_GLUED = re.compile(r"[-−]?\d[\d.−-]*\d")
+_PLAIN = re.compile(r"[-−]?(?:0|[1-9]\d*)(?:\.\d+)?")
+
+
+def split_glued(run: list[Token], upper: list[Token], decimals: int | None = None
+                ) -> list[Token] | None:
+    """``run`` with its one glued word split so that every piece stands under its column of
+    ``upper`` (the row above), when exactly one split does; else ``None`` (never a guess).
+
+    When no split fits by position (an entry too wide for its tab stop pushes the rest
+    along), a split fits whose every decimal piece has the page's usual ``decimals``
+    (``0|0.928477|-0.371391`` with 6) — again only when exactly one does.
+
+    A piece's place is estimated from the word's box and the usual widths of its
+    characters (a digit 1, a point 0.5, a hyphen 0.67); it fits its column when its right
+    edge falls in that column's slot of a right-aligned table (after the column before,
+    up to this one's end), or its left edge in the slot of a left-aligned one.
+    """
+    glued = [k for k, t in enumerate(run) if t.glued]
+    if len(glued) != 1 or len(upper) <= len(run):
+        return None
+    k, g = glued[0], run[glued[0]]
+    text = g.text.strip(_OPEN + _CLOSE + ",;")
+    units = [_WIDTH.get(c, 1.0) for c in text]
+    scale = (g.box.x1 - g.box.x0) / sum(units)
+    edges = [g.box.x0 + scale * sum(units[:n]) for n in range(len(text) + 1)]
+    tol = 0.5 * scale
+    fits, by_decimals = [], []
+    for cuts in _cut_positions(len(text), len(upper) - len(run) + 1):
+        bounds = (0,) + cuts + (len(text),)
+        parts = [text[a:b] for a, b in zip(bounds, bounds[1:])]
+        if not all(_PLAIN.fullmatch(p) for p in parts):
+            continue
+        cols = range(k, k + len(parts))
+        right = all((c == 0 or upper[c - 1].box.x1 < edges[b]) and edges[b] <= upper[c].box.x1
+                    + tol for c, b in zip(cols, bounds[1:]))
+        left = all(upper[c].box.x0 - tol <= edges[a] and
+                   (c + 1 == len(upper) or edges[a] < upper[c + 1].box.x0)
+                   for c, a in zip(cols, bounds))
+        if right or left:
+            fits.append(parts)
+        if decimals and all(len(p.partition(".")[2]) in (0, decimals) and
+                            ("." in p or len(p.lstrip("-−")) == 1) for p in parts):
+            by_decimals.append(parts)
+    chosen = fits if fits else by_decimals
+    if len(chosen) != 1:
+        return None
+    split = [Token(g.word, (p,)) for p in chosen[0]]
+    return run[:k] + split + run[k + 1:]
+
+
+_WIDTH = {".": 0.5, ",": 0.5, "-": 0.67}
+
+
+def _cut_positions(length: int, pieces: int):
+    """Every way to cut a text of ``length`` characters into ``pieces`` non-empty parts."""
+    from itertools import combinations
+    return combinations(range(1, length), pieces - 1)
 
 
 @dataclass(frozen=True)
@@ -178,6 +240,7 @@ class Structure:
     rows: tuple[tuple[str, ...], ...]
     tokens: tuple[Token, ...]
     lines: tuple[int, ...]             # indices of its lines on the page
+    glued_below: bool = False          # it ends at a row of glued numbers that had no one split
 
     @property
     def box(self) -> Box:
@@ -202,7 +265,7 @@ def _runs(line: Line, obstacles) -> list[list[Token]]:
     """Maximal runs of number words on a line with nothing between neighbours."""
     runs, run = [], []
     for t in line.tokens:
-        if not t.numbers:
+        if not t.numbers and not t.glued:
             if run:
                 runs.append(run)
             run = []
@@ -313,6 +376,7 @@ def aligned(upper, lower) -> bool:
 
 def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
     """Stack runs of successive lines into grids (same count, columns aligned, close lines)."""
+    decimals = _usual_decimals(run for _, run in loose)
     by_line: dict[int, list[list[Token]]] = {}
     for i, run in loose:
         by_line.setdefault(i, []).append(run)
@@ -321,8 +385,11 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
     for i, run in loose:
         if id(run) in used:
             continue
+        if any(t.glued for t in run):
+            continue  # a glued row is split only against the row above it
         block, idx = [run], [i]
         used.add(id(run))
+        glued_stop = False
         j = i + 1
         while j < len(lines):
             below = [r for r in by_line.get(j, []) if id(r) not in used and
@@ -338,6 +405,12 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
                     break
                 j += 1
                 continue
+            if len(below) == 1 and any(t.glued for t in below[0]):
+                split = split_glued(below[0], block[-1], decimals)
+                if split is None:
+                    glued_stop = True
+                    break
+                below = [split]
             if len(below) != 1 or not aligned(block[-1], below[0]):
                 break
             glued = below[0][0].opens or block[-1][0].opens   # numpy's "[-0.6," row
@@ -352,8 +425,17 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
         if len(block) == 1 and run[0].opens != run[-1].closes:
             continue  # "(1, 2" alone: a piece of a tuple broken by something unread
         if len({len(r) for r in rows}) == 1:
-            out.append(Structure("grid", rows, tuple(t for r in block for t in r), tuple(idx)))
+            out.append(Structure("grid", rows, tuple(t for r in block for t in r), tuple(idx),
+                                 glued_stop))
     return out
+
+
+def _usual_decimals(runs) -> int | None:
+    """The most common count of decimals (2 or more: results, not the table's data such as
+    ``-1.5``) in a page's rows of numbers (None: none)."""
+    counts = [len(n.partition(".")[2]) for run in runs for t in run for n in t.numbers
+              if len(n.partition(".")[2]) >= 2]
+    return max(set(counts), key=counts.count) if counts else None
 
 
 def _crosses(line: Line, run: list[Token]) -> bool:

@@ -371,6 +371,9 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
     if m.item:
         n = s.shape[0]
         why = f"{label}: vorm {s.shape[0]}×{s.shape[1]} past niet (shape does not fit {m.item})"
+        if s.glued_below:
+            why += "; daaronder aan elkaar geplakte getallen, niet eenduidig te splitsen " \
+                   "(below it numbers glued together, no single split)"
         if s.kind == "grid" and s.shape[0] == s.shape[1] and n in it.MATRIX_SIZES[m.item]:
             out.append(_Candidate(m.item, s.rows, s.box, label_box, evidence, words))
         elif last and s.shape[0] < s.shape[1] and (s.kind == "grid" or s.tokens[0].text.lstrip(
