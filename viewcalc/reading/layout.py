@@ -129,10 +129,15 @@ def split_glued(run: list[Token], upper: list[Token], decimals: int | None = Non
         if decimals and all(len(p.partition(".")[2]) in (0, decimals) and
                             ("." in p or len(p.lstrip("-−")) == 1) for p in parts):
             by_decimals.append(parts)
-    chosen = fits if fits else by_decimals
-    if len(chosen) != 1:
+    chosen = fits if len(fits) == 1 else by_decimals if len(by_decimals) == 1 else None
+    if chosen is None:
         return None
-    split = [Token(g.word, (p,)) for p in chosen[0]]
+    split, start = [], 0
+    for piece in chosen[0]:  # each piece its own word, boxed where its characters stand
+        end = start + len(piece)
+        box = Box(g.box.page, edges[start], g.box.top, edges[end], g.box.bottom)
+        split.append(Token(Word(box, piece, g.word.confidence, g.word.source), (piece,)))
+        start = end
     return run[:k] + split + run[k + 1:]
 
 
