@@ -81,3 +81,37 @@ def test_identify_never_guesses(table):
     assert student is None and "meerdere studenten" in why and "1 Beuselinck" in why
     student, why = identify_student([page_of("Verslag deel 1, 12 pagina's")], table)
     assert student is None and "geen naam of nr" in why
+
+
+def row_words(top, cells):
+    """Words of one table row: ``cells`` are (x0, text); characters 6 pt wide, a point 3."""
+    out = []
+    for x0, text in cells:
+        width = sum(3.0 if c in ".," else 6.0 for c in text)
+        out.append(Word(Box(0, x0, top, x0 + width, top + 11), text))
+    return out
+
+
+def test_glued_entries_split_only_where_one_split_fits():
+    """Writer's tab stops glue entries (``00.928477-0.371391``): split when one way fits."""
+    from viewcalc.reading import read_pages
+    cols = (158, 199, 240, 281)
+    rows = [[(cols[0], "1"), (cols[1], "0"), (cols[2], "0"), (cols[3], "0")],
+            [(cols[0], "00.928477-0.371391"), (cols[3], "0")],
+            [(cols[0], "00.3713910.928477"), (cols[3], "0")],
+            [(cols[0], "0"), (cols[1], "0"), (cols[2], "0"), (cols[3], "1")]]
+    words = [Word(Box(0, 90, 100, 98, 111), "R"), Word(Box(0, 101, 100, 108, 111), "=")]
+    for n, row in enumerate(rows):
+        words += row_words(125 + 15 * n, row)
+    # a row of another 6-decimal matrix on the page: the usual decimals are 6
+    words += row_words(300, [(cols[0], "0.500000"), (cols[1], "0.250000")])
+    got = read_pages("r", [Page(0, 595, 842, tuple(words))]).values()
+    assert got["R"] == [["1", "0", "0", "0"], ["0", "0.928477", "-0.371391", "0"],
+                        ["0", "0.371391", "0.928477", "0"], ["0", "0", "0", "1"]]
+    # "1.51.52.5" under these columns, no other decimals on the page: no split fits, so the
+    # matrix is not read, and the reading says why
+    rows[1] = [(cols[0], "1.51.52.5"), (cols[3], "0")]
+    words = words[:2] + [w for n, row in enumerate(rows) for w in row_words(125 + 15 * n, row)]
+    reading = read_pages("r", [Page(0, 595, 842, tuple(words))])
+    assert "R" not in reading.values()
+    assert any("geplakte getallen" in u.reason for u in reading.unplaced)

@@ -51,7 +51,8 @@ def identify_student(pages, table):
     if len(both) == 1:
         return by_nr[both.pop()], ""
     if named and numbered and not (named & numbered):
-        return None, (f"naam ({_names(named, by_nr)}) en nr ({', '.join(map(str, sorted(numbered)))}) "
+        numbers = ", ".join(map(str, sorted(numbered)))
+        return None, (f"naam ({_names(named, by_nr)}) en nr ({numbers}) "
                       "spreken elkaar tegen (name and number disagree)")
     if len(both) > 1:
         return None, (f"meerdere studenten genoemd (several students named): "

@@ -81,7 +81,8 @@ def token(word: Word) -> Token:
     parts = core.split(",")
     if len(parts) == 2 and "." in core and all(_NUMBER.fullmatch(p) for p in parts):
         return Token(word, tuple(parts), opens, closes, separator)
-    glued = bool(_GLUED.fullmatch(core)) and (core.count(".") > 1 or bool(re.search(r"\d[-−]", core)))
+    glued = bool(_GLUED.fullmatch(core)) and \
+        (core.count(".") > 1 or bool(re.search(r"\d[-−]", core)))
     return Token(word, (), opens, closes, separator, glued)
 
 

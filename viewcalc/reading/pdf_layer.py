@@ -281,7 +281,8 @@ def _fractions(runs: list[_Run], rules) -> list[_Run]:
         merged = _Run(f"{num.text}/{den.text}", min(num.x0, den.x0, bar.x0), num.top,
                       max(num.x1, den.x1, bar.x1), den.bottom, max(num.size, den.size),
                       (bar.top + bar.bottom) / 2, [])
-        sign = [r for r in out if r.text in ("−", "-", "+") and 0 <= merged.x0 - r.x1 < 0.4 * r.size
+        sign = [r for r in out if r.text in ("−", "-", "+")
+                and 0 <= merged.x0 - r.x1 < 0.4 * r.size
                 and merged.top < (r.top + r.bottom) / 2 < merged.bottom]
         out = [r for r in out if r is not num and r is not den]
         if len(sign) == 1:

@@ -112,7 +112,8 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
         claim = closest_claim(text)
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
-                                  f"zin (sentence): {text[:60]}", tuple(t.word for t in line.tokens)))
+                                  f"zin (sentence): {text[:60]}",
+                                  tuple(t.word for t in line.tokens)))
     return cut or _dangling_label(lines, found, in_structure)
 
 
@@ -123,8 +124,8 @@ def _dangling_label(lines, found, in_structure):
         return None
     tokens = list(body[-1].tokens)
     m = meaning(_label_text(tokens))
-    if not (m.item or m.point and m.stage) or not (tokens[-1].text.endswith(("=", ":")) or tokens[0].text in (">>>", ">>")
-                          or tokens[0].text == "In"):
+    labelled = tokens[-1].text.endswith(("=", ":")) or tokens[0].text in (">>>", ">>", "In")
+    if not (m.item or m.point and m.stage) or not labelled:
         return None
     if any(s.box.top > body[-1].box.bottom for s in found if not _page_number(s, lines)):
         return None
