@@ -115,3 +115,13 @@ def test_glued_entries_split_only_where_one_split_fits():
     reading = read_pages("r", [Page(0, 595, 842, tuple(words))])
     assert "R" not in reading.values()
     assert any("geplakte getallen" in u.reason for u in reading.unplaced)
+
+
+def test_a_tuple_wrapped_onto_the_next_line_keeps_its_label():
+    from viewcalc.reading import read_pages
+    line1 = row_words(100, [(65, "Viewcoördinaten:"), (160, "P1VC"), (190, "="), (200, "(1,"),
+                            (225, "0.2,"), (250, "3.6,"), (275, "1)"), (290, "en"), (310, "P2VC"),
+                            (340, "="), (350, "(2,"), (375, "−1.4000,")])
+    line2 = row_words(114, [(65, "−5.2000,"), (120, "1).")])
+    got = read_pages("r", [Page(0, 595, 842, tuple(line1 + line2))]).values()
+    assert got == {"P1.VC": ["1", "0.2", "3.6", "1"], "P2.VC": ["2", "−1.4000", "−5.2000", "1"]}

@@ -297,9 +297,11 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
                 opened.setdefault(i, []).append(run)
                 continue
             if run[-1].closes and not run[0].opens:
-                # a tuple wrapped in a table cell: its start on the line above, left-aligned
+                # a tuple wrapped: its start on the line above
                 start = next((r for r in opened.get(i - 1, ())
-                              if abs(r[0].box.x0 - run[0].box.x0) < 4), None)
+                              if abs(r[0].box.x0 - run[0].box.x0) < 4 or
+                              r[-1] is lines[i - 1].tokens[-1] and run[0] is line.tokens[0]),
+                             None)  # a table cell's second line, or a sentence's next line
                 if start is not None and run[0].box.top - start[0].box.bottom < \
                         start[0].box.bottom - start[0].box.top:
                     opened[i - 1].remove(start)

@@ -221,8 +221,12 @@ def _vertical_overlap(a: Box, b: Box) -> float:
 
 
 def _left_of(s: Structure, found, lines, in_structure):
-    """(structure just left of ``s`` on its band or None, the words between, left to right)."""
-    box = s.box
+    """(structure just left of ``s`` on its band or None, the words between, left to right).
+
+    A tuple wrapped onto the next line is labelled where it begins.
+    """
+    box = s.box if s.kind == "grid" else Box.around(
+        t.box for t in s.tokens if t.box.top < s.tokens[0].box.bottom)
     height = min(box.bottom - box.top, 12.0)
     neighbours = [o for o in found if o is not s and o.box.x1 <= box.x0 + 0.5 and
                   _vertical_overlap(o.box, box) > 0.5 * min(height, o.box.bottom - o.box.top)]
