@@ -11,7 +11,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from .model import ReportReading
-from .pdf_layer import read_pdf
+from .pdf_layer import PdfError, read_pdf
 from .place import read_pages
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".tif", ".tiff")
@@ -26,12 +26,20 @@ def read_report(path) -> ReportReading:
     """
     path = Path(path)
     if path.suffix.lower() in IMAGE_SUFFIXES:
-        from .ocr import ocr_image
-        return read_pages(str(path), ocr_image(path))
+        return read_pages(str(path), _ocr(path).ocr_image(path))
     text = read_pdf(path)
     pages = list(text.pages)
     if text.blank:
-        from .ocr import ocr_pdf_pages
-        for page in ocr_pdf_pages(path, list(text.blank)):
+        for page in _ocr(path).ocr_pdf_pages(path, list(text.blank)):
             pages[page.number] = page
     return read_pages(str(path), pages)
+
+
+def _ocr(path: Path):
+    """The OCR module, or a clear refusal where it is not part of this installation."""
+    try:
+        from . import ocr
+    except ImportError as exc:
+        raise PdfError(f"{path}: pagina's zonder tekstlaag en geen OCR in deze installatie "
+                       "(pages without a text layer, and no OCR here)") from exc
+    return ocr
