@@ -49,6 +49,7 @@ def read_pdf(path: Path) -> PdfText:
     """The words of every page of ``path``; raises :class:`PdfError` (Dutch with English)."""
     path = Path(path)
     _check_file(path)
+    import pdfplumber  # noqa: F401  (once here: every forked worker inherits it)
     ctx = multiprocessing.get_context("fork")
     receive, send = ctx.Pipe(duplex=False)
     worker = ctx.Process(target=_worker, args=(str(path), send), daemon=True)
