@@ -7,6 +7,8 @@ import csv
 import io
 import json
 import os
+import subprocess
+import sys
 import time
 
 import pytest
@@ -146,3 +148,24 @@ def test_two_submissions_for_one_student_are_flagged(tmp_path, capsys):
     code, out, err = grade(capsys, first, second, "--format", "json")
     data = json.loads(out)
     assert all(d["duplicates"] == [first, second] for d in data)
+
+
+def test_report_that_is_a_link_or_a_fifo_is_refused_at_once(tmp_path):
+    """A report (.pdf) that is a symbolic link is not followed, and a FIFO named .pdf is
+    refused without waiting on it; the other reports are still graded."""
+    target = tmp_path / "secret.pdf"
+    target.write_bytes(b"%PDF-1.4 secret")
+    (tmp_path / "link.pdf").symlink_to(target)
+    os.mkfifo(tmp_path / "fifo.pdf")
+    form = tmp_path / "ok.yaml"
+    form.write_text("student: 1\nclosest: P1\n", encoding="utf-8")
+    start = time.monotonic()
+    done = subprocess.run([sys.executable, "-m", "viewcalc.cli", "grade", str(tmp_path / "link.pdf"),
+                           str(tmp_path / "fifo.pdf"), str(form), "--format", "json"],
+                          capture_output=True, text=True, timeout=60)
+    assert time.monotonic() - start < 30
+    assert done.returncode == 2
+    assert "symbolische koppeling" in done.stderr and "FIFO" in done.stderr
+    assert "secret" not in done.stdout
+    graded = [r for r in json.loads(done.stdout) if "error" not in r]
+    assert len(graded) == 1

@@ -97,9 +97,9 @@ _KINDS = ((stat.S_ISDIR, "een map (a directory)"), (stat.S_ISFIFO, "een FIFO (a 
           (stat.S_ISSOCK, "een socket (a socket)"))
 
 
-def read_bounded(path: Path, limit: int = MAX_BYTES) -> str:
-    """The text (UTF-8, BOM dropped) of a regular file that is no symbolic link, refused
-    above ``limit`` bytes."""
+def open_regular(path: Path):
+    """``path`` opened for reading (binary) when it is a regular file and no symbolic link;
+    a FIFO or a device is refused at once, without waiting on it."""
     try:
         fd = os.open(path, os.O_RDONLY | os.O_NOFOLLOW | os.O_NONBLOCK | os.O_CLOEXEC)
     except OSError as exc:
@@ -108,12 +108,19 @@ def read_bounded(path: Path, limit: int = MAX_BYTES) -> str:
                                        "(a symbolic link, not followed)") from None
         raise LoadError(str(path), f"kan het bestand niet lezen (cannot read the file): "
                                    f"{exc.strerror or exc}") from exc
-    with os.fdopen(fd, "rb") as fh:
-        mode = os.fstat(fd).st_mode
-        if not stat.S_ISREG(mode):
-            kind = next((what for test, what in _KINDS if test(mode)), "?")
-            raise LoadError(str(path), f"geen gewoon bestand maar {kind} "
-                                       f"(not a regular file)")
+    fh = os.fdopen(fd, "rb")
+    mode = os.fstat(fd).st_mode
+    if not stat.S_ISREG(mode):
+        fh.close()
+        kind = next((what for test, what in _KINDS if test(mode)), "?")
+        raise LoadError(str(path), f"geen gewoon bestand maar {kind} (not a regular file)")
+    return fh
+
+
+def read_bounded(path: Path, limit: int = MAX_BYTES) -> str:
+    """The text (UTF-8, BOM dropped) of a regular file that is no symbolic link, refused
+    above ``limit`` bytes."""
+    with open_regular(path) as fh:
         try:
             raw = fh.read(limit + 1)
         except OSError as exc:
