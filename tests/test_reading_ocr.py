@@ -1,0 +1,157 @@
+"""OCR of scanned pages: words in points where the typed page has them, doubtful digits flagged,
+upside-down and skewed pages, bounded images, a clear error without tesseract."""
+from __future__ import annotations
+
+import os
+import re
+
+import pytest
+from PIL import Image
+
+from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf, typeset
+from viewcalc.grading.numbers_text import NumberError, parse_number
+from viewcalc.reading import ocr
+from viewcalc.reading.model import Box, Word
+
+
+def _text_words(pdf):
+    import pdfplumber
+
+    with pdfplumber.open(pdf) as doc:
+        return doc.pages[0].extract_words()
+
+
+def _number(text):
+    try:
+        return parse_number(text.strip("(),;"))
+    except (NumberError, ValueError):
+        return None
+
+
+_NUMBER = re.compile(r"[-\u2212]?\d+(?:[.,]\d+)?")
+
+
+@pytest.fixture(scope="module")
+def typed(tmp_path_factory):
+    return typeset(tmp_path_factory.mktemp("typed"), "report")
+
+
+@pytest.fixture(scope="module")
+def scanned(typed):
+    """The typed page scanned at 200 dpi, 1.2° askew, blurred, and OCR'd."""
+    pdf = scan_pdf([scan_image(typed, 200, angle=1.2)], typed.with_name("scan.pdf"))
+    return ocr.ocr_pdf_pages(pdf, [0])[0]
+
+
+@needs_tesseract
+@needs_latex
+def test_words_land_where_the_typed_page_has_them(typed, scanned):
+    text = _text_words(typed)
+    assert scanned.ocr and abs(scanned.width - 595.3) < 1.5 and abs(scanned.height - 841.9) < 1.5
+    found = [w for w in scanned.words if w.text == "Kindt"]
+    assert found, [w.text for w in scanned.words]
+    typed_kindt = next(w for w in text if w["text"] == "Kindt")
+    assert abs(found[0].box.x0 - typed_kindt["x0"]) < 4
+    assert abs(found[0].box.top - typed_kindt["top"]) < 4
+    assert all(0 <= w.confidence <= 1 and w.source == "ocr" for w in scanned.words)
+
+
+@needs_tesseract
+@needs_latex
+def test_a_confident_number_is_the_number_printed_there(typed, scanned):
+    """No misread: every OCR number at or above the threshold equals the typed word under it."""
+    text = _text_words(typed)
+    checked = 0
+    for w in scanned.words:
+        value = _number(w.text)
+        if value is None or w.confidence < ocr.MIN_CONFIDENCE:
+            continue
+        cx, cy = (w.box.x0 + w.box.x1) / 2, (w.box.top + w.box.bottom) / 2
+        under = [t for t in text if t["x0"] - 3 <= cx <= t["x1"] + 3
+                 and t["top"] - 3 <= cy <= t["bottom"] + 3]
+        typed_values = {_number(n) for t in under for n in _NUMBER.findall(t["text"])}
+        assert value in typed_values, (w, under)
+        checked += 1
+    assert checked >= 20  # most of the page's 36 numbers are read confidently
+
+
+@needs_tesseract
+@needs_latex
+def test_upside_down_page_reads_as_upright(typed, scanned, tmp_path):
+    pdf = scan_pdf([scan_image(typed, 200).rotate(180)], tmp_path / "up.pdf")
+    page = ocr.ocr_pdf_pages(pdf, [0])[0]
+    upright = [w.text for w in scanned.words]
+    turned = [w.text for w in page.words]
+    assert {"Verslag", "Kindt"} <= set(turned)
+    assert turned.index("Verslag") < turned.index("Kindt")  # read top down, not mirrored
+    assert len(turned) >= 0.8 * len(upright)
+
+
+@needs_tesseract
+@needs_latex
+def test_photo_without_dpi_is_taken_as_a4(typed, tmp_path):
+    photo = tmp_path / "foto.jpg"
+    scan_image(typed, 150, angle=-0.8).save(photo, quality=85)  # no dpi in the file
+    page = ocr.ocr_image(photo)[0]
+    assert page.number == 0 and abs(page.width - ocr.A4_WIDTH_INCH * 72) < 2
+    assert "Kindt" in {w.text for w in page.words}
+
+
+@needs_latex
+def test_skew_is_measured_both_ways(typed):
+    img = scan_image(typed, 100, blur=0)
+    for angle in (-2.5, -1.0, 0.0, 1.5, 3.0):
+        turned = img.rotate(angle, resample=Image.BICUBIC, fillcolor=255)
+        assert abs(ocr._skew_angle(turned) + angle) <= 0.25, angle
+
+
+def test_prepare_caps_a_huge_photo():
+    img = Image.new("L", (9000, 12000), 255)
+    small, dpi = ocr.prepare(img, 1200)
+    assert small.width * small.height <= ocr.MAX_PIXELS * 1.01
+    assert dpi == pytest.approx(1200 * small.width / 9000, rel=0.01)
+
+
+def _hocr(chars, height=30):
+    spans = "".join(f"<span class='ocrx_cinfo' title='x_bboxes {x0} 100 {x1} {100 + height}; "
+                    f"x_conf {conf}'>{t}</span>" for t, x0, x1, conf in chars)
+    return (f"<html><body><span class='ocr_line' title='bbox 0 100 900 130'>"
+            f"<span class='ocrx_word' title='bbox 0 100 900 130; x_wconf 90'>{spans}</span>"
+            f"</span></body></html>")
+
+
+def test_glued_matrix_entries_are_split_at_column_gaps():
+    # "1 0 0" glued by tesseract (gaps of 30 px, characters 30 px high), "0.25" kept whole
+    chars = [("1", 0, 18, 99), ("0", 48, 66, 98), ("0", 96, 114, 97),
+             ("0", 200, 218, 99), (".", 220, 226, 95), ("2", 230, 248, 99), ("5", 252, 270, 99)]
+    words, mean = ocr.words_from_hocr(_hocr(chars), page=2, scale=0.24)
+    assert [w.text for w in words] == ["1", "0", "0", "0.25"]
+    assert words[3].confidence == pytest.approx(0.95)  # the least sure character
+    assert words[1].box == Box(2, 48 * 0.24, 100 * 0.24, 66 * 0.24, 130 * 0.24)
+    assert 95 < mean < 99
+
+
+def test_a_digit_that_swallowed_a_minus_is_doubtful():
+    words, _ = ocr.words_from_hocr(_hocr([("4", 0, 54, 97)], height=31), page=0, scale=1)
+    assert words == [Word(Box(0, 0, 100, 54, 131), "4", 0.0, "ocr")]
+
+
+def test_no_tesseract_is_an_install_hint(tmp_path, monkeypatch):
+    img = tmp_path / "p.png"
+    Image.new("L", (200, 200), 255).save(img)
+    monkeypatch.setenv("PATH", str(tmp_path))  # neither tesseract nor pdftoppm
+    with pytest.raises(ocr.OcrMissing, match="apt-get install tesseract-ocr tesseract-ocr-nld"):
+        ocr.ocr_image(img)
+
+
+def test_not_an_image_names_the_file(tmp_path):
+    bad = tmp_path / "foto.jpg"
+    bad.write_bytes(b"PK\x03\x04 a zip, renamed")
+    with pytest.raises(ocr.OcrError, match="foto.jpg"):
+        ocr.ocr_image(bad)
+
+
+def test_a_page_beyond_the_pdf_names_file_and_page(tmp_path):
+    pdf = scan_pdf([Image.new("L", (300, 400), 255)], tmp_path / "one.pdf")
+    with pytest.raises(ocr.OcrError, match=r"one.pdf, pagina \(page\) 3"):
+        ocr.ocr_pdf_pages(pdf, [2])

@@ -1,0 +1,357 @@
+"""OCR for pages without a text layer: scanned PDF pages and photos (JPEG/PNG) → :class:`Page` s.
+
+Tesseract 5 (Debian ``tesseract-ocr``, ``-nld``, ``-eng``) runs as a subprocess
+on one page image at a time and returns hOCR with **character** boxes
+(``-c hocr_char_boxes=1``).  Characters, not tesseract's words, are the unit
+because tesseract glues the entries of a matrix into one word (``1 0 0`` →
+``100``): a word is split again wherever the gap between two characters is
+wider than :data:`SPLIT_GAP` × the line's character height — the space between
+matrix columns, never the space inside a number.  Each word gets the lowest
+confidence of its characters (÷ 100), so one doubtful digit makes the whole
+number doubtful.
+
+Before tesseract:
+
+- the image is made grey and capped at :data:`MAX_PIXELS` (a photo of 48
+  megapixels is scaled down, never OCR'd whole), and brought to about
+  :data:`OCR_DPI` (tesseract reads best with characters some 30 px high);
+- skew is measured on a small copy (the angle in ±:data:`MAX_SKEW` degrees
+  whose horizontal ink profile is sharpest) and undone;
+- orientation: tesseract's OSD (``--psm 0``) says whether the page is upside
+  down (or on its side); when OSD cannot decide, the page is read both ways
+  and the reading with more confident characters wins.
+
+Coordinates: pixels of the straightened, scaled image → PDF points by the
+image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
+:class:`~viewcalc.reading.model.Word` from a scan is in the same unit as one
+from a text layer.  (A word's box is in the *straightened* page; with the
+skews a copier makes, under 2°, that is within 1.5 % of the page size of the
+scanned spot.)
+
+Every subprocess has a timeout (:data:`PAGE_TIMEOUT`); a missing tesseract or
+pdftoppm raises :class:`OcrMissing` (the CLI: exit 3, with the apt line), a
+page that cannot be rasterised or read raises :class:`OcrError` naming the
+file and page (exit 2).
+"""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import tempfile
+from dataclasses import dataclass
+from html.parser import HTMLParser
+from pathlib import Path
+
+import numpy as np
+from PIL import Image, ImageOps
+
+from .model import Box, Page, Word
+
+#: Tesseract reads best at about this resolution; scans are resampled to it.
+OCR_DPI = 300
+#: No image is OCR'd bigger than this (an A4 page at 300 dpi is 8.7 million pixels).
+MAX_PIXELS = 12_000_000
+#: Largest skew looked for, in degrees (a copier's is under 2°, a careless photo's more).
+MAX_SKEW = 5.0
+#: A gap between two characters wider than this × the line's character height splits a word.
+SPLIT_GAP = 0.55
+#: A number read below this confidence is "not read", never a value (see the README's figures).
+MIN_CONFIDENCE = 0.80
+#: A digit's box wider than this × its height holds more than the digit (a swallowed minus).
+DIGIT_WIDTH = 0.9
+#: Seconds one tesseract or pdftoppm run may take before the page is given up.
+PAGE_TIMEOUT = 60.0
+#: Dpi assumed for a photo without a resolution: its width taken as an A4 page's.
+A4_WIDTH_INCH = 8.27
+LANGUAGES = "nld+eng"
+INSTALL_HINT = "apt-get install tesseract-ocr tesseract-ocr-nld"
+
+
+class OcrMissing(RuntimeError):
+    """tesseract (or pdftoppm) is not installed; ``str(e)`` carries the apt line."""
+
+
+class OcrError(ValueError):
+    """A page that could not be rasterised or OCR'd; ``str(e)`` names the file and page."""
+
+
+# ---------------------------------------------------------------- subprocesses
+def _run(cmd: list[str], what: str, timeout: float = PAGE_TIMEOUT) -> subprocess.CompletedProcess:
+    # one thread per tesseract: the pages of a pile run side by side instead (2 cores)
+    env = dict(os.environ, OMP_THREAD_LIMIT="1")
+    try:
+        done = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True,
+                              timeout=timeout, env=env)
+    except FileNotFoundError as exc:
+        hint = INSTALL_HINT if cmd[0] == "tesseract" else "apt-get install poppler-utils"
+        raise OcrMissing(f"{cmd[0]} niet gevonden (not found); installeer (install): "
+                         f"{hint}") from exc
+    except subprocess.TimeoutExpired as exc:
+        raise OcrError(f"{what}: {cmd[0]} duurde langer dan {timeout:g} s "
+                       f"(took longer than {timeout:g} s)") from exc
+    if done.returncode != 0:
+        err = done.stderr.decode("utf-8", "replace").strip().splitlines()
+        raise OcrError(f"{what}: {cmd[0]} faalde (failed): {' | '.join(err[-3:])}")
+    return done
+
+
+def tesseract_available() -> bool:
+    try:
+        _run(["tesseract", "--version"], "tesseract", timeout=10)
+    except (OcrMissing, OcrError):
+        return False
+    return True
+
+
+# ---------------------------------------------------------------- hOCR → characters
+@dataclass(frozen=True)
+class _Char:
+    text: str
+    x0: int
+    top: int
+    x1: int
+    bottom: int
+    conf: float
+
+
+class _HocrChars(HTMLParser):
+    """Collects ``ocrx_cinfo`` characters grouped per ``ocrx_word`` and per ``ocr_line``."""
+
+    def __init__(self):
+        super().__init__()
+        self.lines: list[list[list[_Char]]] = []
+        self._stack: list[str] = []
+        self._char: dict | None = None
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        cls, title = a.get("class", ""), a.get("title", "")
+        self._stack.append(cls)
+        if cls in ("ocr_line", "ocr_caption", "ocr_header", "ocr_textfloat"):
+            self.lines.append([])
+        elif cls == "ocrx_word" and self.lines:
+            self.lines[-1].append([])
+        elif cls == "ocrx_cinfo" and self.lines and self.lines[-1]:
+            fields = dict(f.strip().split(" ", 1) for f in title.split(";") if " " in f.strip())
+            box = [int(v) for v in fields.get("x_bboxes", "0 0 0 0").split()]
+            self._char = {"box": box, "conf": float(fields.get("x_conf", 0)), "text": ""}
+
+    def handle_data(self, data):
+        if self._char is not None:
+            self._char["text"] += data
+
+    def handle_endtag(self, tag):
+        cls = self._stack.pop() if self._stack else ""
+        if cls == "ocrx_cinfo" and self._char is not None:
+            c = self._char
+            if c["text"].strip():
+                self.lines[-1][-1].append(_doubt_wide_digit(
+                    _Char(c["text"].strip(), *c["box"], c["conf"])))
+            self._char = None
+
+
+def _doubt_wide_digit(c: _Char) -> _Char:
+    """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height.
+
+    Tesseract now and then takes a thin minus sign into the next digit's box
+    and reads ``−4`` as ``4`` at 97 % confidence — a misread, the worst outcome.
+    A digit is narrower than it is tall in every font; a box this wide holds
+    more than the digit, so the number is doubtful.
+    """
+    if c.text.isdigit() and len(c.text) == 1 and c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
+        return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
+    return c
+
+
+def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
+    """Tesseract's words of one line split again at gaps wider than :data:`SPLIT_GAP` × height."""
+    chars = [c for w in words for c in w]
+    if not chars:
+        return []
+    heights = sorted(c.bottom - c.top for c in chars)
+    height = heights[len(heights) // 2]
+    out = []
+    for w in words:
+        part = [w[0]] if w else []
+        for prev, c in zip(w, w[1:]):
+            if c.x0 - prev.x1 > SPLIT_GAP * height:
+                out.append(part)
+                part = []
+            part.append(c)
+        if part:
+            out.append(part)
+    return out
+
+
+#: Tesseract reads the long minus of printed maths as a dash; before a digit it is a minus.
+_DASH_MINUS = re.compile(r"[\u2010-\u2015~](?=\d)")
+_PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
+
+
+def words_from_hocr(hocr: str, page: int, scale: float) -> tuple[list[Word], float]:
+    """The words of an hOCR text (``scale``: points per pixel) and the mean character confidence.
+
+    The mean (0–100) is what :func:`_read_upright` compares between the two orientations.
+    """
+    parser = _HocrChars()
+    parser.feed(hocr)
+    words, confs = [], []
+    for line in parser.lines:
+        for chars in _words_of_line(line):
+            text = _DASH_MINUS.sub("\u2212", "".join(c.text for c in chars))
+            confs += [c.conf for c in chars]
+            box = Box(page, min(c.x0 for c in chars) * scale, min(c.top for c in chars) * scale,
+                      max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
+            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread
+            conf = 0.0 if _PLUS_SIGN.search(text) else min(c.conf for c in chars) / 100.0
+            words.append(Word(box, text, conf, "ocr"))
+    return words, (sum(confs) / len(confs) if confs else 0.0)
+
+
+# ---------------------------------------------------------------- the image
+def _skew_angle(img: Image.Image) -> float:
+    """The rotation (degrees, counter-clockwise) that makes the text lines horizontal.
+
+    On a copy some 800 px wide: the angle in ±:data:`MAX_SKEW` (steps of 0.1°
+    near the best of a 0.5° sweep) whose rows of ink differ most — level lines
+    give sharp peaks and empty gaps.
+    """
+    small = img.copy()
+    small.thumbnail((800, 800))
+    ink = ImageOps.invert(small).point(lambda v: 255 if v > 96 else 0)
+
+    def sharpness(angle: float) -> float:
+        rows = np.asarray(ink.rotate(angle, resample=Image.NEAREST), dtype=np.float32).sum(1)
+        return float(np.square(np.diff(rows)).sum())
+
+    coarse = max(np.arange(-MAX_SKEW, MAX_SKEW + 0.01, 0.5), key=sharpness)
+    return float(max(np.arange(coarse - 0.4, coarse + 0.41, 0.1), key=sharpness))
+
+
+def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float]:
+    """Grey, at most :data:`MAX_PIXELS`, at about :data:`OCR_DPI`, straightened; and its dpi."""
+    img = ImageOps.exif_transpose(img).convert("L")
+    factor = min(OCR_DPI / dpi, (MAX_PIXELS / (img.width * img.height)) ** 0.5)
+    if abs(factor - 1) > 0.05:
+        img = img.resize((max(1, round(img.width * factor)), max(1, round(img.height * factor))),
+                         Image.LANCZOS)
+        dpi *= factor
+    angle = _skew_angle(img)
+    if abs(angle) >= 0.1:
+        img = img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255)
+    return img, dpi
+
+
+def _osd_rotation(png: Path, what: str) -> int | None:
+    """Degrees tesseract's OSD says the page must turn (clockwise), or None when it is unsure."""
+    try:
+        done = _run(["tesseract", str(png), "-", "--psm", "0"], what)
+    except OcrError:  # too little text for OSD: decided by reading both ways
+        return None
+    fields = dict(line.split(":", 1) for line in done.stdout.decode().splitlines() if ":" in line)
+    try:
+        rotate, conf = int(fields["Rotate"].strip()), float(fields["Orientation confidence"])
+    except (KeyError, ValueError):
+        return None
+    return rotate if conf >= 2.0 else None
+
+
+def _tesseract_words(png: Path, page: int, scale: float, what: str) -> tuple[list[Word], float]:
+    done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", "3",
+                 "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
+    return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale)
+
+
+def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page:
+    """One page image (any mode, ``dpi`` its resolution) → a :class:`Page` of OCR words.
+
+    ``what`` names the file and page in errors.
+    """
+    img, dpi = prepare(img, dpi)
+    scale = 72.0 / dpi
+    with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
+        png = Path(work) / "page.png"
+        img.save(png)
+        rotation = _osd_rotation(png, what)
+        if rotation:
+            img = img.rotate(-rotation, expand=True)
+            img.save(png)
+        words, conf = _tesseract_words(png, number, scale, what)
+        if rotation is None:  # OSD undecided: upside down reads worse, so try it
+            flipped = Path(work) / "flipped.png"
+            img = img.rotate(180)
+            img.save(flipped)
+            words_180, conf_180 = _tesseract_words(flipped, number, scale, what)
+            if conf_180 > conf + 10:
+                words = words_180
+            else:
+                img = img.rotate(180)
+    return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True)
+
+
+
+
+# ---------------------------------------------------------------- the two entry points
+def _page_sizes(path: Path) -> list[tuple[float, float]]:
+    """Each page's (width, height) in points, as shown (rotation applied)."""
+    from pypdf import PdfReader
+    from pypdf.errors import PyPdfError
+
+    try:
+        reader = PdfReader(str(path))
+        return [(float(p.mediabox.width), float(p.mediabox.height))[::-1 if p.rotation % 180
+                                                                       else 1]
+                for p in reader.pages]
+    except (PyPdfError, OSError, ValueError, KeyError) as exc:
+        raise OcrError(f"{path}: geen leesbare PDF (not a readable PDF): {exc}") from exc
+
+
+def ocr_pdf_pages(path, page_numbers) -> list[Page]:
+    """The pages ``page_numbers`` (from 0) of the PDF ``path``, rasterised and OCR'd.
+
+    Each page is rasterised by pdftoppm at :data:`OCR_DPI` (lower when the page
+    is so large that it would pass :data:`MAX_PIXELS`) and read as
+    :func:`ocr_page_image` describes.
+    """
+    path = Path(path)
+    sizes = _page_sizes(path)
+    pages = []
+    with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
+        for n in page_numbers:
+            what = f"{path}, pagina (page) {n + 1}"
+            if not 0 <= n < len(sizes):
+                raise OcrError(f"{what}: de PDF heeft {len(sizes)} pagina's "
+                               f"(the PDF has {len(sizes)} pages)")
+            width, height = sizes[n]
+            dpi = min(OCR_DPI, (MAX_PIXELS / max(width * height / 72 ** 2, 1e-6)) ** 0.5)
+            stem = Path(work) / f"p{n}"
+            _run(["pdftoppm", "-f", str(n + 1), "-l", str(n + 1), "-r", f"{dpi:.2f}", "-gray",
+                  "-png", "-singlefile", str(path), str(stem)], what)
+            with Image.open(stem.with_suffix(".png")) as img:
+                page = ocr_page_image(img, dpi, n, what)
+            stem.with_suffix(".png").unlink()
+            pages.append(page)
+    return pages
+
+
+def ocr_image(path) -> list[Page]:
+    """A photo or scan as an image file (JPEG, PNG, TIFF) → one OCR'd :class:`Page` (number 0).
+
+    The resolution is the file's own when it states a plausible one (72–1200
+    dpi), else the image's width is taken as an A4 page's (:data:`A4_WIDTH_INCH`).
+    """
+    path = Path(path)
+    what = f"{path}"
+    try:
+        with Image.open(path) as img:
+            dpi = img.info.get("dpi", (0, 0))[0] or 0
+            if not 72 <= dpi <= 1200:
+                dpi = img.width / A4_WIDTH_INCH
+            if img.format == "JPEG":  # decoded at about the size it is read at: fast, small
+                full = img.width
+                img.draft("L", (int(img.width * OCR_DPI / dpi), int(img.height * OCR_DPI / dpi)))
+                dpi *= img.width / full
+            return [ocr_page_image(img, dpi, 0, what)]
+    except (OSError, Image.DecompressionBombError, SyntaxError) as exc:
+        raise OcrError(f"{what}: geen leesbare afbeelding (not a readable image): {exc}") from exc
