@@ -85,6 +85,7 @@ def test_upside_down_page_reads_as_upright(typed, scanned, tmp_path):
     assert {"Verslag", "Kindt"} <= set(turned)
     assert turned.index("Verslag") < turned.index("Kindt")  # read top down, not mirrored
     assert len(turned) >= 0.8 * len(upright)
+    assert abs(abs(page.rotation) - 180) < 0.5 and abs(scanned.rotation + 1.2) < 0.3
 
 
 @needs_tesseract
@@ -107,7 +108,8 @@ def test_skew_is_measured_both_ways(typed):
 
 def test_prepare_caps_a_huge_photo():
     img = Image.new("L", (9000, 12000), 255)
-    small, dpi = ocr.prepare(img, 1200)
+    small, dpi, angle = ocr.prepare(img, 1200)
+    assert angle == 0.0
     assert small.width * small.height <= ocr.MAX_PIXELS * 1.01
     assert dpi == pytest.approx(1200 * small.width / 9000, rel=0.01)
 

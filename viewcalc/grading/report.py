@@ -41,7 +41,7 @@ def _plain(value):
     return value
 
 
-def _shown_expected(r):
+def shown_expected(r):
     """The expected value in the given's shape (3×3 NC_DC, a 3-vector) when one was given."""
     if r.given is not None:
         part = shaped_expected(r.item, r.given, r.expected)
@@ -73,7 +73,7 @@ def grade_dict(grade, lang: str = "nl") -> dict:
     items = []
     for r in grade.items:
         entry = {"item": r.item, "verdict": r.verdict,
-                 "expected": _plain(_shown_expected(r)), "given": _plain(r.given),
+                 "expected": _plain(shown_expected(r)), "given": _plain(r.given),
                  "weight": r.weight, "points": r.points}
         if r.convention not in (None, grade.convention):
             entry["convention"] = r.convention
@@ -131,7 +131,7 @@ def _md_value(value, cells=None) -> str:
                            for row, mrow in zip(value, marks)) + "]"
 
 
-def _remark(r, chosen: str, lang: str) -> str:
+def remark(r, chosen: str, lang: str) -> str:
     parts = []
     if r.convention not in (None, chosen):
         parts.append(f"{label('convention_of', lang)} {r.convention}")
@@ -165,10 +165,10 @@ def markdown(grade, lang: str = "nl") -> str:
     for r in grade.items:
         show = r.verdict in ("wrong", "follow_through")
         given = _md_value(r.given, r.wrong_cells) if show else ""
-        expected = _md_value(_shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
+        expected = _md_value(shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
         out.append(f"| {r.item} | {verdict(r.verdict, lang)} | {_points(r.points)}/"
                    f"{_points(r.weight)} | {given} | {expected} | "
-                   f"{_remark(r, grade.convention, lang)} |")
+                   f"{remark(r, grade.convention, lang)} |")
     out += ["", f"## {label('mistakes', lang)}", ""]
     if not grade.diagnoses:
         out.append(label("no_mistakes", lang))
@@ -183,7 +183,7 @@ def markdown(grade, lang: str = "nl") -> str:
 
 
 # ---------------------------------------------------------------- LaTeX
-def _tex_value(value, cells=None) -> str:
+def tex_value(value, cells=None) -> str:
     if value is None:
         return "---"
     if isinstance(value, str):
@@ -199,17 +199,27 @@ def _tex_value(value, cells=None) -> str:
 BABEL = {"nl": "dutch", "en": "english"}
 
 
+def latex_preamble(lang: str = "nl") -> list[str]:
+    """The feedback document's lines up to ``\\begin{document}`` (exclusive)."""
+    return [r"\pdfinfoomitdate=1", r"\pdftrailerid{}", r"\pdfsuppressptexinfo=-1",
+            r"\documentclass[a4paper,10pt]{article}",
+            r"\usepackage[T1]{fontenc}", r"\usepackage{lmodern}", r"\usepackage{textcomp}",
+            rf"\usepackage[{BABEL[lang]}]{{babel}}", r"\usepackage{amsmath}",
+            r"\usepackage{array}", r"\usepackage{longtable}", r"\usepackage{booktabs}",
+            r"\usepackage{xcolor}", r"\usepackage[margin=18mm]{geometry}",
+            r"\setlength{\parindent}{0pt}"]
+
+
 def latex(grade, lang: str = "nl") -> str:
     """A self-contained LaTeX document of the feedback (same content as :func:`markdown`)."""
+    return "\n".join(latex_preamble(lang) + [r"\begin{document}"] + latex_body(grade, lang)
+                     + [r"\end{document}"]) + "\n"
+
+
+def latex_body(grade, lang: str = "nl") -> list[str]:
+    """The feedback's lines inside the document: score, the items' table, mistakes, problems."""
     st = grade.student
-    lines = [r"\pdfinfoomitdate=1", r"\pdftrailerid{}", r"\pdfsuppressptexinfo=-1",
-             r"\documentclass[a4paper,10pt]{article}",
-             r"\usepackage[T1]{fontenc}", r"\usepackage{lmodern}", r"\usepackage{textcomp}",
-             rf"\usepackage[{BABEL[lang]}]{{babel}}", r"\usepackage{amsmath}",
-             r"\usepackage{array}", r"\usepackage{longtable}", r"\usepackage{booktabs}",
-             r"\usepackage{xcolor}", r"\usepackage[margin=18mm]{geometry}",
-             r"\setlength{\parindent}{0pt}", r"\begin{document}",
-             rf"\section*{{{escape(label('title', lang, student=student_label(st)))}}}",
+    lines = [rf"\section*{{{escape(label('title', lang, student=student_label(st)))}}}",
              r"\textbf{" + escape(label("score", lang, score=_points(grade.score),
                                         max=_points(grade.max))) + r"}\\",
              escape(label("convention", lang,
@@ -224,11 +234,11 @@ def latex(grade, lang: str = "nl") -> str:
              r"\endhead"]
     for r in grade.items:
         show = r.verdict in ("wrong", "follow_through")
-        given = _tex_value(r.given, r.wrong_cells) if show else ""
-        remark = _remark(r, grade.convention, lang)
-        if remark:
-            given = (given + r"\newline " if given else "") + r"\emph{" + escape(remark) + "}"
-        expected = _tex_value(_shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
+        given = tex_value(r.given, r.wrong_cells) if show else ""
+        note = remark(r, grade.convention, lang)
+        if note:
+            given = (given + r"\newline " if given else "") + r"\emph{" + escape(note) + "}"
+        expected = tex_value(shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
         lines.append(rf"\texttt{{{escape(r.item)}}} & {escape(verdict(r.verdict, lang))} & "
                      rf"{_points(r.points)}/{_points(r.weight)} & {given} & {expected} \\")
     lines += [r"\bottomrule", r"\end{longtable}}",
@@ -247,5 +257,4 @@ def latex(grade, lang: str = "nl") -> str:
         lines += [rf"\item \texttt{{{escape(p.field)}}}: {escape(p.message)}"
                   for p in grade.problems]
         lines.append(r"\end{itemize}")
-    lines.append(r"\end{document}")
-    return "\n".join(lines) + "\n"
+    return lines

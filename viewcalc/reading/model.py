@@ -56,13 +56,19 @@ class Word:
 
 @dataclass(frozen=True)
 class Page:
-    """One page's size (points) and words; ``ocr`` when the words came from tesseract."""
+    """One page's size (points) and words; ``ocr`` when the words came from tesseract.
+
+    ``rotation``: degrees (counter-clockwise, about the page's centre) an OCR'd
+    page image was turned to read it upright and level (180 for a page scanned
+    upside down, plus its skew); the words' boxes are in that turned page.
+    """
 
     number: int
     width: float
     height: float
     words: tuple[Word, ...]
     ocr: bool = False
+    rotation: float = 0.0
 
 
 #: What a reading holds, per item kind (as :mod:`viewcalc.grading.submission` parses it):

@@ -225,12 +225,16 @@ def _skew_angle(img: Image.Image) -> float:
         rows = np.asarray(ink.rotate(angle, resample=Image.NEAREST), dtype=np.float32).sum(1)
         return float(np.square(np.diff(rows)).sum())
 
-    coarse = max(np.arange(-MAX_SKEW, MAX_SKEW + 0.01, 0.5), key=sharpness)
-    return float(max(np.arange(coarse - 0.4, coarse + 0.41, 0.1), key=sharpness))
+    def best(angles) -> float:  # ties (a blank page) go to the smallest turn
+        return float(max(angles, key=lambda a: (sharpness(a), -abs(a))))
+
+    coarse = best(np.arange(-MAX_SKEW, MAX_SKEW + 0.01, 0.5))
+    return round(best(np.arange(coarse - 0.4, coarse + 0.41, 0.1)), 2)
 
 
-def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float]:
-    """Grey, at most :data:`MAX_PIXELS`, at about :data:`OCR_DPI`, straightened; and its dpi."""
+def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
+    """Grey, at most :data:`MAX_PIXELS`, at about :data:`OCR_DPI`, straightened; its dpi and
+    the angle (degrees counter-clockwise) it was turned by."""
     img = ImageOps.exif_transpose(img).convert("L")
     factor = min(OCR_DPI / dpi, (MAX_PIXELS / (img.width * img.height)) ** 0.5)
     if abs(factor - 1) > 0.05:
@@ -238,9 +242,9 @@ def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float]:
                          Image.LANCZOS)
         dpi *= factor
     angle = _skew_angle(img)
-    if abs(angle) >= 0.1:
-        img = img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255)
-    return img, dpi
+    if abs(angle) < 0.1:
+        return img, dpi, 0.0
+    return img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255), dpi, angle
 
 
 def _osd_rotation(png: Path, what: str) -> int | None:
@@ -268,7 +272,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
 
     ``what`` names the file and page in errors.
     """
-    img, dpi = prepare(img, dpi)
+    img, dpi, turned = prepare(img, dpi)
     scale = 72.0 / dpi
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
         png = Path(work) / "page.png"
@@ -277,17 +281,16 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
         if rotation:
             img = img.rotate(-rotation, expand=True)
             img.save(png)
+            turned -= rotation
         words, conf = _tesseract_words(png, number, scale, what)
         if rotation is None:  # OSD undecided: upside down reads worse, so try it
             flipped = Path(work) / "flipped.png"
-            img = img.rotate(180)
-            img.save(flipped)
+            img.rotate(180).save(flipped)
             words_180, conf_180 = _tesseract_words(flipped, number, scale, what)
             if conf_180 > conf + 10:
-                words = words_180
-            else:
-                img = img.rotate(180)
-    return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True)
+                words, turned = words_180, turned + 180
+    return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
+                rotation=(turned + 180) % 360 - 180)
 
 
 
