@@ -58,6 +58,8 @@ class Word:
 class Page:
     """One page's size (points) and words; ``ocr`` when the words came from tesseract.
 
+    ``rules`` are the page's thin lines and rectangles (fraction bars, table
+    rules) when the source knows them (a text layer; not OCR).
     ``rotation``: degrees (counter-clockwise, about the page's centre) an OCR'd
     page image was turned to read it upright and level (180 for a page scanned
     upside down, plus its skew); the words' boxes are in that turned page.
@@ -68,6 +70,7 @@ class Page:
     height: float
     words: tuple[Word, ...]
     ocr: bool = False
+    rules: tuple[Box, ...] = ()
     rotation: float = 0.0
 
 
