@@ -157,3 +157,22 @@ def test_a_page_beyond_the_pdf_names_file_and_page(tmp_path):
     pdf = scan_pdf([Image.new("L", (300, 400), 255)], tmp_path / "one.pdf")
     with pytest.raises(ocr.OcrError, match=r"one.pdf, pagina \(page\) 3"):
         ocr.ocr_pdf_pages(pdf, [2])
+
+
+def test_an_item_on_a_doubtful_word_is_withheld_not_misread():
+    from viewcalc.reading.model import Page, Reading, ReportReading
+
+    def word(x, text, conf):
+        return Word(Box(0, x, 100, x + 10, 110), text, conf, "ocr")
+
+    sure = [word(100, "1", 0.99), word(130, "0", 0.97)]
+    dropped = word(160, "4", 0.0)  # a digit that swallowed its minus, not in the reading
+    doubtful_t = Reading("T", (("1", "0"),), Box(0, 100, 100, 170, 110), words=tuple(sure))
+    clear_r = Reading("R", (("1",),), Box(0, 300, 100, 310, 110), words=(word(300, "1", 0.9),))
+    page = Page(0, 595, 842, tuple(sure) + (dropped,) + clear_r.words, ocr=True)
+    out = ocr.withhold_doubtful(ReportReading("s.pdf", (page,), (doubtful_t, clear_r)))
+    assert [r.item for r in out.readings] == ["R"]
+    assert out.unplaced[-1].box == doubtful_t.box and "'4' 0%" in out.unplaced[-1].reason
+    assert out.values() == {"R": [["1"]]}
+    typed = ReportReading("t.pdf", (Page(0, 595, 842, (), ocr=False),), (doubtful_t,))
+    assert ocr.withhold_doubtful(typed) is typed  # a text layer's words are not OCR's doubts

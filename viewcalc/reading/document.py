@@ -4,7 +4,8 @@
 reads goes through the same pure layers whichever the source
 (:func:`~.place.read_pages`).  Pages without a text layer (a scan inside a
 PDF, a photo as JPEG/PNG) go to :mod:`.ocr` (tesseract), imported only when
-such a page exists, so typed PDFs never need tesseract.
+such a page exists, so typed PDFs never need tesseract; an item read from OCR'd
+words that tesseract was unsure of is withheld (``ocr.withhold_doubtful``).
 """
 from __future__ import annotations
 
@@ -26,12 +27,13 @@ def read_report(path) -> ReportReading:
     """
     path = Path(path)
     if path.suffix.lower() in IMAGE_SUFFIXES:
-        from .ocr import ocr_image
-        return read_pages(str(path), ocr_image(path))
+        from .ocr import ocr_image, withhold_doubtful
+        return withhold_doubtful(read_pages(str(path), ocr_image(path)))
     text = read_pdf(path)
     pages = list(text.pages)
-    if text.blank:
-        from .ocr import ocr_pdf_pages
-        for page in ocr_pdf_pages(path, list(text.blank)):
-            pages[page.number] = page
-    return read_pages(str(path), pages)
+    if not text.blank:
+        return read_pages(str(path), pages)
+    from .ocr import ocr_pdf_pages, withhold_doubtful
+    for page in ocr_pdf_pages(path, list(text.blank)):
+        pages[page.number] = page
+    return withhold_doubtful(read_pages(str(path), pages))

@@ -39,14 +39,14 @@ import os
 import re
 import subprocess
 import tempfile
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from html.parser import HTMLParser
 from pathlib import Path
 
 import numpy as np
 from PIL import Image, ImageOps
 
-from .model import Box, Page, Word
+from .model import Box, Page, ReportReading, Unplaced, Word
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -358,3 +358,31 @@ def ocr_image(path) -> list[Page]:
             return [ocr_page_image(img, dpi, 0, what)]
     except (OSError, Image.DecompressionBombError, SyntaxError) as exc:
         raise OcrError(f"{what}: geen leesbare afbeelding (not a readable image): {exc}") from exc
+
+
+# ---------------------------------------------------------------- trusting what was read
+def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE) -> ReportReading:
+    """``reading`` with every item that rests on a doubtful OCR word made "not read".
+
+    An item is withheld (moved to ``unplaced``, with the reason) when one of
+    its words, or any word whose centre lies inside its box — a digit the
+    layout left out because it could not be parsed — has a confidence below
+    ``threshold``: a missed item costs the teacher a look, a misread one a
+    wrong grade.  Readings from a text layer (confidence 1) are untouched.
+    """
+    doubtful = [w for p in reading.pages if p.ocr for w in p.words if w.confidence < threshold]
+    kept, withheld = [], []
+    for r in reading.readings:
+        weak = [w for w in r.words if w.confidence < threshold] + [
+            w for w in doubtful if w.page == r.box.page
+            and r.box.x0 <= (w.box.x0 + w.box.x1) / 2 <= r.box.x1
+            and r.box.top <= (w.box.top + w.box.bottom) / 2 <= r.box.bottom]
+        if weak:
+            shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
+            withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
+                                                    f"{shown}"))
+        else:
+            kept.append(r)
+    if not withheld:
+        return reading
+    return replace(reading, readings=tuple(kept), unplaced=reading.unplaced + tuple(withheld))
