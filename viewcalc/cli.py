@@ -198,7 +198,8 @@ def _add_grade(sub) -> None:
     from .grading.texts import HELP
 
     p = sub.add_parser("grade", help=HELP["grade"])
-    p.add_argument("submissions", nargs="+", metavar="SUBMISSION", help=HELP["submissions"])
+    p.add_argument("submissions", nargs="*", metavar="SUBMISSION", help=HELP["submissions"])
+    p.add_argument("--scan", action="append", default=[], metavar="STAPEL.pdf", help=HELP["scan"])
     _add_table_args(p, selection=False)
     p.add_argument("--out", metavar="DIR", help=HELP["grade_out"])
     p.add_argument("--format", choices=("text", "json"), default="text", help=HELP["grade_format"])

@@ -4,7 +4,8 @@
 read, an unknown student or an unexpected failure becomes an :class:`Outcome`
 with an ``error`` (its class-CSV row says why) and the others go on.
 :func:`write_outputs` writes per graded submission ``<stem>.md``, ``<stem>.json``
-and (optionally) ``<stem>.pdf``, and ``klas.csv`` for the gradebook; every file
+and (optionally) ``<stem>.pdf`` — plus ``<stem>.nagekeken.pdf``, the marked
+copy, for a report read from a PDF or scan — and ``klas.csv`` for the gradebook; every file
 is written to a temporary file beside it and moved into place, so a reader
 never sees half a file.  Submission files are only ever read.
 """
@@ -26,7 +27,7 @@ from . import report
 from .compare import DEFAULT_TOLERANCE, Tolerance
 from .grade import Grade, grade
 from .score import Weights
-from .submission import Problem, SubmissionError, read_submissions
+from .submission import Problem, SubmissionError, parse_form, read_submissions
 from .texts import label
 
 CLASS_CSV = "klas.csv"
@@ -41,6 +42,7 @@ class Outcome:
     error: str | None = None
     nr: str = ""
     naam: str = ""
+    reading: object = None  # the ReportReading of a PDF or scan, for the marked copy
 
 
 def _resolve(sub, table, lang: str):
@@ -74,21 +76,61 @@ def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weigh
         except SubmissionError as exc:
             outcomes.append(Outcome(str(path), error=str(exc)))
             continue
-        for sub in subs:
-            try:
-                student, problems = _resolve(sub, table, lang)
-                result = grade(sub, student, tol, weights)
-                if problems != sub.problems:
-                    result = replace(result, problems=problems)
-                outcomes.append(Outcome(sub.source, grade=result, nr=str(student.nr),
-                                        naam=student.naam))
-            except SubmissionError as exc:
-                outcomes.append(Outcome(sub.source, error=str(exc), nr=sub.student or "",
-                                        naam=sub.naam or ""))
-            except Exception as exc:  # one student's odd data never stops the class
-                outcomes.append(Outcome(sub.source, nr=sub.student or "", naam=sub.naam or "",
-                                        error=f"{sub.source}: interne fout (internal error): "
-                                              f"{type(exc).__name__}: {exc}"))
+        outcomes += [grade_one(sub, table, tol, weights, lang) for sub in subs]
+    return outcomes
+
+
+def grade_one(sub, table, tol: Tolerance, weights: Weights, lang: str) -> Outcome:
+    """One submission graded, or the error that stopped it (never raises)."""
+    try:
+        student, problems = _resolve(sub, table, lang)
+        result = grade(sub, student, tol, weights)
+        if problems != sub.problems:
+            result = replace(result, problems=problems)
+        return Outcome(sub.source, grade=result, nr=str(student.nr), naam=student.naam,
+                       reading=sub.reading)
+    except SubmissionError as exc:
+        return Outcome(sub.source, error=str(exc), nr=sub.student or "", naam=sub.naam or "")
+    except Exception as exc:  # one student's odd data never stops the class
+        return Outcome(sub.source, nr=sub.student or "", naam=sub.naam or "",
+                       error=f"{sub.source}: interne fout (internal error): "
+                             f"{type(exc).__name__}: {exc}")
+
+
+def _pages_text(numbers) -> str:
+    return ", ".join(str(n + 1) for n in numbers)
+
+
+def grade_pile(path, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weights | None = None,
+               lang: str = "nl") -> list[Outcome]:
+    """A pile of scanned reports (one PDF) split per student (:mod:`viewcalc.reading.pile`),
+    each student's pages read and graded; every page not attributed is an error outcome.
+
+    Raises ``viewcalc.reading.ocr.OcrMissing`` without tesseract (the CLI: exit 3).
+    """
+    from ..reading import read_pages, read_report
+    from ..reading.ocr import OcrError, withhold_doubtful
+    from ..reading.pdf_layer import PdfError
+    from ..reading.pile import split_pile
+
+    if weights is None:
+        weights = Weights()
+    try:
+        pages = read_report(path).pages
+    except (OcrError, PdfError) as exc:
+        return [Outcome(str(path), error=str(exc))]
+    split = split_pile(pages, table)
+    outcomes = []
+    for report_pages in split.reports:
+        source = f"{path}, pagina's (pages) {_pages_text(report_pages.pages)}"
+        reading = withhold_doubtful(read_pages(str(path), [pages[n] for n in report_pages.pages]))
+        form = {"student": str(report_pages.student.nr), **reading.values()}
+        sub = replace(parse_form(form, source), reading=reading)
+        outcomes.append(grade_one(sub, table, tol, weights, lang))
+    for n, reason in split.unattributed:
+        outcomes.append(Outcome(f"{path}, pagina (page) {n + 1}",
+                                error=f"{path}, pagina (page) {n + 1}: aan geen student "
+                                      f"toegewezen (attributed to no student): {reason}"))
     return outcomes
 
 
@@ -161,10 +203,15 @@ def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -
                           allow_nan=False)
         write_atomic(out_dir / f"{stem}.json", (data + "\n").encode("utf-8"))
         if pdf:
-            jobs.append((report.latex(o.grade, lang), out_dir / f"{stem}.pdf"))
+            jobs.append((_pdf, report.latex(o.grade, lang), out_dir / f"{stem}.pdf"))
+        if pdf and o.reading is not None:
+            from ..reading.annotate import write_annotated
+
+            jobs.append((write_annotated, o.reading, o.grade,
+                         out_dir / f"{stem}.nagekeken.pdf", lang))
     write_atomic(out_dir / CLASS_CSV, class_csv(outcomes, lang).encode("utf-8"))
     if not jobs:
         return []
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
-        errors = list(pool.map(lambda job: _pdf(*job), jobs))
+        errors = list(pool.map(lambda job: job[0](*job[1:]), jobs))
     return [e for e in errors if e]

@@ -2,7 +2,8 @@
 
 Exit codes (as :mod:`viewcalc.cli`): 0 everything done; 2 bad input (a
 submission that could not be graded, a bad weights file, a PDF that cannot be
-read) — the other submissions are still graded and written; 3 pdflatex missing.
+read, a page of a pile attributed to no student) — the other submissions are
+still graded and written; 3 pdflatex or (for scans) tesseract missing.
 """
 from __future__ import annotations
 
@@ -66,7 +67,17 @@ def run_grade(args, table) -> int:
     except WeightsError as exc:
         return _fail(str(exc))
     tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
+    if not args.submissions and not args.scan:
+        return _fail("geef inzendingen of --scan STAPEL.pdf (give submissions or --scan)")
     outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang)
+    for pile in args.scan:
+        from ..reading.ocr import OcrMissing
+
+        try:
+            outcomes += batch.grade_pile(Path(pile), table, tol, weights, args.lang)
+        except OcrMissing as exc:
+            print(f"viewcalc: {exc}", file=sys.stderr)
+            return 3
     for o in outcomes:
         if o.error:
             print(f"viewcalc: {o.error}", file=sys.stderr)

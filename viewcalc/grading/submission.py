@@ -24,12 +24,16 @@ import csv
 import io
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from . import items as it
 from .numbers_text import NumberError, parse_number, split_numbers
 from .safe_load import LoadError, load_document, read_bounded
+
+if TYPE_CHECKING:
+    from ..reading.model import ReportReading
 
 
 class SubmissionError(ValueError):
@@ -53,6 +57,7 @@ class Submission:
     values: dict = field(default_factory=dict)
     problems: tuple = ()
     naam: str | None = None  # a class sheet's name column, checked against the student found
+    reading: ReportReading | None = None  # the report a PDF or scan was read from
 
 
 # ---------------------------------------------------------------- one field

@@ -21,6 +21,8 @@ HELP = {
     "abs_tol": "absolute tolerantie (standaard 5e-4) / absolute tolerance",
     "pixel_tol": "tolerantie op DC x en y in pixels (standaard 0.5) / DC tolerance in pixels",
     "no_pdf": "geen PDF-feedback maken / do not typeset PDF feedback",
+    "scan": "een stapel ingescande verslagen (één PDF), per student gesplitst op naam of nr "
+            "(herhaalbaar) / a pile of scanned reports, split per student (repeatable)",
 }
 
 VERDICTS = {

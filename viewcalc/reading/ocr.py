@@ -21,6 +21,9 @@ Before tesseract:
   down (or on its side); when OSD cannot decide, the page is read both ways
   and the reading with more confident characters wins.
 
+After the page pass, the top and bottom bands are read again
+(:func:`_margin_words`): the layout pass drops a lone page number.
+
 Coordinates: pixels of the straightened, scaled image → PDF points by the
 image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
 :class:`~viewcalc.reading.model.Word` from a scan is in the same unit as one
@@ -58,6 +61,8 @@ MAX_SKEW = 5.0
 SPLIT_GAP = 0.55
 #: A number read below this confidence is "not read", never a value (see the README's figures).
 MIN_CONFIDENCE = 0.80
+#: Share of the page at the top and at the bottom read again for lone words (page numbers).
+MARGIN_BAND = 0.16  # as pile.NUMBER_BAND: where page numbers are printed
 #: A digit's box wider than this × its height holds more than the digit (a swallowed minus).
 DIGIT_WIDTH = 0.9
 #: Seconds one tesseract or pdftoppm run may take before the page is given up.
@@ -261,10 +266,40 @@ def _osd_rotation(png: Path, what: str) -> int | None:
     return rotate if conf >= 2.0 else None
 
 
-def _tesseract_words(png: Path, page: int, scale: float, what: str) -> tuple[list[Word], float]:
-    done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", "3",
+def _tesseract_words(png: Path, page: int, scale: float, what: str,
+                     psm: int = 3) -> tuple[list[Word], float]:
+    done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", str(psm),
                  "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
     return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale)
+
+
+def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, scale: float,
+                  what: str) -> list[Word]:
+    """Words of the top and bottom :data:`MARGIN_BAND` that the page's layout pass left out.
+
+    Tesseract's page layout drops a lone footer number (``2``) as noise; the
+    two bands, stacked into one image, are read again as a plain block of
+    lines (``--psm 6``; sparse text, 11, drops it too), and a word found there that no word of the first pass
+    covers is added, in the page's coordinates.
+    """
+    band = int(img.height * MARGIN_BAND)
+    strip = Image.new("L", (img.width, 2 * band + 40), 255)
+    strip.paste(img.crop((0, 0, img.width, band)), (0, 0))
+    strip.paste(img.crop((0, img.height - band, img.width, img.height)), (0, band + 40))
+    png = work / "margins.png"
+    strip.save(png)
+    found, _ = _tesseract_words(png, number, scale, what, psm=6)
+    shift = (img.height - 2 * band - 40) * scale  # the bottom band back to its place
+    added = []
+    for w in found:
+        if w.box.top >= (band + 20) * scale:
+            w = Word(Box(number, w.box.x0, w.box.top + shift, w.box.x1, w.box.bottom + shift),
+                     w.text, w.confidence, w.source)
+        cx, cy = (w.box.x0 + w.box.x1) / 2, (w.box.top + w.box.bottom) / 2
+        if not any(o.box.x0 <= cx <= o.box.x1 and o.box.top <= cy <= o.box.bottom
+                   for o in words):
+            added.append(w)
+    return added
 
 
 def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page:
@@ -289,10 +324,10 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words_180, conf_180 = _tesseract_words(flipped, number, scale, what)
             if conf_180 > conf + 10:
                 words, turned = words_180, turned + 180
+                img = img.rotate(180)
+        words += _margin_words(img, words, Path(work), number, scale, what)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
-
-
 
 
 # ---------------------------------------------------------------- the two entry points

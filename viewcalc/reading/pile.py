@@ -24,7 +24,7 @@ from .identify import identify_student
 from .model import Page
 
 #: Share of the page height at the top and at the bottom where a page number is looked for.
-NUMBER_BAND = 0.12
+NUMBER_BAND = 0.16
 _PAGE_NUMBER = re.compile(r"^(?:[-–—(]?)(\d{1,2})(?:/\d{1,2})?(?:[-–—)]?)$")
 _PAGE_WORDS = {"pagina", "page", "p.", "blz.", "blz", "pag.", "p"}
 

@@ -1,0 +1,85 @@
+"""``viewcalc grade --scan stapel.pdf``: a scanned pile through the real CLI (pdflatex,
+pdftoppm, tesseract), split per student, graded, marked copies written, leftovers listed."""
+from __future__ import annotations
+
+import csv
+import os
+import shutil
+import subprocess
+
+import pytest
+
+from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf, typeset
+from viewcalc.cli import main
+
+
+@pytest.fixture(scope="module")
+def pile(tmp_path_factory):
+    """Kindt's two numbered pages, a loose unnamed page, DeWit's page — scanned at 200 dpi."""
+    tmp = tmp_path_factory.mktemp("pile")
+    kindt = typeset(tmp, "kindt", nr="12", naam="Jan Kindt", pagenr="1")
+    # the second page: no name, numbered 2 (the template's heading names the student,
+    # so a page of plain numbers is typeset on its own)
+    tex = tmp / "vervolg.tex"
+    tex.write_text(r"\documentclass[a4paper,11pt]{article}\pagestyle{empty}\begin{document}"
+                   r"Vervolg van de berekening: $P2_{VC} = (0.4472, -1.2, 0.8, 1)$"
+                   r"\vfill\centering 2\end{document}")
+    subprocess.run(["pdflatex", "-interaction=nonstopmode", tex.name], cwd=tmp, check=True,
+                   capture_output=True, timeout=60)
+    loose = tmp / "los.tex"
+    loose.write_text(r"\documentclass[a4paper,11pt]{article}\pagestyle{empty}\begin{document}"
+                     r"Kladblad zonder naam.\end{document}")
+    subprocess.run(["pdflatex", "-interaction=nonstopmode", loose.name], cwd=tmp, check=True,
+                   capture_output=True, timeout=60)
+    dewit = typeset(tmp, "dewit", nr="9", naam="Eva DeWit", pagenr="1")
+    images = [scan_image(kindt, angle=0.7), scan_image(tmp / "vervolg.pdf", angle=-0.5),
+              scan_image(tmp / "los.pdf"), scan_image(dewit, angle=0.4)]
+    return scan_pdf(images, tmp / "stapel.pdf")
+
+
+@needs_tesseract
+@needs_latex
+def test_pile_split_graded_and_marked(pile, tmp_path, capsys):
+    out = tmp_path / "uit"
+    code = main(["grade", "--scan", str(pile), "--out", str(out)])
+    err = capsys.readouterr().err
+    assert code == 2, err  # the loose page is listed, the others graded
+    assert "pagina (page) 3" in err and "aan geen student" in err
+    rows = list(csv.DictReader((out / "klas.csv").open()))
+    assert {r["nr"] for r in rows if r["score"]} == {"12", "9"}
+    assert any("pagina (page) 3" in r["opmerking"] for r in rows if not r["score"])
+    for stem, pages in (("12-Kindt", 2), ("09-DeWit", 1)):
+        marked = out / f"{stem}.nagekeken.pdf"
+        assert marked.exists() and (out / f"{stem}.md").exists()
+        feedback = _pages(out / f"{stem}.pdf")
+        assert _pages(marked) == feedback + pages  # the feedback, then the student's pages
+    md = (out / "12-Kindt.md").read_text()
+    assert "pagina's (pages) 1, 2" in md
+    assert not list(out.glob(".*part"))
+
+
+def _pages(pdf) -> int:
+    info = subprocess.run(["pdfinfo", str(pdf)], capture_output=True, text=True).stdout
+    return int(next(line.split()[-1] for line in info.splitlines() if line.startswith("Pages")))
+
+
+@needs_latex
+def test_no_tesseract_is_exit_3_with_the_apt_line(pile, tmp_path, capsys):
+    bin_dir = tmp_path / "bin"
+    bin_dir.mkdir()
+    for tool in ("pdftoppm",):
+        os.symlink(shutil.which(tool), bin_dir / tool)
+    old = os.environ["PATH"]
+    os.environ["PATH"] = str(bin_dir)
+    try:
+        code = main(["grade", "--scan", str(pile), "--out", str(tmp_path / "uit")])
+    finally:
+        os.environ["PATH"] = old
+    assert code == 3
+    assert "apt-get install tesseract-ocr tesseract-ocr-nld" in capsys.readouterr().err
+    assert not (tmp_path / "uit").exists()  # nothing written
+
+
+def test_grade_without_anything_is_bad_input(capsys):
+    assert main(["grade"]) == 2
+    assert "--scan" in capsys.readouterr().err
