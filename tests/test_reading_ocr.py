@@ -28,7 +28,7 @@ def _number(text):
         return None
 
 
-_NUMBER = re.compile(r"[-\u2212]?\d+(?:[.,]\d+)?")
+_NUMBER = re.compile(r"[-\u2212]?\d+(?:\.\d+)?")  # the template prints decimal points
 
 
 @pytest.fixture(scope="module")
@@ -126,11 +126,11 @@ def test_glued_matrix_entries_are_split_at_column_gaps():
     # "1 0 0" glued by tesseract (gaps of 30 px, characters 30 px high), "0.25" kept whole
     chars = [("1", 0, 18, 99), ("0", 48, 66, 98), ("0", 96, 114, 97),
              ("0", 200, 218, 99), (".", 220, 226, 95), ("2", 230, 248, 99), ("5", 252, 270, 99)]
-    words, mean = ocr.words_from_hocr(_hocr(chars), page=2, scale=0.24)
+    words, sure = ocr.words_from_hocr(_hocr(chars), page=2, scale=0.24)
     assert [w.text for w in words] == ["1", "0", "0", "0.25"]
     assert words[3].confidence == pytest.approx(0.95)  # the least sure character
     assert words[1].box == Box(2, 48 * 0.24, 100 * 0.24, 66 * 0.24, 130 * 0.24)
-    assert 95 < mean < 99
+    assert sure == 1.0  # every word sure (≥ 90 %)
 
 
 def test_a_digit_that_swallowed_a_minus_is_doubtful():

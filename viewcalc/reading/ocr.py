@@ -17,9 +17,11 @@ Before tesseract:
   :data:`OCR_DPI` (tesseract reads best with characters some 30 px high);
 - skew is measured on a small copy (the angle in ±:data:`MAX_SKEW` degrees
   whose horizontal ink profile is sharpest) and undone;
-- orientation: tesseract's OSD (``--psm 0``) says whether the page is upside
-  down (or on its side); when OSD cannot decide, the page is read both ways
-  and the reading with more confident characters wins.
+- orientation: a page read upright has nearly every word sure (≥ 90 %);
+  when fewer than :data:`UPRIGHT_SURE` of them are, the page is read again
+  turned 180° and the reading with more sure words wins.  (Tesseract's OSD,
+  ``--psm 0``, costs 3 CPU-s a page here, more than the reading itself; a
+  copier's scan is portrait, so only upside down is looked for.)
 
 After the page pass, the top and bottom bands are read again
 (:func:`_margin_words`): the layout pass drops a lone page number.
@@ -61,6 +63,8 @@ MAX_SKEW = 5.0
 SPLIT_GAP = 0.55
 #: A number read below this confidence is "not read", never a value (see the README's figures).
 MIN_CONFIDENCE = 0.80
+#: A page with fewer sure words (≥ 90 %) than this share is read turned 180° as well.
+UPRIGHT_SURE = 0.85
 #: Share of the page at the top and at the bottom read again for lone words (page numbers).
 MARGIN_BAND = 0.16  # as pile.NUMBER_BAND: where page numbers are printed
 #: A digit's box wider than this × its height holds more than the digit (a swallowed minus).
@@ -195,23 +199,23 @@ _PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
 
 
 def words_from_hocr(hocr: str, page: int, scale: float) -> tuple[list[Word], float]:
-    """The words of an hOCR text (``scale``: points per pixel) and the mean character confidence.
+    """The words of an hOCR text (``scale``: points per pixel) and the share of sure words.
 
-    The mean (0–100) is what :func:`_read_upright` compares between the two orientations.
+    The share (words at ≥ 90 % confidence) is what decides between a page and
+    the page turned 180° (:func:`ocr_page_image`).
     """
     parser = _HocrChars()
     parser.feed(hocr)
-    words, confs = [], []
+    words = []
     for line in parser.lines:
         for chars in _words_of_line(line):
             text = _DASH_MINUS.sub("\u2212", "".join(c.text for c in chars))
-            confs += [c.conf for c in chars]
             box = Box(page, min(c.x0 for c in chars) * scale, min(c.top for c in chars) * scale,
                       max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
             # nobody prints "+3" in a matrix: a plus before a digit is a minus misread
             conf = 0.0 if _PLUS_SIGN.search(text) else min(c.conf for c in chars) / 100.0
             words.append(Word(box, text, conf, "ocr"))
-    return words, (sum(confs) / len(confs) if confs else 0.0)
+    return words, (sum(w.confidence >= 0.9 for w in words) / len(words) if words else 0.0)
 
 
 # ---------------------------------------------------------------- the image
@@ -252,20 +256,6 @@ def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
     return img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255), dpi, angle
 
 
-def _osd_rotation(png: Path, what: str) -> int | None:
-    """Degrees tesseract's OSD says the page must turn (clockwise), or None when it is unsure."""
-    try:
-        done = _run(["tesseract", str(png), "-", "--psm", "0"], what)
-    except OcrError:  # too little text for OSD: decided by reading both ways
-        return None
-    fields = dict(line.split(":", 1) for line in done.stdout.decode().splitlines() if ":" in line)
-    try:
-        rotate, conf = int(fields["Rotate"].strip()), float(fields["Orientation confidence"])
-    except (KeyError, ValueError):
-        return None
-    return rotate if conf >= 2.0 else None
-
-
 def _tesseract_words(png: Path, page: int, scale: float, what: str,
                      psm: int = 3) -> tuple[list[Word], float]:
     done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", str(psm),
@@ -279,8 +269,8 @@ def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, 
 
     Tesseract's page layout drops a lone footer number (``2``) as noise; the
     two bands, stacked into one image, are read again as a plain block of
-    lines (``--psm 6``; sparse text, 11, drops it too), and a word found there that no word of the first pass
-    covers is added, in the page's coordinates.
+    lines (``--psm 6``; sparse text, 11, drops it too), and a word found
+    there that no word of the first pass covers is added, in the page's coordinates.
     """
     band = int(img.height * MARGIN_BAND)
     strip = Image.new("L", (img.width, 2 * band + 40), 255)
@@ -312,64 +302,81 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
         png = Path(work) / "page.png"
         img.save(png)
-        rotation = _osd_rotation(png, what)
-        if rotation:
-            img = img.rotate(-rotation, expand=True)
-            img.save(png)
-            turned -= rotation
-        words, conf = _tesseract_words(png, number, scale, what)
-        if rotation is None:  # OSD undecided: upside down reads worse, so try it
+        words, sure = _tesseract_words(png, number, scale, what)
+        if sure < UPRIGHT_SURE:  # garbage, or upside down: read it turned as well
             flipped = Path(work) / "flipped.png"
             img.rotate(180).save(flipped)
-            words_180, conf_180 = _tesseract_words(flipped, number, scale, what)
-            if conf_180 > conf + 10:
-                words, turned = words_180, turned + 180
-                img = img.rotate(180)
+            words_180, sure_180 = _tesseract_words(flipped, number, scale, what)
+            if sure_180 > sure:
+                words, turned, img = words_180, turned + 180, img.rotate(180)
         words += _margin_words(img, words, Path(work), number, scale, what)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
 
 
 # ---------------------------------------------------------------- the two entry points
-def _page_sizes(path: Path) -> list[tuple[float, float]]:
-    """Each page's (width, height) in points, as shown (rotation applied)."""
+def _pdf_pages(path: Path) -> list:
+    """The PDF's pages (pypdf page objects), or :class:`OcrError` naming the file."""
     from pypdf import PdfReader
     from pypdf.errors import PyPdfError
 
     try:
-        reader = PdfReader(str(path))
-        return [(float(p.mediabox.width), float(p.mediabox.height))[::-1 if p.rotation % 180
-                                                                       else 1]
-                for p in reader.pages]
+        return list(PdfReader(str(path)).pages)
     except (PyPdfError, OSError, ValueError, KeyError) as exc:
         raise OcrError(f"{path}: geen leesbare PDF (not a readable PDF): {exc}") from exc
 
 
-def ocr_pdf_pages(path, page_numbers) -> list[Page]:
-    """The pages ``page_numbers`` (from 0) of the PDF ``path``, rasterised and OCR'd.
+def _scanned_image(pdf_page, width: float, height: float):
+    """A scanner's page — one image, the page's shape — as (image, dpi), or None.
 
-    Each page is rasterised by pdftoppm at :data:`OCR_DPI` (lower when the page
-    is so large that it would pass :data:`MAX_PIXELS`) and read as
-    :func:`ocr_page_image` describes.
+    Decoding the scan's own JPEG costs a tenth of rasterising the page with
+    pdftoppm at 300 dpi; anything else (text and images, several images, an
+    image turned or cropped, a decoding error) is rasterised instead.
+    """
+    try:
+        images = list(pdf_page.images)
+        if len(images) != 1 or pdf_page.rotation % 360:
+            return None
+        img = images[0].image
+    except Exception:  # noqa: BLE001 — any odd image: pdftoppm renders the page instead
+        return None
+    if img is None or abs(img.width / img.height - width / height) > 0.01 * width / height:
+        return None
+    return img, img.width * 72.0 / width
+
+
+def ocr_pdf_pages(path, page_numbers) -> list[Page]:
+    """The pages ``page_numbers`` (from 0) of the PDF ``path``, OCR'd.
+
+    A page that is one scanned image is read from that image at its own
+    resolution; any other page is rasterised by pdftoppm at :data:`OCR_DPI`
+    (lower when the page is so large that it would pass :data:`MAX_PIXELS`).
+    Then each is read as :func:`ocr_page_image` describes.
     """
     path = Path(path)
-    sizes = _page_sizes(path)
+    pdf_pages = _pdf_pages(path)
     pages = []
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
         for n in page_numbers:
             what = f"{path}, pagina (page) {n + 1}"
-            if not 0 <= n < len(sizes):
-                raise OcrError(f"{what}: de PDF heeft {len(sizes)} pagina's "
-                               f"(the PDF has {len(sizes)} pages)")
-            width, height = sizes[n]
+            if not 0 <= n < len(pdf_pages):
+                raise OcrError(f"{what}: de PDF heeft {len(pdf_pages)} pagina's "
+                               f"(the PDF has {len(pdf_pages)} pages)")
+            box = pdf_pages[n].mediabox
+            width, height = float(box.width), float(box.height)
+            if pdf_pages[n].rotation % 180:
+                width, height = height, width
+            scanned = _scanned_image(pdf_pages[n], width, height)
+            if scanned is not None:
+                pages.append(ocr_page_image(scanned[0], scanned[1], n, what))
+                continue
             dpi = min(OCR_DPI, (MAX_PIXELS / max(width * height / 72 ** 2, 1e-6)) ** 0.5)
-            stem = Path(work) / f"p{n}"
+            png = Path(work) / f"p{n}.png"
             _run(["pdftoppm", "-f", str(n + 1), "-l", str(n + 1), "-r", f"{dpi:.2f}", "-gray",
-                  "-png", "-singlefile", str(path), str(stem)], what)
-            with Image.open(stem.with_suffix(".png")) as img:
-                page = ocr_page_image(img, dpi, n, what)
-            stem.with_suffix(".png").unlink()
-            pages.append(page)
+                  "-png", "-singlefile", str(path), str(png.with_suffix(""))], what)
+            with Image.open(png) as img:
+                pages.append(ocr_page_image(img, dpi, n, what))
+            png.unlink()
     return pages
 
 
