@@ -176,3 +176,23 @@ def test_an_item_on_a_doubtful_word_is_withheld_not_misread():
     assert out.values() == {"R": [["1"]]}
     typed = ReportReading("t.pdf", (Page(0, 595, 842, (), ocr=False),), (doubtful_t,))
     assert ocr.withhold_doubtful(typed) is typed  # a text layer's words are not OCR's doubts
+
+
+@needs_tesseract
+@needs_latex
+def test_a_second_read_catches_a_confident_wrong_digit(typed, scanned, tmp_path):
+    """Tesseract's 99 % "4" for a printed "1": the digits-only second read disagrees."""
+    img, dpi, _ = ocr.prepare(scan_image(typed, 200, angle=1.2), 200)
+    words = list(scanned.words)
+    numbers = [i for i, w in enumerate(words) if w.confidence >= ocr.MIN_CONFIDENCE
+               and w.text in ("0.125", "0.9876", "−3", "0.4472")]
+    assert numbers
+    slipped = numbers[0]
+    wrong_text = words[slipped].text.replace("1", "4").replace("9", "8").replace("3", "5")
+    words[slipped] = Word(words[slipped].box, wrong_text, 0.99, "ocr")
+    checked = ocr.second_opinion(img, words, tmp_path, 72 / dpi, "test")
+    assert checked[slipped].confidence == 0.0
+    kept = [i for i, w in enumerate(words) if i != slipped and w.confidence >= ocr.MIN_CONFIDENCE
+            and any(c.isdigit() for c in w.text)]
+    assert sum(checked[i].confidence > 0 for i in kept) >= 0.7 * len(kept)
+    assert [w.text for w in checked] == [w.text for w in words]  # texts never changed

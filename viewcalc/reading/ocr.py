@@ -292,6 +292,63 @@ def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, 
     return added
 
 
+def _digits(text: str) -> str:
+    """A number's digits, which two reads must agree on (the second read drops minus signs
+    and sees specks as points: signs are guarded by :func:`_doubt_wide_digit` and the plus
+    rule instead)."""
+    return re.sub(r"[^0-9]", "", text)
+
+
+def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float,
+                   what: str) -> list[Word]:
+    """``words`` with every number that a second, digits-only read disagrees with made doubtful.
+
+    Tesseract's confidence does not see its worst slips: ``1`` read as ``4`` at
+    99 % beside a big parenthesis.  The numbers it is sure of are cut out,
+    stacked one per line into one image and read again as a block
+    (``--psm 6``) with only digits, signs and decimal marks allowed; a number
+    whose digits differ between the two reads, or that the second read does
+    not find, gets confidence 0 ("not read").
+    """
+    sure = [i for i, w in enumerate(words)
+            if w.confidence >= MIN_CONFIDENCE and any(c.isdigit() for c in w.text)]
+    if not sure:
+        return words
+    pad, gap = 6, 36
+    crops = []
+    for i in sure:
+        b = words[i].box
+        crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
+                               int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
+    sheet = Image.new("L", (max(c.width for c in crops) + 2 * gap,
+                            sum(c.height + gap for c in crops) + gap), 255)
+    slots, y = [], gap
+    for c in crops:
+        sheet.paste(c, (gap, y))
+        slots.append((y, y + c.height))
+        y += c.height + gap
+    png = work / "numbers.png"
+    sheet.save(png)
+    done = _run(["tesseract", str(png), "-", "--psm", "6", "-c",
+                 "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
+    read = [""] * len(sure)
+    for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
+        cells = row.split("\t")
+        if len(cells) < 12 or not cells[11].strip():
+            continue
+        middle = int(cells[7]) + int(cells[9]) / 2
+        slot = next((k for k, (a, b) in enumerate(slots) if a - gap / 2 <= middle <= b + gap / 2),
+                    None)
+        if slot is not None:
+            read[slot] += cells[11].strip()
+    out = list(words)
+    for k, i in enumerate(sure):
+        if _digits(read[k]) != _digits(words[i].text):
+            w = words[i]
+            out[i] = Word(w.box, w.text, 0.0, w.source)
+    return out
+
+
 def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page:
     """One page image (any mode, ``dpi`` its resolution) → a :class:`Page` of OCR words.
 
@@ -310,6 +367,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
         words += _margin_words(img, words, Path(work), number, scale, what)
+        words = second_opinion(img, words, Path(work), scale, what)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
 
