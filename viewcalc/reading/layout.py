@@ -31,7 +31,11 @@ _BRACKET_PIECES = set("[]()|{}⎡⎢⎣⎤⎥⎦⎛⎜⎝⎞⎟⎠⎧⎨⎩⎫�
 
 
 def is_delimiter(text: str) -> bool:
-    """A bracket or a piece of a big one (TeX's private-use glyphs) and nothing else."""
+    """A bracket or a piece of a big one (TeX's private-use glyphs) and nothing else.
+
+    numpy's ``array([[`` counts as one: it opens the matrix as ``[[`` does.
+    """
+    text = text[len("array("):] if text.startswith("array(") else text
     return bool(text) and all(c in _BRACKET_PIECES or 0xE000 <= ord(c) <= 0xF8FF for c in text)
 
 
@@ -57,12 +61,11 @@ class Token:
 def token(word: Word) -> Token:
     """Classify one word: a number word (one or two numbers) or text."""
     text = word.text.strip()
-    core = text
-    for prefix in ("array(", "Out["):
-        if core.startswith(prefix) and prefix == "array(":
-            core = core[len(prefix):]
+    core = text[len("array("):] if text.startswith("array(") else text  # numpy's repr
     opens = bool(core) and core[0] in _OPEN
     core = core.lstrip(_OPEN)
+    core = core[1:] if core[:1] in (",", ";") and core[1:2].isdigit() | (core[1:2] in "-−") \
+        else core  # Word's equations set the separator before the number: ",−3"
     separator = core.endswith((",", ";"))
     core = core.rstrip(",;")
     if core.endswith((").", "].")):  # a sentence ends after the tuple
@@ -97,12 +100,18 @@ class Line:
 
 def lines_of(page: Page) -> list[Line]:
     """The page's words (bracket pieces left out) grouped into lines by vertical centre."""
-    tokens = [token(w) for w in page.words if not is_delimiter(w.text)]
-    if not tokens:
+    words = [w for w in page.words if not is_delimiter(w.text)]
+    if not words:
         return []
-    height = statistics.median(t.box.bottom - t.box.top for t in tokens)
+    height = statistics.median(w.box.bottom - w.box.top for w in words)
+    # brackets of the text's own height (numpy's "[[", a tuple's ")" set apart) are words
+    # too; tall ones and TeX's pieces are only borders (bracket_columns)
+    tokens = [token(w) for w in page.words if not is_delimiter(w.text) or
+              w.text.isascii() and w.box.bottom - w.box.top <= 1.4 * height]
     tol = 0.34 * height
-    tokens.sort(key=lambda t: (t.box.top + t.box.bottom) / 2)
+    tall = [t for t in tokens if t.box.bottom - t.box.top > 1.4 * height]
+    tokens = sorted((t for t in tokens if t.box.bottom - t.box.top <= 1.4 * height),
+                    key=lambda t: (t.box.top + t.box.bottom) / 2)
     groups: list[list[Token]] = []
     for t in tokens:
         c = (t.box.top + t.box.bottom) / 2
@@ -110,6 +119,17 @@ def lines_of(page: Page) -> list[Line]:
             groups[-1].append(t)
         else:
             groups.append([t])
+    # a displayed fraction is tall: it joins the line nearest its middle that it spans
+    centres = [_centre(g) for g in groups]
+    for t in tall:
+        c = (t.box.top + t.box.bottom) / 2
+        spanned = [k for k, gc in enumerate(centres) if t.box.top < gc < t.box.bottom]
+        if spanned:
+            groups[min(spanned, key=lambda k: abs(centres[k] - c))].append(t)
+        else:
+            groups.append([t])
+            centres.append(c)
+    groups.sort(key=_centre)
     return [Line(tuple(_glue(sorted(g, key=lambda t: t.box.x0)))) for g in groups]
 
 
@@ -122,17 +142,20 @@ def _glue(tokens: list[Token]) -> list[Token]:
     out: list[Token] = []
     for t in tokens:
         prev = out[-1] if out else None
-        near = prev is not None and t.box.x0 - prev.box.x1 < 0.5 * (t.box.bottom - t.box.top)
-        if prev is not None and prev.numbers and t.text in (",", ";", ")", "]", "),", ");", ")."):
+        height = t.box.bottom - t.box.top
+        near = prev is not None and t.box.x0 - prev.box.x1 < 0.5 * height
+        if prev is not None and prev.numbers and t.text and \
+                all(c in _CLOSE + ",;." for c in t.text) and t.text != ".":
             out[-1] = Token(_joined(prev.word, t.word), prev.numbers, prev.opens,
                             prev.closes or ")" in t.text or "]" in t.text,
                             prev.separator or "," in t.text or ";" in t.text)
-        elif prev is not None and t.numbers and not prev.numbers and near and \
-                prev.text in ("(", "[", "(−", "(-", "−", "-", "[−", "[-"):
+        elif prev is not None and t.numbers and not prev.numbers and prev.text and \
+                re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and \
+                (near or prev.text[-1] in _OPEN and t.box.x0 - prev.box.x1 < 1.5 * height):
             sign = "-" if prev.text[-1] in "−-" else ""
             numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
             out[-1] = Token(_joined(prev.word, t.word), numbers,
-                            prev.text[0] in _OPEN or t.opens, t.closes, t.separator)
+                            any(c in _OPEN for c in prev.text) or t.opens, t.closes, t.separator)
         else:
             out.append(t)
     return out
@@ -213,14 +236,22 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
                     opened[i - 1].remove(start)
                     run = start + run
                 else:
-                    continue  # a broken piece: no tuple, no grid
+                    loose.append((i, run))  # numpy's last row "0. 1.]]", or a broken piece
+                    continue
             nums = tuple(n for t in run for n in t.numbers)
             if run[0].opens and run[-1].closes and len(nums) >= 2 and \
                     (all(t.separator for t in run[:-1]) or len(run) == 1):
                 out.append(Structure("tuple", (nums,), tuple(run), (_line_of(run, i),)))
-            elif not run[0].opens:
+                if run[0].text.removeprefix("array(").startswith("["):
+                    loose.append((i, run))  # or a row of numpy's [[…], […]]
+            else:
                 loose.append((i, run))
-    out.extend(_grids(lines, loose, brackets))
+    loose += [(i, run) for i, runs in opened.items() for run in runs]
+    loose.sort(key=lambda r: (r[0], r[1][0].box.x0))
+    grids = [g for g in _grids(lines, loose, brackets)
+             if g.shape[0] > 1 or not any(t.tokens == g.tokens for t in out)]
+    in_grid = {id(t) for g in grids if g.shape[0] > 1 for t in g.tokens}
+    out = [t for t in out if id(t.tokens[0]) not in in_grid] + grids
     out.sort(key=lambda s: (s.box.top, s.box.x0))
     return out
 
@@ -231,19 +262,20 @@ def _line_of(run, i: int) -> int:
 
 
 def bracket_columns(page: Page) -> list[Box]:
-    """Tall brackets: pieces stacked in one column joined into one box.
+    """Tall brackets: pieces stacked in one column (same right edge: numpy's ``[[`` over `` [``)
+    joined into one box.
 
     A TeX bracket piece (a private-use glyph) is drawn about one size below
     its font box, so its box is lengthened by that much.
     """
     pieces = sorted((w for w in page.words if is_delimiter(w.text)),
-                    key=lambda w: (round(w.box.x0), w.box.top))
+                    key=lambda w: (round(w.box.x1), w.box.top))
     out: list[Box] = []
     for w in pieces:
         b, size = w.box, w.box.bottom - w.box.top
         foot = b.bottom + (size if 0xE000 <= ord(w.text[0]) <= 0xF8FF else 0)
         last = out[-1] if out else None
-        if last and abs(last.x0 - b.x0) < 0.6 and b.top <= last.bottom + 0.5 * size:
+        if last and abs(last.x1 - b.x1) < 0.6 and b.top <= last.bottom + 0.5 * size:
             out[-1] = Box(b.page, min(last.x0, b.x0), last.top, max(last.x1, b.x1),
                           max(last.bottom, foot))
         else:
@@ -306,14 +338,19 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
                     break
                 j += 1
                 continue
-            if len(below) != 1 or not _aligned(block[-1], below[0]) or \
-                    _bracket_left(below[0], brackets) != _bracket_left(block[-1], brackets):
+            if len(below) != 1 or not _aligned(block[-1], below[0]):
                 break
+            glued = below[0][0].opens or block[-1][0].opens   # numpy's "[-0.6," row
+            if not glued and _bracket_left(below[0], brackets) != \
+                    _bracket_left(block[-1], brackets):
+                break  # the rows stand in different brackets: two matrices
             block.append(below[0])
             idx.append(j)
             used.add(id(below[0]))
             j += 1
         rows = tuple(tuple(n for t in r for n in t.numbers) for r in block)
+        if len(block) == 1 and run[0].opens != run[-1].closes:
+            continue  # "(1, 2" alone: a piece of a tuple broken by something unread
         if len({len(r) for r in rows}) == 1:
             out.append(Structure("grid", rows, tuple(t for r in block for t in r), tuple(idx)))
     return out

@@ -119,9 +119,12 @@ def _parse(path: str) -> PdfText:
 
     try:
         pdf = pdfplumber.open(path)
-    except (PDFPasswordIncorrect, PDFEncryptionError) as exc:
-        raise _Refused("versleuteld (encrypted): geef de PDF zonder wachtwoord "
-                       "(hand in the PDF without a password)") from exc
+    except Exception as exc:  # pdfplumber wraps pdfminer's errors in its own
+        inner = exc.args[0] if exc.args and isinstance(exc.args[0], Exception) else exc
+        if isinstance(inner, (PDFPasswordIncorrect, PDFEncryptionError)):
+            raise _Refused("versleuteld (encrypted): geef de PDF zonder wachtwoord "
+                           "(hand in the PDF without a password)") from exc
+        raise
     with pdf:
         count = len(pdf.pages)
         if count == 0:
@@ -192,10 +195,13 @@ class _Run:
 
 
 def _is_delimiter(c: dict, body: float) -> bool:
-    """A big bracket or a piece of one (TeX's CMEX, private-use code points, a stretched ``[``)."""
+    """A big bracket or a piece of one (TeX's CMEX, private-use code points, a ``[`` taller than
+    the body text ``body``)."""
     code = ord(c["text"][0]) if c["text"] else 0
+    if c["text"] == "√":  # a display radical is a CMEX glyph, but part of its number
+        return False
     return 0xE000 <= code <= 0xF8FF or "CMEX" in c.get("fontname", "") or \
-        0x239B <= code <= 0x23AE or c["text"] in "[](){}|" and float(c["size"]) > 1.4 * body
+        0x239B <= code <= 0x23AE or c["text"] in "[](){}|" and c["bottom"] - c["top"] > 1.4 * body
 
 
 def words_from_chars(chars, page: int, rules=()) -> list[Word]:
@@ -205,8 +211,8 @@ def words_from_chars(chars, page: int, rules=()) -> list[Word]:
     superscripts join their host (``M`` + ``WC,VC`` → ``"MWC,VC"``,
     ``P`` + ``1`` + ``VC`` → ``"P1VC"``); a stacked fraction becomes ``"a/b"``.
     """
-    sizes = sorted(float(c["size"]) for c in chars)
-    body = sizes[len(sizes) // 2] if sizes else 0.0
+    heights = sorted(c["bottom"] - c["top"] for c in chars)
+    body = heights[len(heights) // 2] if heights else 0.0
     delimiters = [c for c in chars if _is_delimiter(c, body)]
     text_chars = [c for c in chars if not _is_delimiter(c, body) and c["text"].strip() != ""]
     spaces = [c for c in chars if c["text"].strip() == ""]
@@ -228,8 +234,9 @@ def _runs(chars, spaces) -> list[_Run]:
         size = float(c["size"]) or (c["bottom"] - c["top"])
         base = c["baseline"]
         if c["text"] == "√":  # the radical hangs above: it belongs to what follows it
-            nxt = next((d for d in chars if 0 <= d["x0"] - c["x1"] < 1.0 and d["text"] != "√"
-                        and abs(float(d["size"]) - size) < 0.3), None)
+            nxt = next((d for d in chars if -0.5 <= d["x0"] - c["x1"] < 1.0 and d["text"] != "√"
+                        and abs(float(d["size"]) - size) < 0.3
+                        and abs(d["top"] - c["top"]) < 1.5 * size), None)
             base = nxt["baseline"] if nxt else base
         for line in lines:
             last = line[-1]
@@ -268,6 +275,9 @@ def _fractions(runs: list[_Run], rules) -> list[_Run]:
         if len(over) != 1 or len(under) != 1:
             continue
         num, den = over[0], under[0]
+        widest = max(num.x1, den.x1) - min(num.x0, den.x0)
+        if not widest - 1 <= bar.x1 - bar.x0 <= widest + 0.8 * num.size:
+            continue  # a table's rule between two cells, not a fraction bar
         merged = _Run(f"{num.text}/{den.text}", min(num.x0, den.x0, bar.x0), num.top,
                       max(num.x1, den.x1, bar.x1), den.bottom, max(num.size, den.size),
                       (bar.top + bar.bottom) / 2, [])
@@ -291,7 +301,8 @@ def _attach_scripts(runs: list[_Run]) -> list[_Run]:
     hosts: list[tuple[_Run, float]] = []   # (run, x1 of its own text)
     for r in runs:
         host = None
-        for h, own_x1 in reversed(hosts):
+        # the host whose baseline is nearest (a table's next row holds a P too)
+        for h, own_x1 in sorted(hosts, key=lambda h: abs(h[0].baseline - r.baseline)):
             if h.size < _BIG * r.size or "/" in h.text:
                 continue
             starts_here = -0.5 < r.x0 - own_x1 < 0.25 * h.size

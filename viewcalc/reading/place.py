@@ -36,7 +36,8 @@ _OCTAVE_COLUMNS = re.compile(r"^columns?\s+(\d+)(?:\s+(?:through|and|to|tot|en)\
 _CAPTION = re.compile(r"^(?:tabel|table|figuur|figure|fig\.)\s*\d+\s*[:.]", re.IGNORECASE)
 _SKIP_ABOVE = re.compile(r"^(diagonal matrix|ans\s*=|out\[\d+\]:?)$", re.IGNORECASE)
 #: labels of numbers that are data, not answers (never listed as unplaced)
-_DATA = {"c", "camera", "up", "upvector", "wc", "p1", "p2", "p1wc", "p2wc", "window"}
+_DATA = {"c", "camera", "up", "upvector", "wc", "p1", "p2", "p1wc", "p2wc", "window",
+         "oorsprong", "origin", "vector"}
 
 
 @dataclass
@@ -64,7 +65,8 @@ def read_pages(source: str, pages) -> ReportReading:
 # ---------------------------------------------------------------- one page
 def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
     lines = lines_of(page)
-    found = structures(page, lines)
+    found = [s for s in structures(page, lines)  # "Columns 1 through 3:" holds no answer
+             if not _OCTAVE_COLUMNS.match(_line_text(lines[s.lines[0]]))]
     in_structure = {id(t.word) for s in found for t in s.tokens}
     headings = _headings(lines, in_structure)
     found = _join_octave_columns(found, lines, in_structure)
@@ -81,6 +83,10 @@ def _read_page(page: Page, out: list, unplaced: list, context: dict) -> None:
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}", tuple(t.word for t in line.tokens)))
+
+
+def _line_text(line: Line) -> str:
+    return " ".join(t.text for t in line.tokens)
 
 
 def _headings(lines: list[Line], in_structure) -> list[tuple[float, str | None]]:
@@ -121,10 +127,9 @@ def _captions(lines: list[Line], found) -> dict:
                 gaps.append((gap, s))
         gaps.sort(key=lambda g: g[0])
         if gaps and (len(gaps) == 1 or gaps[1][0] - gaps[0][0] > 0.5 * height):
-            words = _before_first_equals(
-                [t for t in line.tokens if t.box.x0 > line.tokens[0].box.x0 + 0.1 and
-                 not _CAPTION.match(" ".join(x.text for x in line.tokens if x.box.x0 <= t.box.x0))])
-            out[id(gaps[0][1])] = words
+            number = next(k for k, t in enumerate(line.tokens)
+                          if _CAPTION.match(" ".join(x.text for x in line.tokens[:k + 1])))
+            out[id(gaps[0][1])] = _before_first_equals(line.tokens[number + 1:])
     return out
 
 
@@ -195,9 +200,11 @@ def _above(s: Structure, lines, in_structure, captions):
     box = s.box
     height = s.tokens[0].box.bottom - s.tokens[0].box.top
     above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
-    for line in above[:3]:
-        if box.top - line.box.bottom > 2.8 * height or id(line) in captions:
+    edge = box.top
+    for line in above[:4]:
+        if edge - line.box.bottom > 2.8 * height or id(line) in captions:
             return []
+        edge = line.box.top
         if any(id(t.word) in in_structure for t in line.tokens):
             return []  # a row of numbers above: a table's row, not a label
         tokens = [t for t in line.tokens if t.box.x0 < box.x1 and t.box.x1 > box.x0 - 120]
@@ -210,17 +217,27 @@ def _above(s: Structure, lines, in_structure, captions):
     return []
 
 
-def _column_header(s: Structure, lines, in_structure):
-    """The words heading ``s``'s column: the nearest line above with words over its x-range."""
-    box = s.box
-    above = sorted((ln for ln in lines if ln.box.bottom <= box.top + 1), key=lambda ln: -ln.centre)
-    for line in above[:8]:
-        over = [t for t in line.tokens if min(t.box.x1, box.x1) - max(t.box.x0, box.x0) > 0]
-        if not over:
-            continue
-        if all(id(t.word) in in_structure for t in over):
-            continue  # another row of the same table
-        return [t for t in over if id(t.word) not in in_structure]
+def _column_header(s: Structure, label, lines, in_structure):
+    """The words heading ``s``'s column: on the nearest line above with words over its
+    x-range that is no other row of the table; else over the label's and its own range
+    (``P1`` above ``VC: (…)`` in side-by-side columns)."""
+    spans = [s.box]
+    if label and -1 <= s.box.x0 - label[-1].box.x1 < 2 * (s.box.bottom - s.box.top):
+        spans.append(Box.around([s.box] + [t.box for t in label]))
+    above = sorted((ln for ln in lines if ln.box.bottom <= s.box.top + 1),
+                   key=lambda ln: -ln.centre)
+    for box in spans:
+        for line in above[:8]:
+            over = [t for t in line.tokens if box.x0 <= (t.box.x0 + t.box.x1) / 2 <= box.x1]
+            if not over:
+                continue
+            if any(id(t.word) in in_structure for t in line.tokens
+                   if min(t.box.x1, box.x1) > max(t.box.x0, box.x0)):
+                continue  # another row of the same table
+            m = meaning(_label_text(over))
+            if m.point or m.stage:
+                return over
+            break  # text above that heads nothing: try the wider range
     return []
 
 
@@ -252,7 +269,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
             tokens, where = above, "erboven (above)"
             m = meaning(_label_text(above))
     if not m.item and (m.point is None) != (m.stage is None) and len(m.points) < 2:
-        header = _column_header(s, lines, in_structure)
+        header = _column_header(s, tokens, lines, in_structure)
         h = meaning(_label_text(header)) if header else Meaning()
         if (h.point is None) != (h.stage is None) and not h.item and \
                 (h.point is None) != (m.point is None):
@@ -261,6 +278,9 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         elif m.stage and not m.point and _point_of_heading(s, headings):
             m = Meaning(point=_point_of_heading(s, headings), stage=m.stage)
             where += ", onder kop (under heading)"
+    if not m.item and not (m.point and m.stage) and \
+            not _worth_listing(s, _label_text(left[id(s)][1])):
+        return  # the exercise's data (camera C, up-vector, P1 in WC)
     label = _label_text(tokens)
     label_box = Box.around(t.box for t in tokens) if tokens else None
     words = tuple(t.word for t in s.tokens)
@@ -274,7 +294,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
                                      f"past niet (shape does not fit {m.item})"))
         return
     if m.point and m.stage and m.stage != "WC":
-        values = _vector(s)
+        values = _vector(s, lines)
         if values is not None and len(values) in it.VECTOR_LENGTHS[m.stage]:
             out.append(_Candidate(f"{m.point}.{m.stage}", values, s.box, label_box, evidence,
                                   words))
@@ -287,9 +307,14 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         unplaced.append(Unplaced(s.box, _text(s), why))
 
 
-def _vector(s: Structure):
-    if s.kind == "tuple" or s.shape[0] == 1:
+def _vector(s: Structure, lines):
+    """A point's numbers: a tuple, a column, or a bare row with nothing after it on its line."""
+    if s.kind == "tuple":
         return s.rows[0]
+    if s.shape[0] == 1:
+        line = lines[s.lines[0]]
+        after = [t for t in line.tokens if t.box.x0 >= s.box.x1 - 0.5]
+        return s.rows[0] if not after else None
     if s.shape[1] == 1:
         return tuple(r[0] for r in s.rows)
     return None
@@ -301,7 +326,8 @@ def _text(s: Structure) -> str:
 
 def _worth_listing(s: Structure, label: str) -> bool:
     """Grids of 3+ rows and tuples of 3-4 numbers that are not the exercise's data."""
-    if symbol_key(label) in _DATA or symbol_key(label.split("=")[0]) in _DATA:
+    named = label.split("=")[0].split()
+    if any(symbol_key(w) in _DATA for w in named[-1:] + [w for w in named if len(w) > 3]):
         return False
     rows, cols = s.shape
     return rows >= 3 and cols >= 3 or s.kind == "tuple" and cols in (3, 4) and bool(label)
