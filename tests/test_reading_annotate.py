@@ -19,8 +19,8 @@ ITEMS = ("T", "R", "P1.VC")
 
 
 def _tex_matrix(m) -> str:
-    return r"\begin{bmatrix}" + r"\\".join(" & ".join(f"{v:.4f}".rstrip("0").rstrip(".")
-                                                       for v in row) for row in m) + r"\end{bmatrix}"
+    rows = (" & ".join(f"{v:.4f}".rstrip("0").rstrip(".") for v in row) for row in m)
+    return r"\begin{bmatrix}" + r"\\".join(rows) + r"\end{bmatrix}"
 
 
 @pytest.fixture(scope="module")

@@ -2,7 +2,6 @@
 upside-down and skewed pages, bounded images, a clear error without tesseract."""
 from __future__ import annotations
 
-import os
 import re
 
 import pytest
