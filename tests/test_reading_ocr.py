@@ -184,10 +184,11 @@ def test_a_second_read_catches_a_confident_wrong_digit(typed, scanned, tmp_path)
     img, dpi, _ = ocr.prepare(scan_image(typed, 200, angle=1.2), 200)
     words = list(scanned.words)
     numbers = [i for i, w in enumerate(words) if w.confidence >= ocr.MIN_CONFIDENCE
-               and w.text in ("0.125", "0.9876", "−3", "0.4472")]
+               and sum(c.isdigit() for c in w.text) >= 2]
     assert numbers
     slipped = numbers[0]
-    wrong_text = words[slipped].text.replace("1", "4").replace("9", "8").replace("3", "5")
+    wrong_text = "".join(str((int(c) + 3) % 10) if c.isdigit() else c
+                         for c in words[slipped].text)
     words[slipped] = Word(words[slipped].box, wrong_text, 0.99, "ocr")
     checked = ocr.second_opinion(img, words, tmp_path, 72 / dpi, "test")
     assert checked[slipped].confidence == 0.0
@@ -195,3 +196,22 @@ def test_a_second_read_catches_a_confident_wrong_digit(typed, scanned, tmp_path)
             and any(c.isdigit() for c in w.text)]
     assert sum(checked[i].confidence > 0 for i in kept) >= 0.7 * len(kept)
     assert [w.text for w in checked] == [w.text for w in words]  # texts never changed
+
+
+@needs_latex
+def test_matrix_brackets_are_lifted_and_paired(typed):
+    """T and R's tall brackets: taken out of the page, paired, the entries between them."""
+    img, dpi, _ = ocr.prepare(scan_image(typed, 200, angle=1.2), 200)
+    cleaned, brackets = ocr.lift_brackets(img, dpi)
+    assert sorted(b[0] for b in brackets) == ["[", "[", "]", "]"]
+    for _side, x0, top, x1, bottom in brackets:
+        assert (cleaned[top:bottom, x0:x1] < 128).sum() == 0  # no ink left where it stood
+    regions = sorted(ocr.matrix_regions(brackets))
+    assert len(regions) == 2
+    scale = 72 / dpi
+    entries = [w for w in _text_words(typed) if 180 < w["top"] < 240
+               and _NUMBER.fullmatch(w["text"].strip("\uf8ee\uf8ef\uf8f0\uf8f9\uf8fa\uf8fb"))]
+    for w in entries:  # every entry of T or R lies inside one region (1.2° of skew: ±4 pt)
+        cx, cy = (w["x0"] + w["x1"]) / 2 / scale, (w["top"] + w["bottom"]) / 2 / scale
+        assert any(x0 - 12 <= cx <= x1 + 12 and top - 12 <= cy <= bottom + 12
+                   for x0, top, x1, bottom in regions), w

@@ -12,7 +12,7 @@ H = 842.0
 
 
 def _page(number, *texts, footer=None, header=None):
-    """A page with lines of body text from the top, and an optional footer/header text."""
+    """A page with lines of body text every 20 pt from 80 pt down, an optional footer/header."""
     words, y = [], 80.0
     for line in texts:
         x = 72.0
@@ -42,7 +42,7 @@ def test_printed_page_numbers(footer, number):
 
 
 def test_a_number_in_the_body_is_no_page_number():
-    page = _page(0, "T = 1 0 0 5", "2")
+    page = _page(0, "T = 1 0 0 5", "a", "b", "c", "d", "2")  # y = 180 pt, below the band
     assert printed_page_number(page) is None
     assert printed_page_number(_page(0, "x", header="3")) == 3
 

@@ -23,6 +23,10 @@ Before tesseract:
   ``--psm 0``, costs 3 CPU-s a page here, more than the reading itself; a
   copier's scan is portrait, so only upside down is looked for.)
 
+Tall brackets are lifted out of the page first (:func:`lift_brackets`) and
+handed on as words ``[``/``]``; what stands between a pair is read on its own
+as a block of rows (:func:`_matrix_words`), the page's text with the matrices
+whitened out, so a label ``T =`` beside a matrix is a line of its own.
 After the page pass, the top and bottom bands are read again
 (:func:`_margin_words`): the layout pass drops a lone page number.
 
@@ -49,7 +53,7 @@ from html.parser import HTMLParser
 from pathlib import Path
 
 import numpy as np
-from PIL import Image, ImageOps
+from PIL import Image, ImageFilter, ImageOps
 
 from .model import Box, Page, ReportReading, Unplaced, Word
 
@@ -57,6 +61,8 @@ from .model import Box, Page, ReportReading, Unplaced, Word
 OCR_DPI = 300
 #: No image is OCR'd bigger than this (an A4 page at 300 dpi is 8.7 million pixels).
 MAX_PIXELS = 12_000_000
+#: Grey levels above this are paper (a scan's background is 230–245, speckles darker).
+PAPER = 200
 #: Largest skew looked for, in degrees (a copier's is under 2°, a careless photo's more).
 MAX_SKEW = 5.0
 #: A gap between two characters wider than this × the line's character height splits a word.
@@ -67,6 +73,10 @@ MIN_CONFIDENCE = 0.80
 UPRIGHT_SURE = 0.85
 #: Share of the page at the top and at the bottom read again for lone words (page numbers).
 MARGIN_BAND = 0.16  # as pile.NUMBER_BAND: where page numbers are printed
+#: A stroke of ink taller than this (inches) is a bracket or a bar: taller than any letter.
+BRACKET_MIN_INCH = 0.2
+#: Pixels between the pieces stacked into one image for one tesseract run.
+STACK_GAP = 36
 #: A digit's box wider than this × its height holds more than the digit (a swallowed minus).
 DIGIT_WIDTH = 0.9
 #: Seconds one tesseract or pdftoppm run may take before the page is given up.
@@ -242,14 +252,17 @@ def _skew_angle(img: Image.Image) -> float:
 
 
 def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
-    """Grey, at most :data:`MAX_PIXELS`, at about :data:`OCR_DPI`, straightened; its dpi and
-    the angle (degrees counter-clockwise) it was turned by."""
+    """Grey, at most :data:`MAX_PIXELS`, at about :data:`OCR_DPI`, paper white (above
+    :data:`PAPER`), straightened; its dpi and the angle (degrees counter-clockwise) it was
+    turned by."""
     img = ImageOps.exif_transpose(img).convert("L")
     factor = min(OCR_DPI / dpi, (MAX_PIXELS / (img.width * img.height)) ** 0.5)
     if abs(factor - 1) > 0.05:
         img = img.resize((max(1, round(img.width * factor)), max(1, round(img.height * factor))),
                          Image.LANCZOS)
         dpi *= factor
+    # paper is light grey in a scan: white, so that no crop of it has edges tesseract reads
+    img = img.point(lambda v: 255 if v > PAPER else v)
     angle = _skew_angle(img)
     if abs(angle) < 0.1:
         return img, dpi, 0.0
@@ -292,6 +305,114 @@ def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, 
     return added
 
 
+def _stack(crops: list[Image.Image]) -> tuple[Image.Image, list[tuple[int, int]]]:
+    """Image pieces one below the other, :data:`STACK_GAP` px apart, and each one's rows."""
+    sheet = Image.new("L", (max(c.width for c in crops) + 2 * STACK_GAP,
+                            sum(c.height + STACK_GAP for c in crops) + STACK_GAP), 255)
+    slots, y = [], STACK_GAP
+    for c in crops:
+        sheet.paste(c, (STACK_GAP, y))
+        slots.append((y, y + c.height))
+        y += c.height + STACK_GAP
+    return sheet, slots
+
+
+def _vertical_strokes(ink: np.ndarray, min_run: int) -> list[tuple[int, int, int]]:
+    """Columns' runs of ink at least ``min_run`` pixels long: (column, top, bottom)."""
+    padded = np.zeros((ink.shape[0] + 2, ink.shape[1]), dtype=np.int8)
+    padded[1:-1] = ink
+    edges = np.diff(padded, axis=0).T
+    starts, ends = np.nonzero(edges == 1), np.nonzero(edges == -1)
+    return [(int(col), int(top), int(bottom))
+            for col, top, bottom in zip(starts[0], starts[1], ends[1]) if bottom - top >= min_run]
+
+
+def lift_brackets(img: Image.Image, dpi: float) -> tuple[np.ndarray, list[tuple]]:
+    """The page without its tall brackets, and each bracket: (side, x0, top, x1, bottom) in px.
+
+    Tesseract reads the tall brackets of a typeset matrix as letters (``[``
+    beside four rows becomes ``Re``, ``is``).  Every connected piece of ink
+    with a vertical stroke taller than :data:`BRACKET_MIN_INCH`, at most a third
+    as wide as it is tall, is painted white (with its blurred halo); its side
+    is ``[`` when the stroke is in its left half (an opening bracket), else ``]``.
+    """
+    from PIL import ImageDraw
+
+    grey = np.asarray(img)
+    min_run = int(BRACKET_MIN_INCH * dpi)
+    # a hairline is light grey in a blurred scan; the piece is filled on darker ink (its halo
+    # would join it to the entries beside it) and its halo painted over by growing it
+    runs = _vertical_strokes(grey < 192, min_run)
+    binary = Image.fromarray(np.where(grey < 160, 0, 255).astype(np.uint8))
+    cleaned, seen, found = grey.copy(), np.zeros(grey.shape, bool), []
+    for col, top, bottom in runs:
+        mid = (top + bottom) // 2
+        if seen[mid, col]:
+            continue
+        x0, x1 = max(0, col - min_run), min(grey.shape[1], col + min_run)
+        reach = min_run  # grown while the piece runs out of the window at the top or bottom
+        for _ in range(5):
+            y0, y1 = max(0, top - reach), min(grey.shape[0], bottom + reach)
+            window = binary.crop((x0, y0, x1, y1))
+            ImageDraw.floodfill(window, (col - x0, mid - y0), 128)
+            piece = np.asarray(window) == 128
+            rows, cols = np.nonzero(piece.any(axis=1))[0], np.nonzero(piece.any(axis=0))[0]
+            if (rows[0] > 0 or y0 == 0) and (rows[-1] < piece.shape[0] - 1
+                                              or y1 == grey.shape[0]):
+                break
+            reach *= 2
+        seen[y0:y1, x0:x1] |= piece
+        height, width = rows[-1] - rows[0] + 1, cols[-1] - cols[0] + 1
+        touches = rows[0] == 0 or cols[0] == 0 or rows[-1] == piece.shape[0] - 1 \
+            or cols[-1] == piece.shape[1] - 1
+        if width * 3 > height or touches:  # a frame, a rule round text, a blot: left alone
+            continue
+        grown = np.asarray(Image.fromarray(piece.astype(np.uint8) * 255)
+                           .filter(ImageFilter.MaxFilter(7))) > 0
+        cleaned[y0:y1, x0:x1][grown] = 255
+        side = "[" if col - x0 - cols[0] < width / 2 else "]"
+        found.append((side, x0 + cols[0], y0 + rows[0], x0 + cols[-1] + 1, y0 + rows[-1] + 1))
+    return cleaned, found
+
+
+def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
+    """(x0, top, x1, bottom) between each opening bracket and the nearest closing one right of
+    it that spans the same rows (within a quarter of its height)."""
+    regions = []
+    for side, x0, top, x1, bottom in brackets:
+        if side != "[":
+            continue
+        tall = bottom - top
+        partners = [b for b in brackets if b[0] == "]" and b[1] > x1
+                    and abs(b[2] - top) < tall / 4 and abs(b[4] - bottom) < tall / 4]
+        if partners:
+            close = min(partners, key=lambda b: b[1])
+            regions.append((x1, min(top, close[2]), close[1], max(bottom, close[4])))
+    return regions
+
+
+def _matrix_words(cleaned: np.ndarray, regions, work: Path, number: int, scale: float,
+                  what: str) -> list[Word]:
+    """The words inside the matrices, read on their own as blocks of rows (``--psm 6``),
+    all of a page's matrices stacked into one image."""
+    crops = [Image.fromarray(cleaned[top:bottom, x0:x1]) for x0, top, x1, bottom in regions]
+    sheet, slots = _stack(crops)
+    png = work / "matrices.png"
+    sheet.save(png)
+    found, _ = _tesseract_words(png, number, 1.0, what, psm=6)
+    out = []
+    for w in found:
+        middle = (w.box.top + w.box.bottom) / 2
+        k = next((k for k, (a, b) in enumerate(slots) if a <= middle <= b), None)
+        if k is None:
+            continue
+        dx, dy = regions[k][0] - STACK_GAP, regions[k][1] - slots[k][0]
+        out.append(Word(Box(number, (w.box.x0 + dx) * scale, (w.box.top + dy) * scale,
+                            (w.box.x1 + dx) * scale, (w.box.bottom + dy) * scale),
+                        w.text, w.confidence, w.source))
+    return out
+
+
 def _digits(text: str) -> str:
     """A number's digits, which two reads must agree on (the second read drops minus signs
     and sees specks as points: signs are guarded by :func:`_doubt_wide_digit` and the plus
@@ -314,19 +435,13 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
             if w.confidence >= MIN_CONFIDENCE and any(c.isdigit() for c in w.text)]
     if not sure:
         return words
-    pad, gap = 6, 36
+    pad, gap = 6, STACK_GAP
     crops = []
     for i in sure:
         b = words[i].box
         crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
                                int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
-    sheet = Image.new("L", (max(c.width for c in crops) + 2 * gap,
-                            sum(c.height + gap for c in crops) + gap), 255)
-    slots, y = [], gap
-    for c in crops:
-        sheet.paste(c, (gap, y))
-        slots.append((y, y + c.height))
-        y += c.height + gap
+    sheet, slots = _stack(crops)
     png = work / "numbers.png"
     sheet.save(png)
     done = _run(["tesseract", str(png), "-", "--psm", "6", "-c",
@@ -357,13 +472,25 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
     img, dpi, turned = prepare(img, dpi)
     scale = 72.0 / dpi
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
-        png = Path(work) / "page.png"
-        img.save(png)
-        words, sure = _tesseract_words(png, number, scale, what)
+        def read(image: Image.Image) -> tuple[list[Word], float]:
+            """The page's words: text and labels, the matrices' rows, the brackets."""
+            cleaned, brackets = lift_brackets(image, dpi)
+            regions = matrix_regions(brackets)
+            text_only = cleaned.copy()
+            for x0, top, x1, bottom in regions:
+                text_only[top:bottom, x0:x1] = 255
+            png = Path(work) / "page.png"
+            Image.fromarray(text_only).save(png)
+            words, sure = _tesseract_words(png, number, scale, what)
+            if regions:
+                words += _matrix_words(cleaned, regions, Path(work), number, scale, what)
+            words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
+                           side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
+            return words, sure
+
+        words, sure = read(img)
         if sure < UPRIGHT_SURE:  # garbage, or upside down: read it turned as well
-            flipped = Path(work) / "flipped.png"
-            img.rotate(180).save(flipped)
-            words_180, sure_180 = _tesseract_words(flipped, number, scale, what)
+            words_180, sure_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
         words += _margin_words(img, words, Path(work), number, scale, what)
