@@ -26,7 +26,7 @@ def _num(v) -> str:
     return exact.decimal(float(v))
 
 
-def _points(x: float) -> str:
+def points_text(x: float) -> str:
     return f"{x:g}"
 
 
@@ -107,8 +107,8 @@ def class_header() -> list[str]:
 def class_row(grade) -> list[str]:
     """``nr, naam, score, max``, the points per item, the convention and the problems."""
     remarks = "; ".join(f"{p.field}: {p.message}" for p in grade.problems)
-    return [str(grade.student.nr), grade.student.naam, _points(grade.score), _points(grade.max),
-            *(_points(r.points) for r in grade.items), grade.convention, remarks]
+    return [str(grade.student.nr), grade.student.naam, points_text(grade.score), points_text(grade.max),
+            *(points_text(r.points) for r in grade.items), grade.convention, remarks]
 
 
 def error_row(nr: str, naam: str, message: str, lang: str = "nl") -> list[str]:
@@ -155,7 +155,7 @@ def markdown(grade, lang: str = "nl") -> str:
     """The feedback for one student: score, every item, named mistakes, unreadable fields."""
     st = grade.student
     out = [f"# {label('title', lang, student=student_label(st))}", "",
-           f"**{label('score', lang, score=_points(grade.score), max=_points(grade.max))}**  ",
+           f"**{label('score', lang, score=points_text(grade.score), max=points_text(grade.max))}**  ",
            label("convention", lang, convention=CONVENTION_NAMES[grade.convention][lang]) + "  ",
            label("source", lang, source=grade.source), "",
            f"## {label('items', lang)}", "",
@@ -166,8 +166,8 @@ def markdown(grade, lang: str = "nl") -> str:
         show = r.verdict in ("wrong", "follow_through")
         given = _md_value(r.given, r.wrong_cells) if show else ""
         expected = _md_value(shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
-        out.append(f"| {r.item} | {verdict(r.verdict, lang)} | {_points(r.points)}/"
-                   f"{_points(r.weight)} | {given} | {expected} | "
+        out.append(f"| {r.item} | {verdict(r.verdict, lang)} | {points_text(r.points)}/"
+                   f"{points_text(r.weight)} | {given} | {expected} | "
                    f"{remark(r, grade.convention, lang)} |")
     out += ["", f"## {label('mistakes', lang)}", ""]
     if not grade.diagnoses:
@@ -220,8 +220,8 @@ def latex_body(grade, lang: str = "nl") -> list[str]:
     """The feedback's lines inside the document: score, the items' table, mistakes, problems."""
     st = grade.student
     lines = [rf"\section*{{{escape(label('title', lang, student=student_label(st)))}}}",
-             r"\textbf{" + escape(label("score", lang, score=_points(grade.score),
-                                        max=_points(grade.max))) + r"}\\",
+             r"\textbf{" + escape(label("score", lang, score=points_text(grade.score),
+                                        max=points_text(grade.max))) + r"}\\",
              escape(label("convention", lang,
                           convention=CONVENTION_NAMES[grade.convention][lang])) + r"\\",
              escape(label("source", lang, source=grade.source)),
@@ -240,7 +240,7 @@ def latex_body(grade, lang: str = "nl") -> list[str]:
             given = (given + r"\newline " if given else "") + r"\emph{" + escape(note) + "}"
         expected = tex_value(shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
         lines.append(rf"\texttt{{{escape(r.item)}}} & {escape(verdict(r.verdict, lang))} & "
-                     rf"{_points(r.points)}/{_points(r.weight)} & {given} & {expected} \\")
+                     rf"{points_text(r.points)}/{points_text(r.weight)} & {given} & {expected} \\")
     lines += [r"\bottomrule", r"\end{longtable}}",
               rf"\subsection*{{{escape(label('mistakes', lang))}}}"]
     if not grade.diagnoses:

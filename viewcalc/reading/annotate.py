@@ -83,7 +83,7 @@ def _note(number: int, reading, result, grade, lang: str) -> tuple[str, int]:
                 1 + len(why) // NOTE_CHARS)
     head = (rf"\textbf{{{number}~\texttt{{{escape(reading.item)}}}}} "
             rf"{escape(verdict(result.verdict, lang))} "
-            rf"({report._points(result.points)}/{report._points(result.weight)})")
+            rf"({report.points_text(result.points)}/{report.points_text(result.weight)})")
     lines, height = [head], 1
     if result.verdict == "wrong":
         expected = report.shown_expected(result)

@@ -115,14 +115,6 @@ def _run(cmd: list[str], what: str, timeout: float = PAGE_TIMEOUT) -> subprocess
     return done
 
 
-def tesseract_available() -> bool:
-    try:
-        _run(["tesseract", "--version"], "tesseract", timeout=10)
-    except (OcrMissing, OcrError):
-        return False
-    return True
-
-
 # ---------------------------------------------------------------- hOCR → characters
 @dataclass(frozen=True)
 class _Char:
