@@ -319,6 +319,23 @@ def _vertical_strokes(ink: np.ndarray, min_run: int) -> list[tuple[int, int, int
             for col, top, bottom in zip(starts[0], starts[1], ends[1]) if bottom - top >= min_run]
 
 
+def _component(mask: np.ndarray, seed: tuple[int, int]) -> np.ndarray:
+    """The 8-connected piece of ``mask`` holding ``seed`` (grown a pixel at a time; a
+    bracket's window is small, and PIL's flood fill is Python)."""
+    piece = np.zeros_like(mask)
+    piece[seed] = mask[seed]
+    while True:
+        grown = piece.copy()
+        grown[1:] |= piece[:-1]
+        grown[:-1] |= piece[1:]
+        grown[:, 1:] |= grown[:, :-1]
+        grown[:, :-1] |= grown[:, 1:]
+        grown &= mask
+        if np.array_equal(grown, piece):
+            return piece
+        piece = grown
+
+
 def lift_brackets(img: Image.Image, dpi: float) -> tuple[np.ndarray, list[tuple]]:
     """The page without its tall brackets, and each bracket: (side, x0, top, x1, bottom) in px.
 
@@ -328,26 +345,22 @@ def lift_brackets(img: Image.Image, dpi: float) -> tuple[np.ndarray, list[tuple]
     as wide as it is tall, is painted white (with its blurred halo); its side
     is ``[`` when the stroke is in its left half (an opening bracket), else ``]``.
     """
-    from PIL import ImageDraw
-
     grey = np.asarray(img)
     min_run = int(BRACKET_MIN_INCH * dpi)
     # a hairline is light grey in a blurred scan; the piece is filled on darker ink (its halo
     # would join it to the entries beside it) and its halo painted over by growing it
     runs = _vertical_strokes(grey < 192, min_run)
-    binary = Image.fromarray(np.where(grey < 160, 0, 255).astype(np.uint8))
+    dark = grey < 160
     cleaned, seen, found = grey.copy(), np.zeros(grey.shape, bool), []
     for col, top, bottom in runs:
-        mid = (top + bottom) // 2
-        if seen[mid, col]:
+        mid = top + int(np.argmin(grey[top:bottom, col]))  # the stroke's darkest pixel
+        if seen[mid, col] or not dark[mid, col]:
             continue
         x0, x1 = max(0, col - min_run), min(grey.shape[1], col + min_run)
         reach = min_run  # grown while the piece runs out of the window at the top or bottom
         for _ in range(5):
             y0, y1 = max(0, top - reach), min(grey.shape[0], bottom + reach)
-            window = binary.crop((x0, y0, x1, y1))
-            ImageDraw.floodfill(window, (col - x0, mid - y0), 128)
-            piece = np.asarray(window) == 128
+            piece = _component(dark[y0:y1, x0:x1], (mid - y0, col - x0))
             rows, cols = np.nonzero(piece.any(axis=1))[0], np.nonzero(piece.any(axis=0))[0]
             if (rows[0] > 0 or y0 == 0) and (rows[-1] < piece.shape[0] - 1
                                               or y1 == grey.shape[0]):
