@@ -127,6 +127,14 @@ def test_glued_matrix_entries_are_split_at_column_gaps():
              ("0", 200, 218, 99), (".", 220, 226, 95), ("2", 230, 248, 99), ("5", 252, 270, 99)]
     words, sure = ocr.words_from_hocr(_hocr(chars), page=2, scale=0.24)
     assert [w.text for w in words] == ["1", "0", "0", "0.25"]
+    # a typewriter font: the narrow decimal point alone in a wide cell, gaps of 18 px round it
+    mono = [("2", 0, 18, 99), ("4", 24, 42, 99), (".", 60, 66, 99), ("3", 84, 102, 99)]
+    assert [w.text for w in ocr.words_from_hocr(_hocr(mono), 0, 1)[0]] == ["24.3"]
+    two = _hocr(mono[:2]).replace("</span></span></body>", "</span><span class='ocrx_word' "
+                                  "title='bbox 0 0 1 1'>" + _hocr(mono[2:]).split(
+                                      "x_wconf 90'>")[1].split("</span></span>")[0]
+                                  + "</span></span></body>")
+    assert [w.text for w in ocr.words_from_hocr(two, 0, 1)[0]] == ["24.3"]  # two words joined
     assert words[3].confidence == pytest.approx(0.95)  # the least sure character
     assert words[1].box == Box(2, 48 * 0.24, 100 * 0.24, 66 * 0.24, 130 * 0.24)
     assert sure == 1.0  # every word sure (≥ 90 %)

@@ -67,6 +67,8 @@ PAPER = 200
 MAX_SKEW = 5.0
 #: A gap between two characters wider than this × the line's character height splits a word.
 SPLIT_GAP = 0.55
+#: A label word read below this confidence does not name an item (tesseract's clean words: 96–100 %).
+LABEL_CONFIDENCE = 0.95
 #: A number read below this confidence is "not read", never a value (see the README's figures).
 MIN_CONFIDENCE = 0.80
 #: A page with fewer sure words (≥ 90 %) than this share is read turned 180° as well.
@@ -186,13 +188,22 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
     for w in words:
         part = [w[0]] if w else []
         for prev, c in zip(w, w[1:]):
-            if c.x0 - prev.x1 > SPLIT_GAP * height:
+            # a decimal mark binds both sides: a typewriter font's 246.3571 has wide gaps
+            if c.x0 - prev.x1 > SPLIT_GAP * height and not {prev.text, c.text} & {".", ","}:
                 out.append(part)
                 part = []
             part.append(c)
         if part:
             out.append(part)
-    return out
+    joined = out[:1]
+    for part in out[1:]:  # tesseract's own words 246 and .3571: one number
+        last = joined[-1][-1]
+        if last.text[-1:].isdigit() and part[0].text in (".", ",") and len(part) > 1 \
+                and part[0].x0 - last.x1 < height:
+            joined[-1] = joined[-1] + part
+        else:
+            joined.append(part)
+    return joined
 
 
 #: Tesseract reads the long minus of printed maths as a dash; before a digit it is a minus.
@@ -469,6 +480,33 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     return out
 
 
+def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
+    """Confidence 0 for a number with ink beside it that no word accounts for.
+
+    Tesseract now and then reads ``246.3571`` as ``246`` and drops the rest:
+    a sure, wrong number.  Ink within a character height right of a number (half
+    one left of it), from its middle down to its baseline, outside every word's
+    box, makes it doubtful.
+    """
+    ink = np.asarray(img) < 128
+    covered = np.zeros_like(ink)
+    for w in words:
+        covered[max(0, int(w.box.top / scale) - 2):int(w.box.bottom / scale) + 3,
+                max(0, int(w.box.x0 / scale) - 2):int(w.box.x1 / scale) + 3] = True
+    free = ink & ~covered
+    out = []
+    for w in words:
+        if w.confidence > 0 and any(c.isdigit() for c in w.text):
+            top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
+            x0, x1, h = int(w.box.x0 / scale), int(w.box.x1 / scale), bottom - top
+            rows = slice(top + h // 5, bottom + 1)  # down to the baseline: a decimal point
+            beside = free[rows, x1:x1 + h].sum() + free[rows, max(0, x0 - h // 2):x0].sum()
+            if beside >= max(4, h // 3):
+                w = Word(w.box, w.text, 0.0, w.source)
+        out.append(w)
+    return out
+
+
 def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page:
     """One page image (any mode, ``dpi`` its resolution) → a :class:`Page` of OCR words.
 
@@ -499,6 +537,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
         words += _margin_words(img, words, Path(work), number, scale, what)
+        words = doubt_unread_ink(words, img, scale)
         words = second_opinion(img, words, Path(work), scale, what)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
@@ -593,22 +632,28 @@ def ocr_image(path) -> list[Page]:
 
 
 # ---------------------------------------------------------------- trusting what was read
+def _inside(word: Word, box: Box) -> bool:
+    cx, cy = (word.box.x0 + word.box.x1) / 2, (word.box.top + word.box.bottom) / 2
+    return word.page == box.page and box.x0 <= cx <= box.x1 and box.top <= cy <= box.bottom
+
+
 def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE) -> ReportReading:
     """``reading`` with every item that rests on a doubtful OCR word made "not read".
 
     An item is withheld (moved to ``unplaced``, with the reason) when one of
     its words, or any word whose centre lies inside its box — a digit the
     layout left out because it could not be parsed — has a confidence below
-    ``threshold``: a missed item costs the teacher a look, a misread one a
-    wrong grade.  Readings from a text layer (confidence 1) are untouched.
+    ``threshold``, or a word of its label one below :data:`LABEL_CONFIDENCE`
+    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item): a missed item
+    costs the teacher a look, a misread one a wrong grade.  Readings from a text layer (confidence 1) are untouched.
     """
-    doubtful = [w for p in reading.pages if p.ocr for w in p.words if w.confidence < threshold]
+    ocr_words = [w for p in reading.pages if p.ocr for w in p.words]
     kept, withheld = [], []
     for r in reading.readings:
         weak = [w for w in r.words if w.confidence < threshold] + [
-            w for w in doubtful if w.page == r.box.page
-            and r.box.x0 <= (w.box.x0 + w.box.x1) / 2 <= r.box.x1
-            and r.box.top <= (w.box.top + w.box.bottom) / 2 <= r.box.bottom]
+            w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
+            w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
+            and w.confidence < LABEL_CONFIDENCE]
         if weak:
             shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
             withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
