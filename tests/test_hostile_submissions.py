@@ -160,8 +160,9 @@ def test_report_that_is_a_link_or_a_fifo_is_refused_at_once(tmp_path):
     form = tmp_path / "ok.yaml"
     form.write_text("student: 1\nclosest: P1\n", encoding="utf-8")
     start = time.monotonic()
-    done = subprocess.run([sys.executable, "-m", "viewcalc.cli", "grade", str(tmp_path / "link.pdf"),
-                           str(tmp_path / "fifo.pdf"), str(form), "--format", "json"],
+    done = subprocess.run([sys.executable, "-m", "viewcalc.cli", "grade",
+                           str(tmp_path / "link.pdf"), str(tmp_path / "fifo.pdf"), str(form),
+                           "--format", "json"],
                           capture_output=True, text=True, timeout=60)
     assert time.monotonic() - start < 30
     assert done.returncode == 2

@@ -4,7 +4,8 @@
 read, an unknown student or an unexpected failure becomes an :class:`Outcome`
 with an ``error`` (its class-CSV row says why) and the others go on.
 :func:`write_outputs` writes per graded submission ``<stem>.md``, ``<stem>.json``
-and (optionally) ``<stem>.pdf``, and ``klas.csv`` for the gradebook; every file
+and (optionally) ``<stem>.pdf`` — plus ``<stem>.nagekeken.pdf``, the marked
+copy, for a report read from a PDF or scan — and ``klas.csv`` for the gradebook; every file
 is written to a temporary file beside it and moved into place, so a reader
 never sees half a file.  Submission files are only ever read.
 """
@@ -13,8 +14,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
-import tempfile
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -72,6 +71,7 @@ class Outcome:
     error: str | None = None
     nr: str = ""
     naam: str = ""
+    reading: object = None  # the ReportReading of a PDF or scan, for the marked copy
 
 
 def _resolve(sub, table, lang: str):
@@ -94,10 +94,11 @@ def _resolve(sub, table, lang: str):
 
 
 def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weights | None = None,
-                lang: str = "nl", copies_from: tuple = ()) -> list[Outcome]:
-    """Every submission in ``paths`` (forms and class sheets) graded against ``table``, and
-    checked for numbers of another row of it or of the tables ``copies_from``
-    (:mod:`.copies`)."""
+                lang: str = "nl", copies_from: tuple = (), piles=()) -> list[Outcome]:
+    """Every submission in ``paths`` (forms, class sheets, reports) and every student's
+    report in the scanned ``piles`` graded against ``table``, checked for numbers of another
+    row of it or of the tables ``copies_from`` (:mod:`.copies`), and a student graded twice
+    flagged.  Raises ``viewcalc.reading.ocr.OcrMissing`` without tesseract (exit 3)."""
     if weights is None:
         weights = Weights()
     copies = CopyCheck([(s, "") for s in table.students]
@@ -110,25 +111,31 @@ def grade_files(paths, table, tol: Tolerance = DEFAULT_TOLERANCE, weights: Weigh
         except SubmissionError as exc:
             outcomes.append(Outcome(str(path), error=str(exc)))
             continue
-        for sub in subs:
-            try:
-                student, problems = _resolve(sub, table, lang)
-                result = grade(sub, student, tol, weights, copies.answers_of(student))
-                if problems != sub.problems:
-                    result = replace(result, problems=problems)
-                copied = copies.check(sub.values, student)
-                if copied:
-                    result = replace(result, diagnoses=result.diagnoses + (copied,))
-                outcomes.append(Outcome(sub.source, grade=result, nr=str(student.nr),
-                                        naam=student.naam))
-            except SubmissionError as exc:
-                outcomes.append(Outcome(sub.source, error=str(exc), nr=sub.student or "",
-                                        naam=sub.naam or ""))
-            except Exception as exc:  # one student's odd data never stops the class
-                outcomes.append(Outcome(sub.source, nr=sub.student or "", naam=sub.naam or "",
-                                        error=f"{sub.source}: interne fout (internal error): "
-                                              f"{type(exc).__name__}: {exc}"))
+        outcomes += [grade_one(sub, table, tol, weights, lang, copies) for sub in subs]
+    for pile in piles:
+        outcomes += _grade_pile(Path(pile), table, tol, weights, lang, copies)
     return _flag_duplicates(outcomes, lang)
+
+
+def grade_one(sub, table, tol: Tolerance, weights: Weights, lang: str, copies) -> Outcome:
+    """One submission graded and checked for copied numbers (a :class:`CopyCheck`), or the
+    error that stopped it (never raises)."""
+    try:
+        student, problems = _resolve(sub, table, lang)
+        result = grade(sub, student, tol, weights, copies.answers_of(student))
+        if problems != sub.problems:
+            result = replace(result, problems=problems)
+        copied = copies.check(sub.values, student)
+        if copied:
+            result = replace(result, diagnoses=result.diagnoses + (copied,))
+        return Outcome(sub.source, grade=result, nr=str(student.nr), naam=student.naam,
+                       reading=sub.reading)
+    except SubmissionError as exc:
+        return Outcome(sub.source, error=str(exc), nr=sub.student or "", naam=sub.naam or "")
+    except Exception as exc:  # one student's odd data never stops the class
+        return Outcome(sub.source, nr=sub.student or "", naam=sub.naam or "",
+                       error=f"{sub.source}: interne fout (internal error): "
+                             f"{type(exc).__name__}: {exc}")
 
 
 def _flag_duplicates(outcomes: list[Outcome], lang: str) -> list[Outcome]:
@@ -147,6 +154,40 @@ def _flag_duplicates(outcomes: list[Outcome], lang: str) -> list[Outcome]:
                                          problems=o.grade.problems + (note,)))
         out.append(o)
     return out
+
+
+def _pages_text(numbers) -> str:
+    return ", ".join(str(n + 1) for n in numbers)
+
+
+def _grade_pile(path, table, tol: Tolerance, weights: Weights, lang: str,
+                copies) -> list[Outcome]:
+    """A pile of scanned reports (one PDF) split per student (:mod:`viewcalc.reading.pile`),
+    each student's pages read and graded; every page not attributed is an error outcome.
+
+    Raises ``viewcalc.reading.ocr.OcrMissing`` without tesseract (the CLI: exit 3).
+    """
+    from ..reading import read_pages, read_report
+    from ..reading.ocr import OcrError, withhold_doubtful
+    from ..reading.pdf_layer import PdfError
+    from ..reading.pile import split_pile
+
+    try:
+        pages = read_report(path).pages
+    except (OcrError, PdfError) as exc:
+        return [Outcome(str(path), error=str(exc))]
+    split = split_pile(pages, table)
+    outcomes = []
+    for report_pages in split.reports:
+        source = f"{path}, pagina's (pages) {_pages_text(report_pages.pages)}"
+        reading = withhold_doubtful(read_pages(str(path), [pages[n] for n in report_pages.pages]))
+        sub = replace(from_reading(reading, str(report_pages.student.nr)), source=source)
+        outcomes.append(grade_one(sub, table, tol, weights, lang, copies))
+    for n, reason in split.unattributed:
+        outcomes.append(Outcome(f"{path}, pagina (page) {n + 1}",
+                                error=f"{path}, pagina (page) {n + 1}: aan geen student "
+                                      f"toegewezen (attributed to no student): {reason}"))
+    return outcomes
 
 
 # ---------------------------------------------------------------- writing
@@ -194,9 +235,14 @@ def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -
         files.write_atomic(out_dir / f"{stem}.json", (data + "\n").encode("utf-8"))
         if pdf:
             jobs.append((report.latex(o.grade, lang), out_dir / f"{stem}.pdf"))
+        if pdf and o.reading is not None:
+            from ..reading.annotate import annotated_document
+
+            tex, inputs = annotated_document(o.reading, o.grade, lang)
+            jobs.append((tex, out_dir / f"{stem}.nagekeken.pdf", inputs))
     files.write_atomic(out_dir / CLASS_CSV, class_csv(outcomes, lang).encode("utf-8"))
     if not jobs:
         return []
     results = latex.compile_all(jobs)
     return [f"{target.name}: LaTeX: " + " | ".join(result.log_lines[:8])
-            for (_, target), result in zip(jobs, results) if not result.ok]
+            for (_, target, *_), result in zip(jobs, results) if not result.ok]

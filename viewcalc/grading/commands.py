@@ -2,8 +2,9 @@
 
 Exit codes (as :mod:`viewcalc.cli`): 0 everything done; 2 bad input (a
 submission that could not be graded, a bad weights file, a PDF that cannot be
-read, a report naming no student) — the other submissions are still graded and
-written; 3 pdflatex missing, or tesseract missing for a scanned page.
+read, a report naming no student, a page of a pile attributed to no student) —
+the other submissions are still graded and written; 3 pdflatex missing, or
+tesseract missing for a scanned page.
 """
 from __future__ import annotations
 
@@ -61,13 +62,15 @@ def _draft(path: Path, students, args) -> int:
     The student is the one chosen (``--student``) or, among the chosen, the one
     the report names.
     """
+    from ..reading.ocr import OcrMissing
+
     table = Table(str(path), tuple(students))
     try:
         sub = batch.read_report_submission(path, table,
                                            students[0] if len(students) == 1 else None)
     except SubmissionError as exc:
         return _fail(str(exc))
-    except _ocr_missing() as exc:
+    except OcrMissing as exc:
         print(f"viewcalc: {visible(exc)}", file=sys.stderr)
         return 3
     reading = sub.reading
@@ -81,15 +84,6 @@ def _draft(path: Path, students, args) -> int:
     print(label("not_found", args.lang, items=", ".join(missing)) if missing
           else label("all_found", args.lang), file=sys.stderr)
     return _emit(form_text(student, args.lang, found, missing, where, unplaced), args.out)
-
-
-def _ocr_missing():
-    """The OCR's 'tesseract missing' error type (exit 3), or a type nothing raises."""
-    try:
-        from ..reading.ocr import OcrMissing
-    except ImportError:  # no OCR module: typed PDFs only
-        return ()
-    return OcrMissing
 
 
 def _emit(text: str, out: str | None) -> int:
@@ -111,11 +105,15 @@ def run_grade(args, table) -> int:
     except GradebookError as exc:
         return _fail(str(exc))
     tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
+    if not args.submissions and not args.scan:
+        return _fail("geef inzendingen of --scan STAPEL.pdf (give submissions or --scan)")
     copies_from = tuple(read_table(p) for p in args.copies_from)
+    from ..reading.ocr import OcrMissing  # here: typed forms never load the OCR's imports
+
     try:
         outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang,
-                                     copies_from)
-    except _ocr_missing() as exc:
+                                     copies_from, piles=[Path(p) for p in args.scan])
+    except OcrMissing as exc:
         print(f"viewcalc: {visible(exc)}", file=sys.stderr)
         return 3
     for o in outcomes:

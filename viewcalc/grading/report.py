@@ -28,7 +28,7 @@ def _num(v) -> str:
     return exact.decimal(float(v))
 
 
-def _points(x: float) -> str:
+def points_text(x: float) -> str:
     return f"{x:g}"
 
 
@@ -43,7 +43,7 @@ def _plain(value):
     return value
 
 
-def _shown_expected(r):
+def shown_expected(r):
     """The expected value in the given's shape (3×3 NC_DC, a 3-vector) when one was given."""
     if r.given is not None:
         part = shaped_expected(r.item, r.given, r.expected)
@@ -92,7 +92,7 @@ def grade_dict(grade, lang: str = "nl") -> dict:
     items = []
     for r in grade.items:
         entry = {"item": r.item, "verdict": r.verdict,
-                 "expected": _plain(_shown_expected(r)), "given": _plain(r.given),
+                 "expected": _plain(shown_expected(r)), "given": _plain(r.given),
                  "weight": r.weight, "points": r.points}
         if r.convention not in (None, grade.convention):
             entry["convention"] = r.convention
@@ -128,8 +128,9 @@ def class_row(grade, lang: str = "nl") -> list[str]:
     """``nr, naam, score, max``, the points per item, the convention, the problems and the
     copied-numbers flag."""
     remarks = "; ".join(f"{p.field}: {p.message}" for p in grade.problems)
-    return [str(grade.student.nr), grade.student.naam, _points(grade.score), _points(grade.max),
-            *(_points(r.points) for r in grade.items), grade.convention, remarks,
+    return [str(grade.student.nr), grade.student.naam, points_text(grade.score),
+            points_text(grade.max),
+            *(points_text(r.points) for r in grade.items), grade.convention, remarks,
             copied_text(grade, lang)]
 
 
@@ -153,7 +154,7 @@ def _md_value(value, cells=None) -> str:
                            for row, mrow in zip(value, marks)) + "]"
 
 
-def _remark(r, chosen: str, lang: str) -> str:
+def remark(r, chosen: str, lang: str) -> str:
     parts = []
     if r.convention not in (None, chosen):
         parts.append(f"{label('convention_of', lang)} {r.convention}")
@@ -182,7 +183,8 @@ def markdown(grade, lang: str = "nl") -> str:
     """
     st = grade.student
     out = [f"# {label('title', lang, student=md(student_label(st)))}", "",
-           f"**{label('score', lang, score=_points(grade.score), max=_points(grade.max))}**  ",
+           f"**{label('score', lang, score=points_text(grade.score), max=points_text(grade.max))}"
+           "**  ",
            label("convention", lang, convention=CONVENTION_NAMES[grade.convention][lang]) + "  ",
            label("source", lang, source=md(grade.source)), "",
            f"## {label('items', lang)}", "",
@@ -192,10 +194,10 @@ def markdown(grade, lang: str = "nl") -> str:
     for r in grade.items:
         show = r.verdict in ("wrong", "follow_through")
         given = _md_value(r.given, r.wrong_cells) if show else ""
-        expected = _md_value(_shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
-        out.append(f"| {r.item} | {verdict(r.verdict, lang)} | {_points(r.points)}/"
-                   f"{_points(r.weight)} | {given} | {expected} | "
-                   f"{md(_remark(r, grade.convention, lang))} |")
+        expected = _md_value(shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
+        out.append(f"| {r.item} | {verdict(r.verdict, lang)} | {points_text(r.points)}/"
+                   f"{points_text(r.weight)} | {given} | {expected} | "
+                   f"{md(remark(r, grade.convention, lang))} |")
     out += ["", f"## {label('mistakes', lang)}", ""]
     if not grade.diagnoses:
         out.append(label("no_mistakes", lang))
@@ -210,7 +212,7 @@ def markdown(grade, lang: str = "nl") -> str:
 
 
 # ---------------------------------------------------------------- LaTeX
-def _tex_value(value, cells=None) -> str:
+def tex_value(value, cells=None) -> str:
     if value is None:
         return "---"
     if isinstance(value, str):
@@ -223,14 +225,24 @@ def _tex_value(value, cells=None) -> str:
     return r"$\begin{bmatrix}" + r" \\ ".join(rows) + r"\end{bmatrix}$"
 
 
+def latex_preamble(lang: str = "nl") -> list[str]:
+    """The feedback document's lines up to ``\\begin{document}`` (exclusive): the common
+    preamble of every viewcalc document (:func:`viewcalc.latex.preamble`) and the margins."""
+    return [preamble(lang), r"\geometry{margin=18mm}"]
+
+
 def latex(grade, lang: str = "nl") -> str:
-    """A LaTeX document of the feedback (same content as :func:`markdown`), on the
-common preamble of every viewcalc document (:func:`viewcalc.latex.preamble`)."""
+    """A LaTeX document of the feedback (same content as :func:`markdown`)."""
+    return "\n".join(latex_preamble(lang) + [r"\begin{document}"] + latex_body(grade, lang)
+                     + [r"\end{document}"]) + "\n"
+
+
+def latex_body(grade, lang: str = "nl") -> list[str]:
+    """The feedback's lines inside the document: score, the items' table, mistakes, problems."""
     st = grade.student
-    lines = [preamble(lang), r"\geometry{margin=18mm}", r"\begin{document}",
-             rf"\section*{{{escape(label('title', lang, student=student_label(st)))}}}",
-             r"\textbf{" + escape(label("score", lang, score=_points(grade.score),
-                                        max=_points(grade.max))) + r"}\\",
+    lines = [rf"\section*{{{escape(label('title', lang, student=student_label(st)))}}}",
+             r"\textbf{" + escape(label("score", lang, score=points_text(grade.score),
+                                        max=points_text(grade.max))) + r"}\\",
              escape(label("convention", lang,
                           convention=CONVENTION_NAMES[grade.convention][lang])) + r"\\",
              escape(label("source", lang, source=grade.source)),
@@ -243,13 +255,13 @@ common preamble of every viewcalc document (:func:`viewcalc.latex.preamble`)."""
              r"\endhead"]
     for r in grade.items:
         show = r.verdict in ("wrong", "follow_through")
-        given = _tex_value(r.given, r.wrong_cells) if show else ""
-        remark = _remark(r, grade.convention, lang)
-        if remark:
-            given = (given + r"\newline " if given else "") + r"\emph{" + escape(remark) + "}"
-        expected = _tex_value(_shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
+        given = tex_value(r.given, r.wrong_cells) if show else ""
+        note = remark(r, grade.convention, lang)
+        if note:
+            given = (given + r"\newline " if given else "") + r"\emph{" + escape(note) + "}"
+        expected = tex_value(shown_expected(r)) if r.verdict in ("wrong", "missing") else ""
         lines.append(rf"\texttt{{{escape(r.item)}}} & {escape(verdict(r.verdict, lang))} & "
-                     rf"{_points(r.points)}/{_points(r.weight)} & {given} & {expected} \\")
+                     rf"{points_text(r.points)}/{points_text(r.weight)} & {given} & {expected} \\")
     lines += [r"\bottomrule", r"\end{longtable}}",
               rf"\subsection*{{{escape(label('mistakes', lang))}}}"]
     if not grade.diagnoses:
@@ -266,5 +278,4 @@ common preamble of every viewcalc document (:func:`viewcalc.latex.preamble`)."""
         lines += [rf"\item \texttt{{{escape(p.field)}}}: {escape(p.message)}"
                   for p in grade.problems]
         lines.append(r"\end{itemize}")
-    lines.append(r"\end{document}")
-    return "\n".join(lines) + "\n"
+    return lines

@@ -30,6 +30,8 @@ HELP = {
     "column": "kolom van de cijferlijst, bv. 'Deel 1' / gradebook column, e.g. 'Deel 1'",
     "gradebook_out": "het in te laden bestand (nooit de export zelf) / the file to upload "
                      "(never the export itself)",
+    "scan": "een stapel ingescande verslagen (één PDF), per student gesplitst op naam of nr "
+            "(herhaalbaar) / a pile of scanned reports, split per student (repeatable)",
 }
 
 VERDICTS = {

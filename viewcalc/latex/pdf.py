@@ -7,6 +7,7 @@ grader's feedback); :func:`compile_all` runs many at once and stops at the first
 from __future__ import annotations
 
 import os
+import shutil
 import sys
 import threading
 from concurrent.futures import ThreadPoolExecutor, as_completed
@@ -27,7 +28,8 @@ def _say_plain(reason: str) -> None:
 
 
 def compile_pdf(tex: str, target: Path, workdir: Path | None = None,
-                timeout: float = runner.TIMEOUT, ready=None) -> runner.LatexResult:
+                timeout: float = runner.TIMEOUT, ready=None,
+                inputs: dict | None = None) -> runner.LatexResult:
     """``tex`` typeset into ``target`` (moved there atomically); ``result.pdf`` is ``target``.
 
     ``workdir``: the fresh directory pdflatex runs in, holding the files the document
@@ -35,11 +37,18 @@ def compile_pdf(tex: str, target: Path, workdir: Path | None = None,
     with the preamble's :data:`~.formats.MARKER` line starts from its format.  Raises
     :class:`~.runner.LatexMissing`; a document that fails has its log lines in the result.
     ``ready``: called before the PDF is published; it raises when the run cannot be whole.
+    ``inputs``: name → file, copied into the working directory first (a report the
+    document includes); one that cannot be read fails the document.
     """
     target = Path(target)
     if workdir is None:
         with workdirs.fresh("latex") as work:
-            return compile_pdf(tex, target, Path(work), timeout, ready)
+            return compile_pdf(tex, target, Path(work), timeout, ready, inputs)
+    for name, source in (inputs or {}).items():
+        try:
+            shutil.copyfile(source, Path(workdir) / name)
+        except OSError as exc:  # a report gone since it was read: this document fails
+            return runner.LatexResult(None, (f"{source}: {exc.strerror or exc}",), (), 0.0)
     parts = formats.split(tex)
     fmt = None
     if parts is not None:
@@ -59,13 +68,14 @@ def compile_pdf(tex: str, target: Path, workdir: Path | None = None,
 
 
 def compile_all(documents, jobs: int | None = None) -> list[runner.LatexResult]:
-    """:func:`compile_pdf` for each ``(tex, target)``, ``jobs`` at a time (default: the
-    cores); the results in order.  The first :class:`~.runner.LatexMissing` cancels the
+    """:func:`compile_pdf` for each ``(tex, target)`` or ``(tex, target, inputs)``, ``jobs``
+    at a time (default: the cores); the results in order.  The first :class:`~.runner.LatexMissing` cancels the
     rest and is raised."""
     documents = list(documents)
     with ThreadPoolExecutor(max_workers=jobs or os.cpu_count() or 1) as pool:
-        futures = {pool.submit(compile_pdf, tex, target): i
-                   for i, (tex, target) in enumerate(documents)}
+        futures = {pool.submit(compile_pdf, doc[0], doc[1],
+                               inputs=doc[2] if len(doc) > 2 else None): i
+                   for i, doc in enumerate(documents)}
         results = [None] * len(documents)
         try:
             for future in as_completed(futures):

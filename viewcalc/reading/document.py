@@ -4,14 +4,15 @@
 reads goes through the same pure layers whichever the source
 (:func:`~.place.read_pages`).  Pages without a text layer (a scan inside a
 PDF, a photo as JPEG/PNG) go to :mod:`.ocr` (tesseract), imported only when
-such a page exists, so typed PDFs never need tesseract.
+such a page exists, so typed PDFs never need tesseract; an item read from OCR'd
+words that tesseract was unsure of is withheld (``ocr.withhold_doubtful``).
 """
 from __future__ import annotations
 
 from pathlib import Path
 
 from .model import ReportReading
-from .pdf_layer import PdfError, read_pdf
+from .pdf_layer import read_pdf
 from .place import read_pages
 
 IMAGE_SUFFIXES = (".jpg", ".jpeg", ".png", ".tif", ".tiff")
@@ -26,20 +27,13 @@ def read_report(path) -> ReportReading:
     """
     path = Path(path)
     if path.suffix.lower() in IMAGE_SUFFIXES:
-        return read_pages(str(path), _ocr(path).ocr_image(path))
+        from .ocr import ocr_image, withhold_doubtful
+        return withhold_doubtful(read_pages(str(path), ocr_image(path)))
     text = read_pdf(path)
     pages = list(text.pages)
-    if text.blank:
-        for page in _ocr(path).ocr_pdf_pages(path, list(text.blank)):
-            pages[page.number] = page
-    return read_pages(str(path), pages)
-
-
-def _ocr(path: Path):
-    """The OCR module, or a clear refusal where it is not part of this installation."""
-    try:
-        from . import ocr
-    except ImportError as exc:
-        raise PdfError(f"{path}: pagina's zonder tekstlaag en geen OCR in deze installatie "
-                       "(pages without a text layer, and no OCR here)") from exc
-    return ocr
+    if not text.blank:
+        return read_pages(str(path), pages)
+    from .ocr import ocr_pdf_pages, withhold_doubtful
+    for page in ocr_pdf_pages(path, list(text.blank)):
+        pages[page.number] = page
+    return withhold_doubtful(read_pages(str(path), pages))

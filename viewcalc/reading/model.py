@@ -60,6 +60,9 @@ class Page:
 
     ``rules`` are the page's thin lines and rectangles (fraction bars, table
     rules) when the source knows them (a text layer; not OCR).
+    ``rotation``: degrees (counter-clockwise, about the page's centre) an OCR'd
+    page image was turned to read it upright and level (180 for a page scanned
+    upside down, plus its skew); the words' boxes are in that turned page.
     """
 
     number: int
@@ -68,6 +71,7 @@ class Page:
     words: tuple[Word, ...]
     ocr: bool = False
     rules: tuple[Box, ...] = ()
+    rotation: float = 0.0
 
 
 #: What a reading holds, per item kind (as :mod:`viewcalc.grading.submission` parses it):

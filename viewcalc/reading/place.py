@@ -381,7 +381,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
                    "(below it numbers glued together, no single split)"
         if s.kind == "grid" and s.shape[0] == s.shape[1] and n in it.MATRIX_SIZES[m.item]:
             out.append(_Candidate(m.item, s.rows, s.box, label_box, evidence, words))
-        elif last and s.shape[0] < s.shape[1] and (s.kind == "grid" or s.tokens[0].text.lstrip(
+        elif last and s.shape[0] < s.shape[1] and (s.kind == "grid" or s.tokens[0].text.removeprefix(
                 "array(").startswith("[")):  # numpy's first row "[[0.4, 0., 0., 0.],"
             return s, m, tokens, where, why  # perhaps continued on the next page
         else:

@@ -1,0 +1,665 @@
+"""OCR for pages without a text layer: scanned PDF pages and photos (JPEG/PNG) → :class:`Page` s.
+
+Tesseract 5 (Debian ``tesseract-ocr``, ``-nld``, ``-eng``) runs as a subprocess
+on one page image at a time and returns hOCR with **character** boxes
+(``-c hocr_char_boxes=1``).  Characters, not tesseract's words, are the unit
+because tesseract glues the entries of a matrix into one word (``1 0 0`` →
+``100``): a word is split again wherever the gap between two characters is
+wider than :data:`SPLIT_GAP` × the line's character height — the space between
+matrix columns, never the space inside a number.  Each word gets the lowest
+confidence of its characters (÷ 100), so one doubtful digit makes the whole
+number doubtful.
+
+Before tesseract:
+
+- the image is made grey and capped at :data:`MAX_PIXELS` (a photo of 48
+  megapixels is scaled down, never OCR'd whole), and brought to about
+  :data:`OCR_DPI` (tesseract reads best with characters some 30 px high);
+- skew is measured on a small copy (the angle in ±:data:`MAX_SKEW` degrees
+  whose horizontal ink profile is sharpest) and undone;
+- orientation: a page read upright has nearly every word sure (≥ 90 %);
+  when fewer than :data:`UPRIGHT_SURE` of them are, the page is read again
+  turned 180° and the reading with more sure words wins.  (Tesseract's OSD,
+  ``--psm 0``, costs 3 CPU-s a page here, more than the reading itself; a
+  copier's scan is portrait, so only upside down is looked for.)
+
+Tall brackets are lifted out of the page first (:func:`lift_brackets`) and
+handed on as words ``[``/``]``; what stands between a pair is read on its own
+as a block of rows (:func:`_matrix_words`), the page's text with the matrices
+whitened out, so a label ``T =`` beside a matrix is a line of its own.
+After the page pass, the top and bottom bands are read again
+(:func:`_margin_words`): the layout pass drops a lone page number.
+
+Coordinates: pixels of the straightened, scaled image → PDF points by the
+image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
+:class:`~viewcalc.reading.model.Word` from a scan is in the same unit as one
+from a text layer.  (A word's box is in the *straightened* page; with the
+skews a copier makes, under 2°, that is within 1.5 % of the page size of the
+scanned spot.)
+
+Every subprocess has a timeout (:data:`PAGE_TIMEOUT`); a missing tesseract or
+pdftoppm raises :class:`OcrMissing` (the CLI: exit 3, with the apt line), a
+page that cannot be rasterised or read raises :class:`OcrError` naming the
+file and page (exit 2).
+"""
+from __future__ import annotations
+
+import os
+import re
+import subprocess
+import tempfile
+from dataclasses import dataclass, replace
+from html.parser import HTMLParser
+from pathlib import Path
+
+import numpy as np
+from PIL import Image, ImageFilter, ImageOps
+
+from .model import Box, Page, ReportReading, Unplaced, Word
+
+#: Tesseract reads best at about this resolution; scans are resampled to it.
+OCR_DPI = 300
+#: No image is OCR'd bigger than this (an A4 page at 300 dpi is 8.7 million pixels).
+MAX_PIXELS = 12_000_000
+#: Grey levels above this are paper (a scan's background is 230–245, speckles darker).
+PAPER = 200
+#: Largest skew looked for, in degrees (a copier's is under 2°, a careless photo's more).
+MAX_SKEW = 5.0
+#: A gap between two characters wider than this × the line's character height splits a word.
+SPLIT_GAP = 0.55
+#: A label word read below this confidence does not name an item (tesseract's clean words: 96–100 %).
+LABEL_CONFIDENCE = 0.95
+#: A number read below this confidence is "not read", never a value (see the README's figures).
+MIN_CONFIDENCE = 0.80
+#: A page with fewer sure words (≥ 90 %) than this share is read turned 180° as well.
+UPRIGHT_SURE = 0.85
+#: Share of the page at the top and at the bottom read again for lone words (page numbers).
+MARGIN_BAND = 0.16  # as pile.NUMBER_BAND: where page numbers are printed
+#: A stroke of ink taller than this (inches) is a bracket or a bar: taller than any letter.
+BRACKET_MIN_INCH = 0.2
+#: Pixels between the pieces stacked into one image for one tesseract run.
+STACK_GAP = 36
+#: A digit's box wider than this × its height holds more than the digit (a swallowed minus).
+DIGIT_WIDTH = 0.9
+#: Seconds one tesseract or pdftoppm run may take before the page is given up.
+PAGE_TIMEOUT = 60.0
+#: Dpi assumed for a photo without a resolution: its width taken as an A4 page's.
+A4_WIDTH_INCH = 8.27
+LANGUAGES = "nld+eng"
+INSTALL_HINT = "apt-get install tesseract-ocr tesseract-ocr-nld"
+
+
+class OcrMissing(RuntimeError):
+    """tesseract (or pdftoppm) is not installed; ``str(e)`` carries the apt line."""
+
+
+class OcrError(ValueError):
+    """A page that could not be rasterised or OCR'd; ``str(e)`` names the file and page."""
+
+
+# ---------------------------------------------------------------- subprocesses
+def _run(cmd: list[str], what: str, timeout: float = PAGE_TIMEOUT) -> subprocess.CompletedProcess:
+    # one thread per tesseract: the pages of a pile run side by side instead (2 cores)
+    env = dict(os.environ, OMP_THREAD_LIMIT="1")
+    try:
+        done = subprocess.run(cmd, stdin=subprocess.DEVNULL, capture_output=True,
+                              timeout=timeout, env=env)
+    except FileNotFoundError as exc:
+        hint = INSTALL_HINT if cmd[0] == "tesseract" else "apt-get install poppler-utils"
+        raise OcrMissing(f"{cmd[0]} niet gevonden (not found); installeer (install): "
+                         f"{hint}") from exc
+    except subprocess.TimeoutExpired as exc:
+        raise OcrError(f"{what}: {cmd[0]} duurde langer dan {timeout:g} s "
+                       f"(took longer than {timeout:g} s)") from exc
+    if done.returncode != 0:
+        err = done.stderr.decode("utf-8", "replace").strip().splitlines()
+        raise OcrError(f"{what}: {cmd[0]} faalde (failed): {' | '.join(err[-3:])}")
+    return done
+
+
+# ---------------------------------------------------------------- hOCR → characters
+@dataclass(frozen=True)
+class _Char:
+    text: str
+    x0: int
+    top: int
+    x1: int
+    bottom: int
+    conf: float
+
+
+class _HocrChars(HTMLParser):
+    """Collects ``ocrx_cinfo`` characters grouped per ``ocrx_word`` and per ``ocr_line``."""
+
+    def __init__(self):
+        super().__init__()
+        self.lines: list[list[list[_Char]]] = []
+        self._stack: list[str] = []
+        self._char: dict | None = None
+
+    def handle_starttag(self, tag, attrs):
+        a = dict(attrs)
+        cls, title = a.get("class", ""), a.get("title", "")
+        self._stack.append(cls)
+        if cls in ("ocr_line", "ocr_caption", "ocr_header", "ocr_textfloat"):
+            self.lines.append([])
+        elif cls == "ocrx_word" and self.lines:
+            self.lines[-1].append([])
+        elif cls == "ocrx_cinfo" and self.lines and self.lines[-1]:
+            fields = dict(f.strip().split(" ", 1) for f in title.split(";") if " " in f.strip())
+            box = [int(v) for v in fields.get("x_bboxes", "0 0 0 0").split()]
+            self._char = {"box": box, "conf": float(fields.get("x_conf", 0)), "text": ""}
+
+    def handle_data(self, data):
+        if self._char is not None:
+            self._char["text"] += data
+
+    def handle_endtag(self, tag):
+        cls = self._stack.pop() if self._stack else ""
+        if cls == "ocrx_cinfo" and self._char is not None:
+            c = self._char
+            if c["text"].strip():
+                self.lines[-1][-1].append(_doubt_wide_digit(
+                    _Char(c["text"].strip(), *c["box"], c["conf"])))
+            self._char = None
+
+
+def _doubt_wide_digit(c: _Char) -> _Char:
+    """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height.
+
+    Tesseract now and then takes a thin minus sign into the next digit's box
+    and reads ``−4`` as ``4`` at 97 % confidence — a misread, the worst outcome.
+    A digit is narrower than it is tall in every font; a box this wide holds
+    more than the digit, so the number is doubtful.
+    """
+    if c.text.isdigit() and len(c.text) == 1 and c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
+        return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
+    return c
+
+
+def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
+    """Tesseract's words of one line split again at gaps wider than :data:`SPLIT_GAP` × height."""
+    chars = [c for w in words for c in w]
+    if not chars:
+        return []
+    heights = sorted(c.bottom - c.top for c in chars)
+    height = heights[len(heights) // 2]
+    out = []
+    for w in words:
+        part = [w[0]] if w else []
+        for prev, c in zip(w, w[1:]):
+            # a decimal mark binds both sides: a typewriter font's 246.3571 has wide gaps
+            if c.x0 - prev.x1 > SPLIT_GAP * height and not {prev.text, c.text} & {".", ","}:
+                out.append(part)
+                part = []
+            part.append(c)
+        if part:
+            out.append(part)
+    joined = out[:1]
+    for part in out[1:]:  # tesseract's own words 246 and .3571: one number
+        last = joined[-1][-1]
+        if last.text[-1:].isdigit() and part[0].text in (".", ",") and len(part) > 1 \
+                and part[0].x0 - last.x1 < height:
+            joined[-1] = joined[-1] + part
+        else:
+            joined.append(part)
+    return joined
+
+
+#: Tesseract reads the long minus of printed maths as a dash; before a digit it is a minus.
+_DASH_MINUS = re.compile(r"[\u2010-\u2015~](?=\d)")
+_PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
+
+
+def words_from_hocr(hocr: str, page: int, scale: float) -> tuple[list[Word], float]:
+    """The words of an hOCR text (``scale``: points per pixel) and the share of sure words.
+
+    The share (words at ≥ 90 % confidence) is what decides between a page and
+    the page turned 180° (:func:`ocr_page_image`).
+    """
+    parser = _HocrChars()
+    parser.feed(hocr)
+    words = []
+    for line in parser.lines:
+        for chars in _words_of_line(line):
+            text = _DASH_MINUS.sub("\u2212", "".join(c.text for c in chars))
+            box = Box(page, min(c.x0 for c in chars) * scale, min(c.top for c in chars) * scale,
+                      max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
+            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread
+            conf = 0.0 if _PLUS_SIGN.search(text) else min(c.conf for c in chars) / 100.0
+            words.append(Word(box, text, conf, "ocr"))
+    return words, (sum(w.confidence >= 0.9 for w in words) / len(words) if words else 0.0)
+
+
+# ---------------------------------------------------------------- the image
+def _skew_angle(img: Image.Image) -> float:
+    """The rotation (degrees, counter-clockwise) that makes the text lines horizontal.
+
+    On a copy some 800 px wide: the angle in ±:data:`MAX_SKEW` (steps of 0.1°
+    near the best of a 0.5° sweep) whose rows of ink differ most — level lines
+    give sharp peaks and empty gaps.
+    """
+    small = img.copy()
+    small.thumbnail((800, 800))
+    ink = ImageOps.invert(small).point(lambda v: 255 if v > 96 else 0)
+
+    def sharpness(angle: float) -> float:
+        rows = np.asarray(ink.rotate(angle, resample=Image.NEAREST), dtype=np.float32).sum(1)
+        return float(np.square(np.diff(rows)).sum())
+
+    def best(angles) -> float:  # ties (a blank page) go to the smallest turn
+        return float(max(angles, key=lambda a: (sharpness(a), -abs(a))))
+
+    coarse = best(np.arange(-MAX_SKEW, MAX_SKEW + 0.01, 0.5))
+    return round(best(np.arange(coarse - 0.4, coarse + 0.41, 0.1)), 2)
+
+
+def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
+    """Grey, at most :data:`MAX_PIXELS`, at about :data:`OCR_DPI`, paper white (above
+    :data:`PAPER`), straightened; its dpi and the angle (degrees counter-clockwise) it was
+    turned by."""
+    img = ImageOps.exif_transpose(img).convert("L")
+    factor = min(OCR_DPI / dpi, (MAX_PIXELS / (img.width * img.height)) ** 0.5)
+    if abs(factor - 1) > 0.05:
+        img = img.resize((max(1, round(img.width * factor)), max(1, round(img.height * factor))),
+                         Image.LANCZOS)
+        dpi *= factor
+    # paper is light grey in a scan: white, so that no crop of it has edges tesseract reads
+    img = img.point(lambda v: 255 if v > PAPER else v)
+    angle = _skew_angle(img)
+    if abs(angle) < 0.1:
+        return img, dpi, 0.0
+    return img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255), dpi, angle
+
+
+def _tesseract_words(png: Path, page: int, scale: float, what: str,
+                     psm: int = 3) -> tuple[list[Word], float]:
+    done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", str(psm),
+                 "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
+    return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale)
+
+
+def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, scale: float,
+                  what: str) -> list[Word]:
+    """Words of the top and bottom :data:`MARGIN_BAND` that the page's layout pass left out.
+
+    Tesseract's page layout drops a lone footer number (``2``) as noise; the
+    two bands, stacked into one image, are read again as a plain block of
+    lines (``--psm 6``; sparse text, 11, drops it too), and a word found
+    there that no word of the first pass covers is added, in the page's coordinates.
+    """
+    band = int(img.height * MARGIN_BAND)
+    strip = Image.new("L", (img.width, 2 * band + 40), 255)
+    strip.paste(img.crop((0, 0, img.width, band)), (0, 0))
+    strip.paste(img.crop((0, img.height - band, img.width, img.height)), (0, band + 40))
+    png = work / "margins.png"
+    strip.save(png)
+    found, _ = _tesseract_words(png, number, scale, what, psm=6)
+    shift = (img.height - 2 * band - 40) * scale  # the bottom band back to its place
+    added = []
+    for w in found:
+        if w.box.top >= (band + 20) * scale:
+            w = Word(Box(number, w.box.x0, w.box.top + shift, w.box.x1, w.box.bottom + shift),
+                     w.text, w.confidence, w.source)
+        cx, cy = (w.box.x0 + w.box.x1) / 2, (w.box.top + w.box.bottom) / 2
+        if not any(o.box.x0 <= cx <= o.box.x1 and o.box.top <= cy <= o.box.bottom
+                   for o in words):
+            added.append(w)
+    return added
+
+
+def _stack(crops: list[Image.Image]) -> tuple[Image.Image, list[tuple[int, int]]]:
+    """Image pieces one below the other, :data:`STACK_GAP` px apart, and each one's rows."""
+    sheet = Image.new("L", (max(c.width for c in crops) + 2 * STACK_GAP,
+                            sum(c.height + STACK_GAP for c in crops) + STACK_GAP), 255)
+    slots, y = [], STACK_GAP
+    for c in crops:
+        sheet.paste(c, (STACK_GAP, y))
+        slots.append((y, y + c.height))
+        y += c.height + STACK_GAP
+    return sheet, slots
+
+
+def _vertical_strokes(ink: np.ndarray, min_run: int) -> list[tuple[int, int, int]]:
+    """Columns' runs of ink at least ``min_run`` pixels long: (column, top, bottom)."""
+    padded = np.zeros((ink.shape[0] + 2, ink.shape[1]), dtype=np.int8)
+    padded[1:-1] = ink
+    edges = np.diff(padded, axis=0).T
+    starts, ends = np.nonzero(edges == 1), np.nonzero(edges == -1)
+    return [(int(col), int(top), int(bottom))
+            for col, top, bottom in zip(starts[0], starts[1], ends[1]) if bottom - top >= min_run]
+
+
+def _component(mask: np.ndarray, seed: tuple[int, int]) -> np.ndarray:
+    """The 8-connected piece of ``mask`` holding ``seed`` (grown a pixel at a time; a
+    bracket's window is small, and PIL's flood fill is Python)."""
+    piece = np.zeros_like(mask)
+    piece[seed] = mask[seed]
+    while True:
+        grown = piece.copy()
+        grown[1:] |= piece[:-1]
+        grown[:-1] |= piece[1:]
+        grown[:, 1:] |= grown[:, :-1]
+        grown[:, :-1] |= grown[:, 1:]
+        grown &= mask
+        if np.array_equal(grown, piece):
+            return piece
+        piece = grown
+
+
+def lift_brackets(img: Image.Image, dpi: float) -> tuple[np.ndarray, list[tuple]]:
+    """The page without its tall brackets, and each bracket: (side, x0, top, x1, bottom) in px.
+
+    Tesseract reads the tall brackets of a typeset matrix as letters (``[``
+    beside four rows becomes ``Re``, ``is``).  Every connected piece of ink
+    with a vertical stroke taller than :data:`BRACKET_MIN_INCH`, at most a third
+    as wide as it is tall, is painted white (with its blurred halo); its side
+    is ``[`` when the stroke is in its left half (an opening bracket), else ``]``.
+    """
+    grey = np.asarray(img)
+    min_run = int(BRACKET_MIN_INCH * dpi)
+    # a hairline is light grey in a blurred scan; the piece is filled on darker ink (its halo
+    # would join it to the entries beside it) and its halo painted over by growing it
+    runs = _vertical_strokes(grey < 192, min_run)
+    dark = grey < 160
+    cleaned, seen, found = grey.copy(), np.zeros(grey.shape, bool), []
+    for col, top, bottom in runs:
+        mid = top + int(np.argmin(grey[top:bottom, col]))  # the stroke's darkest pixel
+        if seen[mid, col] or not dark[mid, col]:
+            continue
+        x0, x1 = max(0, col - min_run), min(grey.shape[1], col + min_run)
+        reach = min_run  # grown while the piece runs out of the window at the top or bottom
+        for _ in range(5):
+            y0, y1 = max(0, top - reach), min(grey.shape[0], bottom + reach)
+            piece = _component(dark[y0:y1, x0:x1], (mid - y0, col - x0))
+            rows, cols = np.nonzero(piece.any(axis=1))[0], np.nonzero(piece.any(axis=0))[0]
+            if (rows[0] > 0 or y0 == 0) and (rows[-1] < piece.shape[0] - 1
+                                              or y1 == grey.shape[0]):
+                break
+            reach *= 2
+        seen[y0:y1, x0:x1] |= piece
+        height, width = rows[-1] - rows[0] + 1, cols[-1] - cols[0] + 1
+        touches = rows[0] == 0 or cols[0] == 0 or rows[-1] == piece.shape[0] - 1 \
+            or cols[-1] == piece.shape[1] - 1
+        if width * 3 > height or touches:  # a frame, a rule round text, a blot: left alone
+            continue
+        grown = np.asarray(Image.fromarray(piece.astype(np.uint8) * 255)
+                           .filter(ImageFilter.MaxFilter(7))) > 0
+        cleaned[y0:y1, x0:x1][grown] = 255
+        side = "[" if col - x0 - cols[0] < width / 2 else "]"
+        found.append((side, x0 + cols[0], y0 + rows[0], x0 + cols[-1] + 1, y0 + rows[-1] + 1))
+    return cleaned, found
+
+
+def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
+    """(x0, top, x1, bottom) between each opening bracket and the nearest closing one right of
+    it that spans the same rows (within a quarter of its height)."""
+    regions = []
+    for side, x0, top, x1, bottom in brackets:
+        if side != "[":
+            continue
+        tall = bottom - top
+        partners = [b for b in brackets if b[0] == "]" and b[1] > x1
+                    and abs(b[2] - top) < tall / 4 and abs(b[4] - bottom) < tall / 4]
+        if partners:
+            close = min(partners, key=lambda b: b[1])
+            regions.append((x1, min(top, close[2]), close[1], max(bottom, close[4])))
+    return regions
+
+
+def _matrix_words(cleaned: np.ndarray, regions, work: Path, number: int, scale: float,
+                  what: str) -> list[Word]:
+    """The words inside the matrices, read on their own as blocks of rows (``--psm 6``),
+    all of a page's matrices stacked into one image."""
+    crops = [Image.fromarray(cleaned[top:bottom, x0:x1]) for x0, top, x1, bottom in regions]
+    sheet, slots = _stack(crops)
+    png = work / "matrices.png"
+    sheet.save(png)
+    found, _ = _tesseract_words(png, number, 1.0, what, psm=6)
+    out = []
+    for w in found:
+        middle = (w.box.top + w.box.bottom) / 2
+        k = next((k for k, (a, b) in enumerate(slots) if a <= middle <= b), None)
+        if k is None:
+            continue
+        dx, dy = regions[k][0] - STACK_GAP, regions[k][1] - slots[k][0]
+        out.append(Word(Box(number, (w.box.x0 + dx) * scale, (w.box.top + dy) * scale,
+                            (w.box.x1 + dx) * scale, (w.box.bottom + dy) * scale),
+                        w.text, w.confidence, w.source))
+    return out
+
+
+def _digits(text: str) -> str:
+    """A number's digits, which two reads must agree on (the second read drops minus signs
+    and sees specks as points: signs are guarded by :func:`_doubt_wide_digit` and the plus
+    rule instead)."""
+    return re.sub(r"[^0-9]", "", text)
+
+
+def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float,
+                   what: str) -> list[Word]:
+    """``words`` with every number that a second, digits-only read disagrees with made doubtful.
+
+    Tesseract's confidence does not see its worst slips: ``1`` read as ``4`` at
+    99 % beside a big parenthesis.  The numbers it is sure of are cut out,
+    stacked one per line into one image and read again as a block
+    (``--psm 6``) with only digits, signs and decimal marks allowed; a number
+    whose digits differ between the two reads, or that the second read does
+    not find, gets confidence 0 ("not read").
+    """
+    sure = [i for i, w in enumerate(words)
+            if w.confidence >= MIN_CONFIDENCE and any(c.isdigit() for c in w.text)]
+    if not sure:
+        return words
+    pad, gap = 6, STACK_GAP
+    crops = []
+    for i in sure:
+        b = words[i].box
+        crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
+                               int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
+    sheet, slots = _stack(crops)
+    png = work / "numbers.png"
+    sheet.save(png)
+    done = _run(["tesseract", str(png), "-", "--psm", "6", "-c",
+                 "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
+    read = [""] * len(sure)
+    for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
+        cells = row.split("\t")
+        if len(cells) < 12 or not cells[11].strip():
+            continue
+        middle = int(cells[7]) + int(cells[9]) / 2
+        slot = next((k for k, (a, b) in enumerate(slots) if a - gap / 2 <= middle <= b + gap / 2),
+                    None)
+        if slot is not None:
+            read[slot] += cells[11].strip()
+    out = list(words)
+    for k, i in enumerate(sure):
+        if _digits(read[k]) != _digits(words[i].text):
+            w = words[i]
+            out[i] = Word(w.box, w.text, 0.0, w.source)
+    return out
+
+
+def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
+    """Confidence 0 for a number with ink beside it that no word accounts for.
+
+    Tesseract now and then reads ``246.3571`` as ``246`` and drops the rest:
+    a sure, wrong number.  Ink within a character height right of a number (half
+    one left of it), from its middle down to its baseline, outside every word's
+    box, makes it doubtful.
+    """
+    ink = np.asarray(img) < 128
+    covered = np.zeros_like(ink)
+    for w in words:
+        covered[max(0, int(w.box.top / scale) - 2):int(w.box.bottom / scale) + 3,
+                max(0, int(w.box.x0 / scale) - 2):int(w.box.x1 / scale) + 3] = True
+    free = ink & ~covered
+    out = []
+    for w in words:
+        if w.confidence > 0 and any(c.isdigit() for c in w.text):
+            top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
+            x0, x1, h = int(w.box.x0 / scale), int(w.box.x1 / scale), bottom - top
+            rows = slice(top + h // 5, bottom + 1)  # down to the baseline: a decimal point
+            beside = free[rows, x1:x1 + h].sum() + free[rows, max(0, x0 - h // 2):x0].sum()
+            if beside >= max(4, h // 3):
+                w = Word(w.box, w.text, 0.0, w.source)
+        out.append(w)
+    return out
+
+
+def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page:
+    """One page image (any mode, ``dpi`` its resolution) → a :class:`Page` of OCR words.
+
+    ``what`` names the file and page in errors.
+    """
+    img, dpi, turned = prepare(img, dpi)
+    scale = 72.0 / dpi
+    with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
+        def read(image: Image.Image) -> tuple[list[Word], float]:
+            """The page's words: text and labels, the matrices' rows, the brackets."""
+            cleaned, brackets = lift_brackets(image, dpi)
+            regions = matrix_regions(brackets)
+            text_only = cleaned.copy()
+            for x0, top, x1, bottom in regions:
+                text_only[top:bottom, x0:x1] = 255
+            png = Path(work) / "page.png"
+            Image.fromarray(text_only).save(png)
+            words, sure = _tesseract_words(png, number, scale, what)
+            if regions:
+                words += _matrix_words(cleaned, regions, Path(work), number, scale, what)
+            words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
+                           side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
+            return words, sure
+
+        words, sure = read(img)
+        if sure < UPRIGHT_SURE:  # garbage, or upside down: read it turned as well
+            words_180, sure_180 = read(img.rotate(180))
+            if sure_180 > sure:
+                words, turned, img = words_180, turned + 180, img.rotate(180)
+        words += _margin_words(img, words, Path(work), number, scale, what)
+        words = doubt_unread_ink(words, img, scale)
+        words = second_opinion(img, words, Path(work), scale, what)
+    return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
+                rotation=(turned + 180) % 360 - 180)
+
+
+# ---------------------------------------------------------------- the two entry points
+def _pdf_pages(path: Path) -> list:
+    """The PDF's pages (pypdf page objects), or :class:`OcrError` naming the file."""
+    from pypdf import PdfReader
+    from pypdf.errors import PyPdfError
+
+    try:
+        return list(PdfReader(str(path)).pages)
+    except (PyPdfError, OSError, ValueError, KeyError) as exc:
+        raise OcrError(f"{path}: geen leesbare PDF (not a readable PDF): {exc}") from exc
+
+
+def _scanned_image(pdf_page, width: float, height: float):
+    """A scanner's page — one image, the page's shape — as (image, dpi), or None.
+
+    Decoding the scan's own JPEG costs a tenth of rasterising the page with
+    pdftoppm at 300 dpi; anything else (text and images, several images, an
+    image turned or cropped, a decoding error) is rasterised instead.
+    """
+    try:
+        images = list(pdf_page.images)
+        if len(images) != 1 or pdf_page.rotation % 360:
+            return None
+        img = images[0].image
+    except Exception:  # noqa: BLE001 — any odd image: pdftoppm renders the page instead
+        return None
+    if img is None or abs(img.width / img.height - width / height) > 0.01 * width / height:
+        return None
+    return img, img.width * 72.0 / width
+
+
+def ocr_pdf_pages(path, page_numbers) -> list[Page]:
+    """The pages ``page_numbers`` (from 0) of the PDF ``path``, OCR'd.
+
+    A page that is one scanned image is read from that image at its own
+    resolution; any other page is rasterised by pdftoppm at :data:`OCR_DPI`
+    (lower when the page is so large that it would pass :data:`MAX_PIXELS`).
+    Then each is read as :func:`ocr_page_image` describes.
+    """
+    path = Path(path)
+    pdf_pages = _pdf_pages(path)
+    pages = []
+    with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
+        for n in page_numbers:
+            what = f"{path}, pagina (page) {n + 1}"
+            if not 0 <= n < len(pdf_pages):
+                raise OcrError(f"{what}: de PDF heeft {len(pdf_pages)} pagina's "
+                               f"(the PDF has {len(pdf_pages)} pages)")
+            box = pdf_pages[n].mediabox
+            width, height = float(box.width), float(box.height)
+            if pdf_pages[n].rotation % 180:
+                width, height = height, width
+            scanned = _scanned_image(pdf_pages[n], width, height)
+            if scanned is not None:
+                pages.append(ocr_page_image(scanned[0], scanned[1], n, what))
+                continue
+            dpi = min(OCR_DPI, (MAX_PIXELS / max(width * height / 72 ** 2, 1e-6)) ** 0.5)
+            png = Path(work) / f"p{n}.png"
+            _run(["pdftoppm", "-f", str(n + 1), "-l", str(n + 1), "-r", f"{dpi:.2f}", "-gray",
+                  "-png", "-singlefile", str(path), str(png.with_suffix(""))], what)
+            with Image.open(png) as img:
+                pages.append(ocr_page_image(img, dpi, n, what))
+            png.unlink()
+    return pages
+
+
+def ocr_image(path) -> list[Page]:
+    """A photo or scan as an image file (JPEG, PNG, TIFF) → one OCR'd :class:`Page` (number 0).
+
+    The resolution is the file's own when it states a plausible one (72–1200
+    dpi), else the image's width is taken as an A4 page's (:data:`A4_WIDTH_INCH`).
+    """
+    path = Path(path)
+    what = f"{path}"
+    try:
+        with Image.open(path) as img:
+            dpi = img.info.get("dpi", (0, 0))[0] or 0
+            if not 72 <= dpi <= 1200:
+                dpi = img.width / A4_WIDTH_INCH
+            if img.format == "JPEG":  # decoded at about the size it is read at: fast, small
+                full = img.width
+                img.draft("L", (int(img.width * OCR_DPI / dpi), int(img.height * OCR_DPI / dpi)))
+                dpi *= img.width / full
+            return [ocr_page_image(img, dpi, 0, what)]
+    except (OSError, Image.DecompressionBombError, SyntaxError) as exc:
+        raise OcrError(f"{what}: geen leesbare afbeelding (not a readable image): {exc}") from exc
+
+
+# ---------------------------------------------------------------- trusting what was read
+def _inside(word: Word, box: Box) -> bool:
+    cx, cy = (word.box.x0 + word.box.x1) / 2, (word.box.top + word.box.bottom) / 2
+    return word.page == box.page and box.x0 <= cx <= box.x1 and box.top <= cy <= box.bottom
+
+
+def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE) -> ReportReading:
+    """``reading`` with every item that rests on a doubtful OCR word made "not read".
+
+    An item is withheld (moved to ``unplaced``, with the reason) when one of
+    its words, or any word whose centre lies inside its box — a digit the
+    layout left out because it could not be parsed — has a confidence below
+    ``threshold``, or a word of its label one below :data:`LABEL_CONFIDENCE`
+    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item): a missed item
+    costs the teacher a look, a misread one a wrong grade.  Readings from a text layer (confidence 1) are untouched.
+    """
+    ocr_words = [w for p in reading.pages if p.ocr for w in p.words]
+    kept, withheld = [], []
+    for r in reading.readings:
+        weak = [w for w in r.words if w.confidence < threshold] + [
+            w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
+            w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
+            and w.confidence < LABEL_CONFIDENCE]
+        if weak:
+            shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
+            withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
+                                                    f"{shown}"))
+        else:
+            kept.append(r)
+    if not withheld:
+        return reading
+    return replace(reading, readings=tuple(kept), unplaced=reading.unplaced + tuple(withheld))
