@@ -14,7 +14,8 @@ APT_PACKAGES=(
   texlive-fonts-recommended lmodern latexmk  # the answer sheets
   texlive-lang-cyrillic texlive-lang-greek cm-super  # names in Cyrillic (T2A) and Greek (LGR), Type 1 at every size
   poppler-utils imagemagick                  # pdftotext, pdftoppm; import (window screenshots in tests)
-  tesseract-ocr tesseract-ocr-nld tesseract-ocr-eng ocrmypdf   # scanned reports (OCR)
+  tesseract-ocr tesseract-ocr-nld tesseract-ocr-eng  # scanned reports (OCR)
+  libreoffice-writer-nogui                   # tests: a Writer report typeset by soffice, as students do
   util-linux mount                           # unshare, mount: broken-library and full-disk tests
 )
 
