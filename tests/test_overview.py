@@ -13,6 +13,7 @@ import yaml
 
 from grading_support import pipeline_from, right_values
 from viewcalc.cli import main
+from viewcalc.neutralise import markdown
 from viewcalc.grading.overview import class_overview, histogram
 from viewcalc.grading.submission import to_form
 from viewcalc.table import read_table
@@ -105,8 +106,8 @@ def test_the_flags_name_exactly_the_copier_and_the_mixer(graded):
     flags = {(f["nr"], flag["code"]) for f in data["flagged"] for flag in f["flags"]}
     assert flags == {(8, "copied"), (STUDENTS[10].nr, "mixed_conventions")}
     md = (out / "klasoverzicht.md").read_text()
-    assert "**8 DeSmet**: getallen van 7 DeSmedt: 19 van 19 items" in md
-    assert "T·R in plaats van R·T" in md and "kapot.yaml" in md
+    assert "**8 DeSmet**: " + markdown("getallen van 7 DeSmedt: 19 van 19 items") in md
+    assert "T·R in plaats van R·T" in md and markdown("kapot.yaml") in md
 
 
 def test_histogram_bins_of_one_point_the_last_closed():
