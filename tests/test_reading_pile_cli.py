@@ -11,6 +11,7 @@ import pytest
 
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf, typeset
 from viewcalc.cli import main
+from viewcalc.neutralise import markdown
 
 
 @pytest.fixture(scope="module")
@@ -54,7 +55,7 @@ def test_pile_split_graded_and_marked(pile, tmp_path, capsys):
         feedback = _pages(out / f"{stem}.pdf")
         assert _pages(marked) == feedback + pages  # the feedback, then the student's pages
     md = (out / "12-Kindt.md").read_text()
-    assert "pagina's (pages) 1, 2" in md
+    assert markdown("pagina's (pages) 1, 2") in md
     assert not list(out.glob(".*part"))
 
 
