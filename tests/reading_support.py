@@ -37,15 +37,20 @@ def tuple_tex(values, sep: str = ", ") -> str:
     return "(" + sep.join(tex_number(v) for v in values) + ")"
 
 
+def pdflatex(tex: Path) -> Path:
+    """``tex`` typeset by pdflatex (no shell escape) beside it; the PDF's path."""
+    done = subprocess.run(["pdflatex", "-no-shell-escape", "-interaction=nonstopmode",
+                           "-halt-on-error", tex.name], cwd=tex.parent, capture_output=True,
+                          timeout=120)
+    assert done.returncode == 0, done.stdout.decode(errors="replace")[-2000:]
+    return tex.with_suffix(".pdf")
+
+
 def typeset(folder: Path, bodies: dict) -> dict:
     """name → PDF path, every body typeset by pdflatex (no shell escape)."""
     out = {}
     for name, body in bodies.items():
         tex = folder / f"{name}.tex"
         tex.write_text(PREAMBLE + body + "\n\\end{document}\n", encoding="utf-8")
-        done = subprocess.run(["pdflatex", "-no-shell-escape", "-interaction=nonstopmode",
-                               "-halt-on-error", tex.name], cwd=folder, capture_output=True,
-                              timeout=120)
-        assert done.returncode == 0, done.stdout.decode(errors="replace")[-2000:]
-        out[name] = folder / f"{name}.pdf"
+        out[name] = pdflatex(tex)
     return out

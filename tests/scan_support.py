@@ -7,6 +7,7 @@ from pathlib import Path
 
 import pytest
 from PIL import Image, ImageFilter
+from reading_support import pdflatex
 
 needs_tesseract = pytest.mark.skipif(shutil.which("tesseract") is None,
                                      reason="tesseract-ocr not installed")
@@ -37,9 +38,7 @@ def typeset(tmp: Path, name: str, nr: str = "12", naam: str = "Jan Kindt",
     """A one-page typed report (pdflatex), ``tmp/name.pdf``."""
     tex = tmp / f"{name}.tex"
     tex.write_text(REPORT_TEX % {"nr": nr, "naam": naam, "pagenr": pagenr})
-    subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", tex.name],
-                   cwd=tmp, check=True, capture_output=True, timeout=60)
-    return tmp / f"{name}.pdf"
+    return pdflatex(tex)
 
 
 def scan_image(pdf: Path, dpi: int = 200, angle: float = 0.0, blur: float = 0.6,
