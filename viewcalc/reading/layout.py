@@ -48,6 +48,7 @@ class Token:
     opens: bool = False        # starts with ( [ {
     closes: bool = False       # ends with ) ] }
     separator: bool = False    # ends with , or ;
+    led: bool = False          # starts with , or ; (Word's equations set it before the number)
     glued: bool = False        # numbers written together by a tab stop: "00.928477-0.371391"
 
     @property
@@ -65,8 +66,8 @@ def token(word: Word) -> Token:
     core = text[len("array("):] if text.startswith("array(") else text  # numpy's repr
     opens = bool(core) and core[0] in _OPEN
     core = core.lstrip(_OPEN)
-    core = core[1:] if core[:1] in (",", ";") and core[1:2].isdigit() | (core[1:2] in "-−") \
-        else core  # Word's equations set the separator before the number: ",−3"
+    led = core[:1] in (",", ";") and core[1:2].isdigit() | (core[1:2] in "-−")
+    core = core[1:] if led else core  # Word's equations set the separator before the number: ",−3"
     separator = core.endswith((",", ";"))
     core = core.rstrip(",;")
     if core.endswith((").", "].")):  # a sentence ends after the tuple
@@ -75,15 +76,16 @@ def token(word: Word) -> Token:
     core = core.rstrip(_CLOSE + ",;")
     if core.endswith(".") and core[:-1].lstrip("-−").isdigit():
         core = core[:-1]  # numpy prints 1. for 1.0
-    if _NUMBER.fullmatch(core):
-        return Token(word, (core,), opens, closes, separator)
+    padded = bool(re.match(r"[-−]?0\d", core))  # "00.500000": a 0 and a pushed-on 0.500000
+    if _NUMBER.fullmatch(core) and not padded:
+        return Token(word, (core,), opens, closes, separator, led)
     # "1,0.5571": two numbers when a comma stands beside a decimal point
     parts = core.split(",")
     if len(parts) == 2 and "." in core and all(_NUMBER.fullmatch(p) for p in parts):
-        return Token(word, tuple(parts), opens, closes, separator)
+        return Token(word, tuple(parts), opens, closes, separator, led)
     glued = bool(_GLUED.fullmatch(core)) and \
-        (core.count(".") > 1 or bool(re.search(r"\d[-−]", core)))
-    return Token(word, (), opens, closes, separator, glued)
+        (core.count(".") > 1 or bool(re.search(r"\d[-−]", core)) or padded)
+    return Token(word, (), opens, closes, separator, led, glued)
 
 
 _GLUED = re.compile(r"[-−]?\d[\d.−-]*\d")
@@ -92,8 +94,9 @@ _PLAIN = re.compile(r"[-−]?(?:0|[1-9]\d*)(?:\.\d+)?")
 
 def split_glued(run: list[Token], upper: list[Token], decimals: int | None = None
                 ) -> list[Token] | None:
-    """``run`` with its one glued word split so that every piece stands under its column of
-    ``upper`` (the row above), when exactly one split does; else ``None`` (never a guess).
+    """``run`` with its one glued word split so that every piece stands in its column of
+    ``upper`` (a whole row of the same block), when exactly one split does; else ``None``
+    (never a guess).
 
     When no split fits by position (an entry too wide for its tab stop pushes the rest
     along), a split fits whose every decimal piece has the page's usual ``decimals``
@@ -187,10 +190,12 @@ def lines_of(page: Page) -> list[Line]:
             groups[-1].append(t)
         else:
             groups.append([t])
-    # a displayed fraction is tall: it joins the line nearest its middle that it spans
+    # a displayed fraction is tall: it joins the line nearest its middle that it spans; a
+    # radical without a bar (−2√5) hangs above its digits, which stand on its bottom line
     centres = [_centre(g) for g in groups]
     for t in tall:
-        c = (t.box.top + t.box.bottom) / 2
+        c = t.box.bottom - height / 2 if "√" in t.text and "/" not in t.text else \
+            (t.box.top + t.box.bottom) / 2
         spanned = [k for k, gc in enumerate(centres) if t.box.top < gc < t.box.bottom]
         if spanned:
             groups[min(spanned, key=lambda k: abs(centres[k] - c))].append(t)
@@ -216,14 +221,15 @@ def _glue(tokens: list[Token]) -> list[Token]:
                 all(c in _CLOSE + ",;." for c in t.text) and t.text != ".":
             out[-1] = Token(_joined(prev.word, t.word), prev.numbers, prev.opens,
                             prev.closes or ")" in t.text or "]" in t.text,
-                            prev.separator or "," in t.text or ";" in t.text)
+                            prev.separator or "," in t.text or ";" in t.text, prev.led)
         elif prev is not None and t.numbers and not prev.numbers and prev.text and \
                 re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and \
                 (near or prev.text[-1] in _OPEN and t.box.x0 - prev.box.x1 < 1.5 * height):
             sign = "-" if prev.text[-1] in "−-" else ""
             numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
             out[-1] = Token(_joined(prev.word, t.word), numbers,
-                            any(c in _OPEN for c in prev.text) or t.opens, t.closes, t.separator)
+                            any(c in _OPEN for c in prev.text) or t.opens, t.closes, t.separator,
+                            t.led)
         else:
             out.append(t)
     return out
@@ -311,7 +317,7 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
                     continue
             nums = tuple(n for t in run for n in t.numbers)
             if run[0].opens and run[-1].closes and len(nums) >= 2 and \
-                    (all(t.separator for t in run[:-1]) or len(run) == 1):
+                    all(a.separator or b.led for a, b in zip(run, run[1:])):
                 out.append(Structure("tuple", (nums,), tuple(run), (_line_of(run, i),)))
                 if run[0].text.removeprefix("array(").startswith("["):
                     loose.append((i, run))  # or a row of numpy's [[…], […]]
@@ -337,20 +343,28 @@ def bracket_columns(page: Page) -> list[Box]:
     joined into one box.
 
     A TeX bracket piece (a private-use glyph) is drawn about one size below
-    its font box, so its box is lengthened by that much.
+    its font box, so its box is lengthened by that much.  A glyph more than
+    twice the text's height is a whole bracket (LibreOffice Math scales one
+    ``[``), never a piece of the one above it.
     """
+    words = [w for w in page.words if not is_delimiter(w.text)]
+    text_height = statistics.median(w.box.bottom - w.box.top for w in words) if words else 0.0
     pieces = sorted((w for w in page.words if is_delimiter(w.text)),
                     key=lambda w: (round(w.box.x1), w.box.top))
     out: list[Box] = []
+    whole = False   # the last box is one glyph drawn whole
     for w in pieces:
         b, size = w.box, w.box.bottom - w.box.top
         foot = b.bottom + (size if 0xE000 <= ord(w.text[0]) <= 0xF8FF else 0)
         last = out[-1] if out else None
-        if last and abs(last.x1 - b.x1) < 0.6 and b.top <= last.bottom + 0.5 * size:
+        piece = size <= 2 * text_height or not words
+        if last and piece and not whole and abs(last.x1 - b.x1) < 0.6 and \
+                b.top <= last.bottom + 0.5 * size:
             out[-1] = Box(b.page, min(last.x0, b.x0), last.top, max(last.x1, b.x1),
                           max(last.bottom, foot))
         else:
             out.append(Box(b.page, b.x0, b.top, b.x1, foot))
+        whole = not piece
     return out
 
 
@@ -385,6 +399,7 @@ def aligned(upper, lower) -> bool:
 def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
     """Stack runs of successive lines into grids (same count, columns aligned, close lines)."""
     decimals = _usual_decimals(run for _, run in loose)
+    loose = _unglued(lines, loose, decimals)
     by_line: dict[int, list[list[Token]]] = {}
     for i, run in loose:
         by_line.setdefault(i, []).append(run)
@@ -394,7 +409,7 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
         if id(run) in used:
             continue
         if any(t.glued for t in run):
-            continue  # a glued row is split only against the row above it
+            continue  # a glued row no split fits starts nothing
         block, idx = [run], [i]
         used.add(id(run))
         glued_stop = False
@@ -414,11 +429,8 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
                 j += 1
                 continue
             if len(below) == 1 and any(t.glued for t in below[0]):
-                split = split_glued(below[0], block[-1], decimals)
-                if split is None:
-                    glued_stop = True
-                    break
-                below = [split]
+                glued_stop = True
+                break
             if len(below) != 1 or not aligned(block[-1], below[0]):
                 break
             glued = below[0][0].opens or block[-1][0].opens   # numpy's "[-0.6," row
@@ -436,6 +448,40 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
             out.append(Structure("grid", rows, tuple(t for r in block for t in r), tuple(idx),
                                  glued_stop))
     return out
+
+
+def _unglued(lines: list[Line], loose, decimals):
+    """``loose`` with each glued run split against the nearest whole row of its block: above
+    it (glued rows between passed over), else below it (a matrix's first rows glued)."""
+    by_line: dict[int, list[list[Token]]] = {}
+    for i, run in loose:
+        by_line.setdefault(i, []).append(run)
+    out = []
+    for i, run in loose:
+        if any(t.glued for t in run):
+            whole = _whole_row_near(lines, by_line, i, run, -1) or \
+                _whole_row_near(lines, by_line, i, run, +1)
+            run = whole and split_glued(run, whole, decimals) or run
+        out.append((i, run))
+    return out
+
+
+def _whole_row_near(lines: list[Line], by_line, i: int, run, step: int):
+    """The first row without glued words from line ``i`` on in direction ``step``, on
+    successive lines of one block (close, only rows under ``run`` between); else None."""
+    box = Box.around(t.box for t in run)
+    height = box.bottom - box.top
+    last, j = i, i + step
+    while 0 <= j < len(lines) and abs(lines[j].centre - lines[last].centre) <= 2.6 * height:
+        under = [r for r in by_line.get(j, ()) if _overlap(Box.around(t.box for t in r), box) > 0]
+        if len(under) > 1 or not under and _crosses(lines[j], run):
+            return None
+        if under and not any(t.glued for t in under[0]):
+            return under[0] if len(under[0]) > len(run) else None
+        if under:
+            last = j
+        j += step
+    return None
 
 
 def _usual_decimals(runs) -> int | None:

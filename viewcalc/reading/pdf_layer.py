@@ -141,12 +141,45 @@ def _parse(path: str) -> PdfText:
                 raise _Refused(f"pagina {number + 1}: beschadigd (page {number + 1}: damaged): "
                                f"{type(exc).__name__}") from exc
             chars, edges = _upright(chars, edges, width, height)
+            chars = _with_font_extent(chars, _fonts_without_descent(page))
             words = words_from_chars(chars, number, _rules(edges, number))
             if not words:
                 blank.append(number)
             pages.append(Page(number, width, height, tuple(words),
                               rules=tuple(_rules(edges, number))))
         return PdfText(tuple(pages), tuple(blank))
+
+
+def _fonts_without_descent(page) -> dict[str, tuple[float, float]]:
+    """Font name → (lowest, highest) of its FontBBox in ems, for fonts that declare no descent.
+
+    LibreOffice writes ``/Descent 0`` for every font, so pdfminer puts a glyph's box
+    between its baseline and one size above; a big bracket of a Math formula (OpenSymbol
+    at 64 pt) then ends at its baseline while its ink goes a fifth of its size lower.
+    """
+    from pdfminer.pdftypes import resolve1
+    out = {}
+    fonts = resolve1(resolve1(page.page_obj.resources or {}).get("Font")) or {}
+    for ref in fonts.values():
+        font = resolve1(ref)
+        descendants = resolve1(font.get("DescendantFonts")) or [font]
+        descriptor = resolve1(resolve1(descendants[0]).get("FontDescriptor")) or {}
+        bbox = resolve1(descriptor.get("FontBBox"))
+        name = resolve1(font.get("BaseFont"))
+        if resolve1(descriptor.get("Descent", 0)) == 0 and bbox and name and \
+                resolve1(bbox[1]) < 0:
+            out[getattr(name, "name", str(name))] = (resolve1(bbox[1]) / 1000,
+                                                     resolve1(bbox[3]) / 1000)
+    return out
+
+
+def _with_font_extent(chars, extents: dict) -> list[dict]:
+    """Bracket characters of such fonts carry their font's extent (``font_extent``, in ems)."""
+    return [dict(c, font_extent=extents[c.get("fontname")])
+            if c["text"] in _BRACKETS and c.get("fontname") in extents else c for c in chars]
+
+
+_BRACKETS = "[](){}|"
 
 
 def _rules(edges, number: int) -> list[Box]:
@@ -202,7 +235,17 @@ def _is_delimiter(c: dict, body: float) -> bool:
     if c["text"] == "√":  # a display radical is a CMEX glyph, but part of its number
         return False
     return 0xE000 <= code <= 0xF8FF or "CMEX" in c.get("fontname", "") or \
-        0x239B <= code <= 0x23AE or c["text"] in "[](){}|" and c["bottom"] - c["top"] > 1.4 * body
+        0x239B <= code <= 0x23AE or c["text"] in _BRACKETS and c["bottom"] - c["top"] > 1.4 * body
+
+
+def _delimiter_box(c: dict, page: int) -> Box:
+    """A bracket's box; where its font declares no descent, its font's extent about the baseline."""
+    if "font_extent" not in c:
+        return Box(page, float(c["x0"]), float(c["top"]), float(c["x1"]), float(c["bottom"]))
+    low, high = c["font_extent"]
+    size = float(c["size"])
+    return Box(page, float(c["x0"]), c["baseline"] - high * size, float(c["x1"]),
+               c["baseline"] - low * size)
 
 
 def words_from_chars(chars, page: int, rules=()) -> list[Word]:
@@ -221,8 +264,7 @@ def words_from_chars(chars, page: int, rules=()) -> list[Word]:
     runs = _fractions(runs, rules)
     words = _attach_scripts(runs)
     out = [Word(r.box(page), r.text) for r in words]
-    out += [Word(Box(page, float(c["x0"]), float(c["top"]), float(c["x1"]), float(c["bottom"])),
-                 c["text"]) for c in delimiters]
+    out += [Word(_delimiter_box(c, page), c["text"]) for c in delimiters]
     out.sort(key=lambda w: (round(w.box.top), w.box.x0))
     return out
 
