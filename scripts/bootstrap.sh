@@ -16,6 +16,7 @@ APT_PACKAGES=(
   poppler-utils imagemagick                  # pdftotext, pdftoppm; import (window screenshots in tests)
   tesseract-ocr tesseract-ocr-nld tesseract-ocr-eng  # scanned reports (OCR)
   libreoffice-writer-nogui                   # tests: a Writer report typeset by soffice, as students do
+  libreoffice-math-nogui                     # tests: Word equations (OMML) in a .docx; without it blank
   util-linux mount                           # unshare, mount: broken-library and full-disk tests
 )
 

@@ -1,7 +1,7 @@
 """The report corpus (tests/corpus): its truth is sound, and the reader reads it.
 
 The round trip holds the reader to issue 10's bars on a subset: typed reports ≥ 95 % of the
-printed items read and none misread, 200 dpi scans ≥ 85 % and none misread; and to READING.md's
+printed items read (99 % today) and none misread, 200 dpi scans ≥ 85 % and none misread; and to READING.md's
 shuffle test (the same layout with its numbers shuffled is read as the same items with the
 shuffled numbers).  Scores are :mod:`scoring`'s, as the benchmark counts them.
 """
@@ -27,7 +27,7 @@ SCANS = [d for d in DOCS if d.kind == "scan"]
 #: One typed report of each tool and of the hardest layouts; two scans at 200 dpi.
 TYPED_SUBSET = ["01-latex-bmatrix", "07-latex-table", "08-latex-frac", "10-latex-chain",
                 "11-latex-enline", "13-latex-english", "03-docx-above", "06-docx-caption",
-                "12-docx-tabs", "09-odt-odt", "18-octave-short", "20-octave-long",
+                "12-docx-tabs", "15-docx-omml", "09-odt-odt", "18-octave-short", "20-octave-long",
                 "22-numpy-print", "24-numpy-jupyter"]
 SCAN_SUBSET = ["01-latex-bmatrix-200dpi", "03-docx-above-200dpi"]
 
@@ -166,10 +166,12 @@ def _round_trip(docs) -> Score:
     return total
 
 
-def test_typed_reports_read_95_percent_none_misread():
+def test_typed_reports_read_99_percent_none_misread_none_spurious():
+    """The issue's bar is 95 %; the subset is read whole today (the bar is 99 %)."""
     s = _round_trip(_by_id(TYPED, TYPED_SUBSET))
     assert s.misread == 0, s.details["misread"]
-    assert s.read_rate >= 0.95, s.details["missed"]
+    assert s.spurious == 0, s.details["spurious"]
+    assert s.read_rate >= 0.99, s.details["missed"]
 
 
 def test_scans_at_200_dpi_none_misread():

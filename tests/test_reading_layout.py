@@ -73,6 +73,11 @@ BODIES = {
                           sep="; ") + "\n" + rf"\[ R = {bmatrix(R3)} \]" + "\n" +
     rf"\[ M_{{NC,DC}} = {bmatrix(VP3)} \]",
     "frac": rf"\[ S_n = {bmatrix(FRAC)} \]",
+    # a radical without a bar (-2√5) beside fractions on its row: its radical sign stands
+    # above the row, its digits on it
+    "radical": r"\[ M_{WC,VC} = \begin{bmatrix} 1 & 0 & 0 & 0 \\ 0 & \frac{2\sqrt{5}}{5} & "
+    r"-\frac{\sqrt{5}}{5} & 0 \\ 0 & \frac{\sqrt{5}}{5} & \frac{2\sqrt{5}}{5} & -2\sqrt{5} "
+    r"\\ 0 & 0 & 0 & 1 \end{bmatrix} \]",
     "pmatrix": r"\[ P_{1,VC} = " + bmatrix([[v] for v in P1["VC"]], "pmatrix") + r" \]",
     "enline": "Viewco\\\"ordinaten: $P_1^{VC} = " + tuple_tex(P1["VC"]) + "$ en $P_2^{VC} = " +
     tuple_tex(P2["VC"]) + "$.",
@@ -186,6 +191,12 @@ def test_decimal_commas_3x3_rotation_and_viewport(pdfs):
 
 def test_stacked_fractions_become_a_over_b(pdfs):
     assert plain(values_of(pdfs["frac"])) == {"S_n": FRAC}
+
+
+def test_a_radical_stands_on_the_row_of_its_digits(pdfs):
+    assert plain(values_of(pdfs["radical"])) == {"WC_VC": [
+        ["1", "0", "0", "0"], ["0", "2√5/5", "-√5/5", "0"], ["0", "√5/5", "2√5/5", "-2√5"],
+        ["0", "0", "0", "1"]]}
 
 
 def test_column_vector_beside_its_label(pdfs):

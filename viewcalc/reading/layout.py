@@ -76,16 +76,24 @@ def token(word: Word) -> Token:
     core = core.rstrip(_CLOSE + ",;")
     if core.endswith(".") and core[:-1].lstrip("-−").isdigit():
         core = core[:-1]  # numpy prints 1. for 1.0
-    padded = bool(re.match(r"[-−]?0\d", core))  # "00.500000": a 0 and a pushed-on 0.500000
-    if _NUMBER.fullmatch(core) and not padded:
+    if _number(core):
         return Token(word, (core,), opens, closes, separator, led)
-    # "1,0.5571": two numbers when a comma stands beside a decimal point
+    # "1,0.5571", "−3,2.040,−3.600": numbers and commas, the decimal marks being points
     parts = core.split(",")
-    if len(parts) == 2 and "." in core and all(_NUMBER.fullmatch(p) for p in parts):
+    if len(parts) >= 2 and "." in core and all(_number(p) for p in parts):
         return Token(word, tuple(parts), opens, closes, separator, led)
     glued = bool(_GLUED.fullmatch(core)) and \
-        (core.count(".") > 1 or bool(re.search(r"\d[-−]", core)) or padded)
+        (core.count(".") > 1 or bool(re.search(r"\d[-−]", core)) or _padded(core))
     return Token(word, (), opens, closes, separator, led, glued)
+
+
+def _number(text: str) -> bool:
+    return bool(_NUMBER.fullmatch(text)) and not _padded(text)
+
+
+def _padded(text: str) -> bool:
+    """``00.500000``: no one prints a leading 0 before a digit; a 0 and a pushed-on 0.500000."""
+    return bool(re.match(r"[-−–+]?0\d", text))
 
 
 _GLUED = re.compile(r"[-−]?\d[\d.−-]*\d")
@@ -225,7 +233,7 @@ def _glue(tokens: list[Token]) -> list[Token]:
         elif prev is not None and t.numbers and not prev.numbers and prev.text and \
                 re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and \
                 (near or prev.text[-1] in _OPEN and t.box.x0 - prev.box.x1 < 1.5 * height):
-            sign = "-" if prev.text[-1] in "−-" else ""
+            sign = prev.text[-1] if prev.text[-1] in "−-" else ""  # as printed
             numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
             out[-1] = Token(_joined(prev.word, t.word), numbers,
                             any(c in _OPEN for c in prev.text) or t.opens, t.closes, t.separator,
@@ -252,7 +260,7 @@ class Structure:
     rows: tuple[tuple[str, ...], ...]
     tokens: tuple[Token, ...]
     lines: tuple[int, ...]             # indices of its lines on the page
-    glued_below: bool = False          # it ends at a row of glued numbers that had no one split
+    glued: bool = False                # a row of glued numbers with no one split ends it
 
     @property
     def box(self) -> Box:
@@ -412,7 +420,7 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
             continue  # a glued row no split fits starts nothing
         block, idx = [run], [i]
         used.add(id(run))
-        glued_stop = False
+        glued_stop = _glued_above(lines, by_line, i, run)
         j = i + 1
         while j < len(lines):
             below = [r for r in by_line.get(j, []) if id(r) not in used and
@@ -482,6 +490,18 @@ def _whole_row_near(lines: list[Line], by_line, i: int, run, step: int):
             last = j
         j += step
     return None
+
+
+def _glued_above(lines: list[Line], by_line, i: int, run) -> bool:
+    """The row just above ``run`` (within its block's spacing) is glued and had no one split."""
+    box = Box.around(t.box for t in run)
+    for j in range(i - 1, -1, -1):
+        if lines[i].centre - lines[j].centre > 2.6 * (box.bottom - box.top):
+            return False
+        over = [r for r in by_line.get(j, ()) if _overlap(Box.around(t.box for t in r), box) > 0]
+        if over or _crosses(lines[j], run):
+            return any(t.glued for r in over for t in r)
+    return False
 
 
 def _usual_decimals(runs) -> int | None:

@@ -150,33 +150,48 @@ def _parse(path: str) -> PdfText:
         return PdfText(tuple(pages), tuple(blank))
 
 
-def _fonts_without_descent(page) -> dict[str, tuple[float, float]]:
-    """Font name → (lowest, highest) of its FontBBox in ems, for fonts that declare no descent.
+def _fonts_without_descent(page) -> dict[str, float]:
+    """Font name → its descent in ems (negative) from its own TrueType program, for fonts whose
+    descriptor declares none.
 
-    LibreOffice writes ``/Descent 0`` for every font, so pdfminer puts a glyph's box
-    between its baseline and one size above; a big bracket of a Math formula (OpenSymbol
-    at 64 pt) then ends at its baseline while its ink goes a fifth of its size lower.
+    pdfminer puts a glyph's box between ``descent`` and ``descent + size`` about its baseline,
+    with the descriptor's ``/Descent``; LibreOffice writes 0 for every font, so a big bracket
+    of a Math formula (OpenSymbol scaled to 64 pt) would end at its baseline while its ink
+    goes a fifth of its size lower.  The embedded font's ``hhea`` table has the real descent.
     """
     from pdfminer.pdftypes import resolve1
     out = {}
     fonts = resolve1(resolve1(page.page_obj.resources or {}).get("Font")) or {}
     for ref in fonts.values():
         font = resolve1(ref)
-        descendants = resolve1(font.get("DescendantFonts")) or [font]
-        descriptor = resolve1(resolve1(descendants[0]).get("FontDescriptor")) or {}
-        bbox = resolve1(descriptor.get("FontBBox"))
-        name = resolve1(font.get("BaseFont"))
-        if resolve1(descriptor.get("Descent", 0)) == 0 and bbox and name and \
-                resolve1(bbox[1]) < 0:
-            out[getattr(name, "name", str(name))] = (resolve1(bbox[1]) / 1000,
-                                                     resolve1(bbox[3]) / 1000)
+        descriptor = resolve1(font.get("FontDescriptor")) or {}
+        program, name = descriptor.get("FontFile2"), resolve1(font.get("BaseFont"))
+        if program is None or name is None or resolve1(descriptor.get("Descent", 0)) != 0:
+            continue
+        descent = _truetype_descent(resolve1(program).get_data())
+        if descent:
+            out[getattr(name, "name", str(name))] = descent
     return out
 
 
-def _with_font_extent(chars, extents: dict) -> list[dict]:
-    """Bracket characters of such fonts carry their font's extent (``font_extent``, in ems)."""
-    return [dict(c, font_extent=extents[c.get("fontname")])
-            if c["text"] in _BRACKETS and c.get("fontname") in extents else c for c in chars]
+def _truetype_descent(data: bytes) -> float | None:
+    """``hhea.descender / head.unitsPerEm`` of a TrueType font program (None if unreadable)."""
+    import struct
+    try:
+        count = struct.unpack_from(">H", data, 4)[0]
+        tables = {data[12 + 16 * k:16 + 16 * k]: struct.unpack_from(">I", data, 20 + 16 * k)[0]
+                  for k in range(count)}
+        units = struct.unpack_from(">H", data, tables[b"head"] + 18)[0]
+        descender = struct.unpack_from(">h", data, tables[b"hhea"] + 6)[0]
+    except (struct.error, KeyError):
+        return None
+    return descender / units if units and descender < 0 else None
+
+
+def _with_font_extent(chars, descents: dict) -> list[dict]:
+    """Bracket characters of such fonts carry their font's descent (``font_descent``, ems)."""
+    return [dict(c, font_descent=descents[c.get("fontname")])
+            if c["text"] in _BRACKETS and c.get("fontname") in descents else c for c in chars]
 
 
 _BRACKETS = "[](){}|"
@@ -239,13 +254,12 @@ def _is_delimiter(c: dict, body: float) -> bool:
 
 
 def _delimiter_box(c: dict, page: int) -> Box:
-    """A bracket's box; where its font declares no descent, its font's extent about the baseline."""
-    if "font_extent" not in c:
+    """A bracket's box; one size high from its font's own descent below the baseline, where
+    the PDF declares none (:func:`_fonts_without_descent`)."""
+    if "font_descent" not in c:
         return Box(page, float(c["x0"]), float(c["top"]), float(c["x1"]), float(c["bottom"]))
-    low, high = c["font_extent"]
-    size = float(c["size"])
-    return Box(page, float(c["x0"]), c["baseline"] - high * size, float(c["x1"]),
-               c["baseline"] - low * size)
+    bottom = c["baseline"] - c["font_descent"] * float(c["size"])
+    return Box(page, float(c["x0"]), bottom - float(c["size"]), float(c["x1"]), bottom)
 
 
 def words_from_chars(chars, page: int, rules=()) -> list[Word]:

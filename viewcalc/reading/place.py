@@ -58,6 +58,8 @@ def read_pages(source: str, pages) -> ReportReading:
     carried = None   # a labelled grid cut off by the end of its page
     for page in pages:
         carried = _read_page(page, candidates, unplaced, carried)
+    if carried is not None and carried[0] is not None:  # no page after it to continue on
+        unplaced.append(Unplaced(carried[0].box, _text(carried[0]), carried[4]))
     readings, clashes = _resolve(candidates)
     return ReportReading(source, pages, tuple(readings), tuple(unplaced + clashes))
 
@@ -107,8 +109,14 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
             continue
         cut = _place(s, lines, left, labels, captions, headings, in_structure, out, unplaced,
                      last=s is _last_grid(found, lines)) or cut
-    for line in lines:
+    in_rows = {i for s in found for i in s.lines}
+    for i, line in enumerate(lines):
         text = _line_text(line)
+        if i not in in_rows and any(t.glued for t in line.tokens) and \
+                all(t.numbers or t.glued for t in line.tokens):
+            unplaced.append(Unplaced(line.box, text, "aan elkaar geplakte getallen, niet "
+                                     "eenduidig te splitsen (numbers glued together, no single "
+                                     "split)"))
         claim = closest_claim(text)
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
@@ -294,6 +302,8 @@ def _above(s: Structure, lines, in_structure, captions):
         edge = line.box.top
         if any(id(t.word) in in_structure for t in line.tokens):
             return []  # a row of numbers above: a table's row, not a label
+        if any(t.glued for t in line.tokens) and all(t.numbers or t.glued for t in line.tokens):
+            continue  # the grid's first row, glued, no one split: the label is above it
         tokens = [t for t in line.tokens if t.box.x0 < box.x1 and t.box.x1 > box.x0 - 120]
         if not tokens:
             continue
@@ -376,9 +386,9 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
     if m.item:
         n = s.shape[0]
         why = f"{label}: vorm {s.shape[0]}×{s.shape[1]} past niet (shape does not fit {m.item})"
-        if s.glued_below:
-            why += "; daaronder aan elkaar geplakte getallen, niet eenduidig te splitsen " \
-                   "(below it numbers glued together, no single split)"
+        if s.glued:
+            why += "; ernaast aan elkaar geplakte getallen, niet eenduidig te splitsen " \
+                   "(next to it numbers glued together, no single split)"
         if s.kind == "grid" and s.shape[0] == s.shape[1] and n in it.MATRIX_SIZES[m.item]:
             out.append(_Candidate(m.item, s.rows, s.box, label_box, evidence, words))
         elif last and s.shape[0] < s.shape[1] and (s.kind == "grid" or s.tokens[0].text.removeprefix(
