@@ -1,9 +1,10 @@
 """The report corpus (tests/corpus): its truth is sound, and the reader reads it.
 
 The round trip holds the reader to issue 10's bars on a subset: typed reports ≥ 95 % of the
-printed items read (99 % today) and none misread, 200 dpi scans ≥ 85 % and none misread; and to READING.md's
-shuffle test (the same layout with its numbers shuffled is read as the same items with the
-shuffled numbers).  Scores are :mod:`scoring`'s, as the benchmark counts them.
+printed items read (99 % here: the subset is read whole today) and none misread, 200 dpi scans
+≥ 85 % and none misread; and to READING.md's shuffle test (the same layout with its numbers
+shuffled is read as the same items with the shuffled numbers).  Scores are :mod:`scoring`'s,
+as the benchmark counts them.
 """
 import json
 import subprocess
@@ -167,7 +168,6 @@ def _round_trip(docs) -> Score:
 
 
 def test_typed_reports_read_99_percent_none_misread_none_spurious():
-    """The issue's bar is 95 %; the subset is read whole today (the bar is 99 %)."""
     s = _round_trip(_by_id(TYPED, TYPED_SUBSET))
     assert s.misread == 0, s.details["misread"]
     assert s.spurious == 0, s.details["spurious"]

@@ -66,8 +66,8 @@ def token(word: Word) -> Token:
     core = text[len("array("):] if text.startswith("array(") else text  # numpy's repr
     opens = bool(core) and core[0] in _OPEN
     core = core.lstrip(_OPEN)
-    led = core[:1] in (",", ";") and core[1:2].isdigit() | (core[1:2] in "-−")
-    core = core[1:] if led else core  # Word's equations set the separator before the number: ",−3"
+    led = core[:1] in (",", ";") and core[1:2].isdigit() | (core[1:2] in "-−")  # ",−3"
+    core = core[1:] if led else core
     separator = core.endswith((",", ";"))
     core = core.rstrip(",;")
     if core.endswith((").", "].")):  # a sentence ends after the tuple
@@ -260,7 +260,7 @@ class Structure:
     rows: tuple[tuple[str, ...], ...]
     tokens: tuple[Token, ...]
     lines: tuple[int, ...]             # indices of its lines on the page
-    glued: bool = False                # a row of glued numbers with no one split ends it
+    glued: bool = False                # a row of glued numbers no split fits borders it
 
     @property
     def box(self) -> Box:

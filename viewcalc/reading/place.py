@@ -112,17 +112,23 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
     in_rows = {i for s in found for i in s.lines}
     for i, line in enumerate(lines):
         text = _line_text(line)
-        if i not in in_rows and any(t.glued for t in line.tokens) and \
-                all(t.numbers or t.glued for t in line.tokens):
-            unplaced.append(Unplaced(line.box, text, "aan elkaar geplakte getallen, niet "
-                                     "eenduidig te splitsen (numbers glued together, no single "
-                                     "split)"))
+        if i not in in_rows and _glued_row(line):
+            unplaced.append(Unplaced(line.box, text, f"{_GLUED_NL} ({_GLUED_EN})"))
         claim = closest_claim(text)
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}",
                                   tuple(t.word for t in line.tokens)))
     return cut or _dangling_label(lines, found, in_structure)
+
+
+_GLUED_NL = "aan elkaar geplakte getallen, niet eenduidig te splitsen"
+_GLUED_EN = "numbers glued together, no single split"
+
+
+def _glued_row(line: Line) -> bool:
+    """A row of numbers with glued ones among them (that no split fitted: else it is a grid's)."""
+    return any(t.glued for t in line.tokens) and all(t.numbers or t.glued for t in line.tokens)
 
 
 def _dangling_label(lines, found, in_structure):
@@ -302,7 +308,7 @@ def _above(s: Structure, lines, in_structure, captions):
         edge = line.box.top
         if any(id(t.word) in in_structure for t in line.tokens):
             return []  # a row of numbers above: a table's row, not a label
-        if any(t.glued for t in line.tokens) and all(t.numbers or t.glued for t in line.tokens):
+        if _glued_row(line):
             continue  # the grid's first row, glued, no one split: the label is above it
         tokens = [t for t in line.tokens if t.box.x0 < box.x1 and t.box.x1 > box.x0 - 120]
         if not tokens:
@@ -387,8 +393,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         n = s.shape[0]
         why = f"{label}: vorm {s.shape[0]}×{s.shape[1]} past niet (shape does not fit {m.item})"
         if s.glued:
-            why += "; ernaast aan elkaar geplakte getallen, niet eenduidig te splitsen " \
-                   "(next to it numbers glued together, no single split)"
+            why += f"; ernaast {_GLUED_NL} (next to it {_GLUED_EN})"
         if s.kind == "grid" and s.shape[0] == s.shape[1] and n in it.MATRIX_SIZES[m.item]:
             out.append(_Candidate(m.item, s.rows, s.box, label_box, evidence, words))
         elif last and s.shape[0] < s.shape[1] and (s.kind == "grid" or s.tokens[0].text.removeprefix(
