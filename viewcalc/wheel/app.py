@@ -62,8 +62,9 @@ class WheelApp:
         self.frames += 1
 
     def _clear_and_draw(self, state: SceneState, parts: tuple[str, ...]) -> None:
+        """The stencil is cleared too (unused, but the still layer copies it with the depth)."""
         gl.glClearColor(*state.background, 1.0)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
         self.kermis.draw_kermis(state, parts)
 
     def on_key(self, key: str) -> bool:

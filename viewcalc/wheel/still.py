@@ -14,6 +14,8 @@ from __future__ import annotations
 
 import OpenGL.GL as gl
 from OpenGL.error import GLError
+from OpenGL.GL.MESA.framebuffer_flip_y import (GL_FRAMEBUFFER_FLIP_Y_MESA,
+                                               glInitFramebufferFlipYMESA)
 
 # GL_DEPTH_BITS, GL_STENCIL_BITS of the window → the layer's depth format (they must match)
 DEPTH_FORMATS = {(24, 8): gl.GL_DEPTH24_STENCIL8, (24, 0): gl.GL_DEPTH_COMPONENT24,
@@ -28,6 +30,7 @@ class StillLayer:
         self._renderbuffers: list[int] = []
         self._size = (0, 0)
         self._key = None
+        self._depth_bits = gl.GL_DEPTH_BUFFER_BIT  # what the depth blit copies
         self.usable = True       # False once the window's framebuffer refused the copy
 
     def draw(self, key, size: tuple[int, int], draw_still, depth_rect=None) -> bool:
@@ -53,11 +56,11 @@ class StillLayer:
         gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self._fbo)
         gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, 0)
         x0, y0, x1, y1 = depth_rect or (0, 0, width, height)
-        try:  # the copies cost by the pixel (llvmpipe draws them): depth only where needed
+        try:
             gl.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
                                  gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
             if x1 > x0 and y1 > y0:
-                gl.glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, gl.GL_DEPTH_BUFFER_BIT,
+                gl.glBlitFramebuffer(x0, y0, x1, y1, x0, y0, x1, y1, self._depth_bits,
                                      gl.GL_NEAREST)
         except GLError:  # the window's buffers do not match the layer's after all
             self.usable = False
@@ -72,9 +75,14 @@ class StillLayer:
         if depth_format is None:
             self.usable = False
             return
+        self._depth_bits = gl.GL_DEPTH_BUFFER_BIT | (
+            gl.GL_STENCIL_BUFFER_BIT if depth_format == gl.GL_DEPTH24_STENCIL8 else 0)
         self._fbo = int(gl.glGenFramebuffers(1))
         self._renderbuffers = [int(rb) for rb in gl.glGenRenderbuffers(2)]
         gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, self._fbo)
+        if glInitFramebufferFlipYMESA() and bool(gl.glFramebufferParameteri):  # GL 4.3's
+            # rows top first, as the window's (see the module)
+            gl.glFramebufferParameteri(gl.GL_FRAMEBUFFER, GL_FRAMEBUFFER_FLIP_Y_MESA, gl.GL_TRUE)
         for renderbuffer, storage, attachment in (
                 (self._renderbuffers[0], gl.GL_RGBA8, gl.GL_COLOR_ATTACHMENT0),
                 (self._renderbuffers[1], depth_format,
