@@ -55,7 +55,7 @@ class WheelApp:
         state = self.state
         still_key = replace(state, wheel_angle_deg=0.0, swing_time_s=0.0)
         if self.still.draw(still_key, self.size, lambda: self._clear_and_draw(state, (STILL,)),
-                           wheels_rect_dc(state, *self.size)):
+                           lambda: wheels_rect_dc(state, *self.size)):
             self.kermis.draw_kermis(state, (MOVING,))
         else:
             self._clear_and_draw(state, (STILL, MOVING))

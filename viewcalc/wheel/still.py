@@ -30,15 +30,18 @@ class StillLayer:
         self._renderbuffers: list[int] = []
         self._size = (0, 0)
         self._key = None
+        self._depth_rect = (0, 0, 0, 0)
         self._depth_bits = gl.GL_DEPTH_BUFFER_BIT  # what the depth blit copies
         self.usable = True       # False once the window's framebuffer refused the copy
 
     def draw(self, key, size: tuple[int, int], draw_still, depth_rect=None) -> bool:
         """Put the still layer for ``key`` into the window's framebuffer: all its colour, and
-        its depth within ``depth_rect`` (x0, y0, x1, y1; default the whole window), where
-        the moving parts will be drawn — elsewhere nothing is depth tested.
+        its depth within the rectangle ``depth_rect()`` gives (x0, y0, x1, y1; default the
+        whole window), where the moving parts will be drawn — elsewhere nothing is depth
+        tested.
 
-        ``draw_still()`` draws it (clearing first) when ``key`` or ``size`` changed.
+        ``draw_still()`` draws it (clearing first) and ``depth_rect()`` is asked (it costs
+        about a millisecond) when ``key`` or ``size`` changed.
         False: no layer here, the caller draws the still part itself.
         """
         if not self.usable:
@@ -53,9 +56,10 @@ class StillLayer:
             draw_still()
             gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
             self._key = key
+            self._depth_rect = depth_rect() if depth_rect else (0, 0, width, height)
         gl.glBindFramebuffer(gl.GL_READ_FRAMEBUFFER, self._fbo)
         gl.glBindFramebuffer(gl.GL_DRAW_FRAMEBUFFER, 0)
-        x0, y0, x1, y1 = depth_rect or (0, 0, width, height)
+        x0, y0, x1, y1 = self._depth_rect
         try:
             gl.glBlitFramebuffer(0, 0, width, height, 0, 0, width, height,
                                  gl.GL_COLOR_BUFFER_BIT, gl.GL_NEAREST)
