@@ -25,12 +25,13 @@ stand within x ∈ [-0.85, 0.85]·radius, z ∈ [-0.6, 0.6]·radius.
 """
 from __future__ import annotations
 
+import ctypes
 import math
 
 import numpy as np
 import OpenGL.GL as gl
 import OpenGL.GLU as glu
-from OpenGL.raw.GL.VERSION import GL_1_0 as _raw
+from OpenGL import platform
 from OpenGL.raw.GL.VERSION.GL_1_0 import glMap2f as _glMap2f
 from OpenGL.raw.GLU import gluNurbsSurface as _gluNurbsSurface
 
@@ -49,6 +50,22 @@ SLICES = 16
 CONTROL_POINT_COLOURS = {"kuipje": (1.0, 0.0, 1.0), "dak": (0.0, 1.0, 1.0)}  # magenta, cyan
 FOG_FRONT_FACTOR = 0.75     # exponential fog: f = 0.75 at the front wheel's centre
 STILL, MOVING = "still", "moving"  # the parts of draw_kermis
+
+
+def _unchecked(name: str, *argtypes):
+    """GL's own entry point ``name`` from the platform's library, without PyOpenGL's wrapper
+    and its glGetError after every call (1.4 instead of 3.2 µs a call here): for the
+    cabins' placement, some 500 calls a frame.  An error would still show at the next
+    wrapped call."""
+    function = platform.PLATFORM.GL[name]  # [name]: a function object of its own
+    function.argtypes, function.restype = argtypes, None
+    return function
+
+
+_glPushMatrix, _glPopMatrix = _unchecked("glPushMatrix"), _unchecked("glPopMatrix")
+_glTranslatef = _unchecked("glTranslatef", *(ctypes.c_float,) * 3)
+_glRotatef = _unchecked("glRotatef", *(ctypes.c_float,) * 4)
+_glCallList = _unchecked("glCallList", ctypes.c_uint)
 
 
 class Kermis:
@@ -98,6 +115,13 @@ class Kermis:
                                  ("grond", textures.cobblestones())):
                 self._load_texture(self._textures[name], texels)
         self._frame_list(state.cabins, wire)
+        self._enable_list(state)  # and the state lists: none is compiled inside another
+        self._lights_list(state)
+        bars = mat.MATERIALS["stangen"][state.bar_material]
+        for material in (mat.GROUND, bars, mat.glass(bars),
+                         mat.MATERIALS["kuipje"][state.tub_material],
+                         mat.MATERIALS["dak"][state.roof_material]):
+            self._material_list(material, state.shininess)
 
     def _compile(self, key: tuple, build, *args) -> int:
         index = gl.glGenLists(1)
@@ -415,8 +439,24 @@ class Kermis:
         gl.glPopMatrix()
         gl.glPopAttrib()
 
+    def _state_list(self, key: tuple, build, *args) -> int:
+        """The display list of state calls ``build(*args)`` (cached under ``key``): one
+        glCallList a frame instead of PyOpenGL's wrapped calls, with their conversion of
+        tuples into arrays (measured: the lights 0.56 ms, a material 0.08 ms).  Lists are
+        never compiled again: a static list may call them."""
+        if key not in self._lists:
+            self._compile(key, build, *args)
+        return self._lists[key]
+
     def _enable(self, state: SceneState) -> None:
         """Hidden surfaces, lighting and normals (§6.3, §7.1.1); shading s/S."""
+        gl.glCallList(self._enable_list(state))
+
+    def _enable_list(self, state: SceneState) -> int:
+        return self._state_list(("enable", state.smooth), self._enable_calls, state)
+
+    @staticmethod
+    def _enable_calls(state: SceneState) -> None:
         gl.glEnable(gl.GL_DEPTH_TEST)
         gl.glDepthMask(gl.GL_TRUE)
         gl.glDisable(gl.GL_BLEND)
@@ -436,7 +476,15 @@ class Kermis:
         gl.glDisable(gl.GL_TEXTURE_2D)
 
     def set_lights(self, state: SceneState) -> None:
-        """The four lights (§6.2), positioned in the scene (modelview = view · scale)."""
+        """The four lights (§6.2), positioned in the scene (modelview = view · scale): the
+        list's glLightfv(GL_POSITION) takes the modelview current when it is called."""
+        gl.glCallList(self._lights_list(state))
+
+    def _lights_list(self, state: SceneState) -> int:
+        return self._state_list(("lights", lights(state), state.lights), self._light_calls, state)
+
+    @staticmethod
+    def _light_calls(state: SceneState) -> None:
         for index, (light, on) in enumerate(zip(lights(state), state.lights)):
             name = gl.GL_LIGHT0 + index
             if not on:
@@ -479,9 +527,16 @@ class Kermis:
         p_wc = np.append(np.asarray(point_mc) * state.radius, 1.0)
         return float(-(view_mat @ p_wc)[2])
 
-    @staticmethod
-    def set_material(material: mat.Material, shininess: float) -> None:
+    def set_material(self, material: mat.Material, shininess: float) -> None:
         """glMaterialfv for both faces (§6.1.4)."""
+        gl.glCallList(self._material_list(material, shininess))
+
+    def _material_list(self, material: mat.Material, shininess: float) -> int:
+        return self._state_list(("material", material, shininess), self._material_calls,
+                                material, shininess)
+
+    @staticmethod
+    def _material_calls(material: mat.Material, shininess: float) -> None:
         face = gl.GL_FRONT_AND_BACK
         gl.glMaterialfv(face, gl.GL_AMBIENT, material.ambient)
         gl.glMaterialfv(face, gl.GL_DIFFUSE, material.diffuse)
@@ -578,18 +633,16 @@ class Kermis:
         gl.glDisable(gl.GL_BLEND)
 
     def _each_cabin(self, state: SceneState, list_index: int) -> None:
-        """Call ``list_index`` in every cabin's frame: R_z(α)·T(r, 0, 0)·R_z(-α)·R_z(swing)."""
+        """Call ``list_index`` in every cabin's frame: R_z(α)·T(r, 0, 0)·R_z(-α)·R_z(swing)
+        (transforms.cabin_mat), given to GL as T(r cos α, r sin α, 0)·R_z(swing), the same
+        matrix in two calls instead of four."""
         swing = swing_angle_deg(state)
-        # GL's own entry points (no PyOpenGL wrapper, no glGetError after each): 7 calls per
-        # cabin and part, some 300 a frame; an error would still show at the next wrapped call
         for alpha in geo.cabin_angles_deg(state.cabins, state.wheel_angle_deg):
-            _raw.glPushMatrix()
-            _raw.glRotatef(alpha, 0, 0, 1)
-            _raw.glTranslatef(geo.PIVOT_RADIUS_MC, 0, 0)
-            _raw.glRotatef(-alpha, 0, 0, 1)
-            _raw.glRotatef(swing, 0, 0, 1)
-            _raw.glCallList(list_index)
-            _raw.glPopMatrix()
+            _glPushMatrix()
+            _glTranslatef(*geo.pivot_mc(alpha))
+            _glRotatef(swing, 0, 0, 1)
+            _glCallList(list_index)
+            _glPopMatrix()
 
     def draw_cabins(self, state: SceneState) -> None:
         """Rods, tubs and roofs of all cabins, upright; one pass per material and texture."""
