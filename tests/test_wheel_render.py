@@ -177,7 +177,14 @@ def geo_material(state):
 
 def probe_still_layer(renderer, states, w, h):
     """Frames through the app (still layer on) against whole frames drawn without the layer,
-    and how often the layer was drawn again."""
+    how often the layer was drawn again, and whether its rows are stored top first
+    (GL_FRAMEBUFFER_FLIP_Y_MESA), as the window's."""
+    import ctypes
+
+    import OpenGL.GL as gl
+    from OpenGL.GL.MESA.framebuffer_flip_y import GL_FRAMEBUFFER_FLIP_Y_MESA
+    from OpenGL.raw.GL.VERSION.GL_4_3 import glGetFramebufferParameteriv
+
     layer, drawn = renderer.app.still, []
     draw = layer.draw
 
@@ -187,11 +194,32 @@ def probe_still_layer(renderer, states, w, h):
     try:
         layer.draw = counting
         layered = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
+        flip_y = ctypes.c_int(-1)
+        gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, layer._fbo)
+        glGetFramebufferParameteriv(gl.GL_FRAMEBUFFER, GL_FRAMEBUFFER_FLIP_Y_MESA, flip_y)
+        gl.glBindFramebuffer(gl.GL_FRAMEBUFFER, 0)
         layer.draw = lambda *args: False
         whole = [renderer.frame(s, w, h)[..., :3].astype(int) for s in states]
     finally:
         layer.draw = draw
-    return layered, whole, len(drawn), layer.usable
+    return layered, whole, len(drawn), layer.usable, flip_y.value
+
+
+def probe_list_counts(renderer, state, w, h):
+    """How many display lists the Kermis holds after a frame, after 20 frames of turning,
+    after the spot moved up (H) and after it moved back down (h)."""
+    app = renderer.app
+    renderer.frame(state, w, h)
+    counts = [len(app.kermis._lists)]
+    for _ in range(20):
+        app.on_timer(1 / 60)
+        app.on_display()
+    counts.append(len(app.kermis._lists))
+    for key in ("H", "h"):
+        app.on_key(key)
+        app.on_display()
+        counts.append(len(app.kermis._lists))
+    return counts
 
 
 def probe_menu(renderer, item_ids, w, h):
@@ -281,6 +309,17 @@ def test_the_static_display_list_draws_what_draw_kermis_draws(server):
                                          STUDENT_CAMERAS, W, H)
         assert max(worst) <= 2, worst  # rounding only
         assert fog_refused
+
+
+def test_state_lists_are_made_once_per_value_not_per_frame(server):
+    """Lights, enables and materials are display lists made the first time their values
+    are drawn: turning adds none, a new spot height one (its lights), the old height none."""
+    state = keymap.prepare(SceneState(), keymap.parse_keys("d t g G"), 0.0)
+    first, turned, raised, lowered = server.call("test_wheel_render:probe_list_counts", state,
+                                                 W, H)
+    assert turned == first
+    assert raised == first + 1
+    assert lowered == raised
 
 
 # --------------------------------------------------------------- lights
@@ -713,13 +752,32 @@ def test_the_still_layer_gives_the_whole_frame_and_is_drawn_only_when_needed(ser
     states += [keymap.prepare(states[-1], ["f"], 0.0),                 # glass: another layer
                keymap.prepare(states[-1], ["f"], 0.5),
                keymap.prepare(states[-1], ["f", "m", "n"], 0.0)]       # fog, two wheels
-    layered, whole, drawn, usable = server.call("test_wheel_render:probe_still_layer", states,
-                                                W, H)
+    layered, whole, drawn, usable, flip_y = server.call("test_wheel_render:probe_still_layer",
+                                                        states, W, H)
     assert usable
+    assert flip_y == 1, "rows top first, as the window's: the copies are copies of memory"
     assert drawn == 3, "once for the turning wheel, once with glass, once with fog and n"
     for a, b in zip(layered, whole):
         assert diff_mask(a, b).mean() < 0.002, "what the whole frame shows"
     assert diff_mask(layered[0], layered[1]).sum() > 300, "and the wheel moves in it"
+
+
+def test_the_benchmarks_frames_through_the_still_layer_are_the_whole_frames(server):
+    """The benchmark's main scene (2 wheels × 8 cabins, textures, 4 lights, 800×600) and three
+    wheels at 1200×400, turning and swinging: each frame from the still layer, with the
+    moving parts drawn over it, is the frame drawn whole, pixel for pixel."""
+    s = replace(keymap.prepare(SceneState(), keymap.parse_keys("a b c d t g G"), 0.0),
+                wheels=2, cabins=8)
+    states = [keymap.prepare(s, [], t) for t in (0.0, 0.7, 2.9)]
+    layered, whole, drawn, _, _ = server.call("test_wheel_render:probe_still_layer", states,
+                                              800, 600)
+    wide = [replace(states[1], wheels=3)]
+    layered_wide, whole_wide, _, _, _ = server.call("test_wheel_render:probe_still_layer",
+                                                    wide, 1200, 400)
+    assert drawn == 1, "the layer drawn once while the wheel turns and the cabins swing"
+    for a, b in zip(layered + layered_wide, whole + whole_wide):
+        assert (a == b).all(), "the layer is drawn as the window would draw it, and copied"
+    assert diff_mask(layered[0], layered[2]).sum() > 2000, "the wheel turned between them"
 
 
 # --------------------------------------------------------------- cabins, textures, shading, wire
