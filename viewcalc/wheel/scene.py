@@ -8,6 +8,8 @@ GLU tessellates the roof while its list is compiled (:mod:`.nurbs`), so the list
 holds plain vertices; so does the tub's, evaluated once by :mod:`.bezier` exactly as
 ``glEvalMesh2`` would; with key k (the control points) the tub is drawn by the
 evaluator itself (``glMap2f``, ``glEvalMesh2``), which Mesa evaluates at every frame.
+The state calls (enables, lights, materials) are display lists too, one for each value
+they are drawn with, so a frame makes few of PyOpenGL's calls, each some µs.
 
 Contract of ``draw_kermis`` (used by the answer sheets, issue 4):
 
@@ -94,7 +96,8 @@ class Kermis:
     # ------------------------------------------------------------ building
     def _prepare(self, state: SceneState) -> None:
         """What ``state`` draws with, made once, the first time it is needed: the surfaces'
-        lists in its style (filled or wire, key l), the frame for its cabins and, with
+        lists in its style (filled or wire, key l), the frame for its cabins, the lists of
+        its state calls (enables, lights, materials: :meth:`_state_list`) and, with
         textures on (key t), the textures.  An answer sheet needs neither the wire lists
         nor the textures: 0.05 s less start-up.  Never called inside glNewList (that
         would be an error): :meth:`static_list` calls it before compiling."""
