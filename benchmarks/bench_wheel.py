@@ -108,11 +108,12 @@ def main() -> int:
     finally:
         for server in servers.values():
             server.close()
+    print(f"\nload average at the end {os.getloadavg()[0]:.1f}")
     if not args.against:
         return 0
     main_ratio = ratios[SCENES[0][0]]
     verdict = "ok" if main_ratio <= TARGET_RATIO else "ABOVE TARGET"
-    print(f"\nCPU per frame, main scene: {main_ratio:.2f}x of {args.against} "
+    print(f"CPU per frame, main scene: {main_ratio:.2f}x of {args.against} "
           f"(target <= {TARGET_RATIO}: {verdict})")
     return 0 if main_ratio <= TARGET_RATIO else 1
 
