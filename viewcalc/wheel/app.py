@@ -55,15 +55,16 @@ class WheelApp:
         state = self.state
         still_key = replace(state, wheel_angle_deg=0.0, swing_time_s=0.0)
         if self.still.draw(still_key, self.size, lambda: self._clear_and_draw(state, (STILL,)),
-                           wheels_rect_dc(state, *self.size)):
+                           lambda: wheels_rect_dc(state, *self.size)):
             self.kermis.draw_kermis(state, (MOVING,))
         else:
             self._clear_and_draw(state, (STILL, MOVING))
         self.frames += 1
 
     def _clear_and_draw(self, state: SceneState, parts: tuple[str, ...]) -> None:
+        """The stencil is cleared too (unused, but the still layer copies it with the depth)."""
         gl.glClearColor(*state.background, 1.0)
-        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT)
+        gl.glClear(gl.GL_COLOR_BUFFER_BIT | gl.GL_DEPTH_BUFFER_BIT | gl.GL_STENCIL_BUFFER_BIT)
         self.kermis.draw_kermis(state, parts)
 
     def on_key(self, key: str) -> bool:
