@@ -3,10 +3,10 @@
 A submission is written by a student, so its file is treated as hostile:
 
 - the file may be at most :data:`MAX_BYTES` long;
-- YAML goes through ``yaml.SafeLoader`` (no Python objects) extended to refuse
-  aliases (``*ref``; the "billion laughs" bomb and ``<<`` merges are built from
-  them), nesting deeper than :data:`MAX_DEPTH` and more than :data:`MAX_NODES`
-  nodes;
+- YAML goes through libyaml's parser (C) and PyYAML's safe composer and
+  constructor (no Python objects), extended to refuse aliases (``*ref``; the
+  "billion laughs" bomb and ``<<`` merges are built from them), nesting deeper
+  than :data:`MAX_DEPTH` and more than :data:`MAX_NODES` nodes;
 - YAML and JSON numbers stay text (``"0.5571"``, ``"1e999999"``), so the one
   bounded number parser (:mod:`.numbers_text`) decides what a number is; JSON's
   ``NaN``/``Infinity`` are refused;
@@ -28,6 +28,10 @@ import stat
 from pathlib import Path
 
 import yaml
+from yaml.composer import Composer
+from yaml.constructor import SafeConstructor
+from yaml.cyaml import CParser
+from yaml.resolver import Resolver
 
 from ..neutralise import odd_character, visible
 
@@ -44,11 +48,30 @@ class LoadError(ValueError):
         super().__init__(f"{source}: {message}")
 
 
-class _BoundedLoader(yaml.SafeLoader):
-    """SafeLoader without aliases, with a depth and a node budget; scalars stay text."""
+_TOO_DEEP = f"dieper genest dan {MAX_DEPTH} niveaus (nested deeper than {MAX_DEPTH} levels)"
+#: libyaml's scanner, reading ahead, stops deep flow nesting (``[[[…``) before the composer
+#: sees it
+_LIBYAML_TOO_DEEP = "exceeded maximum nesting depth"
+
+
+class _BoundedLoader(CParser, Composer, SafeConstructor, Resolver):
+    """A safe loader without aliases, with a depth and a node budget; scalars stay text.
+
+    libyaml scans and parses (PyYAML's pure-Python scanner took some 40 ms a form, most
+    of grading a class); the nodes are composed here from its events, by PyYAML's
+    composer with the checks below — libyaml's own composer would take aliases and any
+    depth before a check could see them.
+    """
+
+    get_single_node = Composer.get_single_node
+    get_node = Composer.get_node
+    check_node = Composer.check_node
 
     def __init__(self, stream):
-        super().__init__(stream)
+        CParser.__init__(self, stream)
+        Composer.__init__(self)
+        SafeConstructor.__init__(self)
+        Resolver.__init__(self)
         self._depth = 0
         self._nodes = 0
 
@@ -64,8 +87,7 @@ class _BoundedLoader(yaml.SafeLoader):
         self._depth += 1
         try:
             if self._depth > MAX_DEPTH:
-                raise yaml.YAMLError(f"dieper genest dan {MAX_DEPTH} niveaus "
-                                     f"(nested deeper than {MAX_DEPTH} levels)")
+                raise yaml.YAMLError(_TOO_DEEP)
             return super().compose_node(parent, index)
         finally:
             self._depth -= 1
@@ -178,6 +200,8 @@ def _plain_text(data, source: str, where: str = ""):
 
 
 def _yaml_message(exc: yaml.YAMLError) -> str:
+    if isinstance(exc, yaml.MarkedYAMLError) and exc.problem == _LIBYAML_TOO_DEEP:
+        return _TOO_DEEP
     if isinstance(exc, yaml.MarkedYAMLError) and exc.problem:
         line = exc.problem_mark.line + 1 if exc.problem_mark else "?"
         return f"regel (line) {line}: {exc.problem}"
