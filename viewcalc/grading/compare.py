@@ -61,16 +61,19 @@ def matches(item: str, given, full, tol: Tolerance) -> bool:
     return not wrong_cells(item, given, expected, tol).any()
 
 
+def close(a: np.ndarray, b: np.ndarray) -> bool:
+    """``np.allclose(a, b)`` for finite arrays (atol 1e-8, rtol 1e-5), written out: allclose
+    costs 30 µs a call, grading a class calls it tens of thousands of times."""
+    return bool((np.abs(a - b) <= 1e-8 + 1e-5 * np.abs(b)).all())
+
+
 def is_trivial(value) -> bool:
     """All zeros, or an identity matrix: a value that carries nothing forward."""
     if not isinstance(value, np.ndarray):
         return False
-    # np.allclose's test (atol 1e-8, rtol 1e-5) written out: allclose costs 30 µs a call
     if value.ndim == 2:
-        eye = np.eye(len(value))
-        return bool((np.abs(value) <= 1e-8).all()
-                    or (np.abs(value - eye) <= 1e-8 + 1e-5 * eye).all())
-    return bool((np.abs(value[:3]) <= 1e-8).all())
+        return close(value, np.zeros_like(value)) or close(value, np.eye(len(value)))
+    return close(value[:3], np.zeros_like(value[:3]))
 
 
 def round_significant(x: float, digits: int) -> float:

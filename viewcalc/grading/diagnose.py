@@ -22,7 +22,7 @@ import math
 import numpy as np
 
 from . import items as it
-from .compare import Tolerance, coarsely_rounded, shaped_expected, wrong_cells
+from .compare import Tolerance, close, coarsely_rounded, shaped_expected, wrong_cells
 
 #: The mistakes recognised from a predicted value, in the order they are tried.
 PREDICTED = ("forgot_divide", "viewport_homogeneous", "tr_order", "transposed",
@@ -89,7 +89,7 @@ def predictions(plane: str, theta_radians: float, expected: dict, own: dict) -> 
         for p in it.POINTS:
             add(f"{p}.VC", "tr_order", exp["T"] @ exp["R"] @ exp[f"{p}.WC"])
         for m in it.MATRICES:
-            if not np.allclose(exp[m], exp[m].T):
+            if not close(exp[m], exp[m].T):
                 add(m, "transposed", exp[m].T)
         for p in it.POINTS:
             add(f"{p}.VC", "transposed", exp["WC_VC"].T @ exp[f"{p}.WC"])

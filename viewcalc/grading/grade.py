@@ -22,6 +22,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from ..conventions import theta_of
 from ..solution import solve
 from . import diagnose, followthrough
 from . import items as it
@@ -123,7 +124,7 @@ def grade(sub, student, tol: Tolerance = DEFAULT_TOLERANCE,
     ordered = {chosen: right[chosen]} | {c: v for c, v in right.items() if c != chosen}
     exp = right[chosen]
     own = followthrough.own_values(given, exp)
-    theta = solve(student, "opengl", exact=False).view.theta.radians
+    theta = theta_of(tuple(float(c) for c in student.camera), student.plane).radians
     predicted = diagnose.predictions(student.plane, theta, ordered, own)
     errors = {p.field: p.message for p in sub.problems}
 

@@ -39,6 +39,10 @@ _TOKEN = re.compile(r"""
   | (?P<space>\s+)
 """, re.VERBOSE)
 
+#: A plain decimal, most of what a form holds: read without the grammar, to the same float
+#: (``_literal``'s, signed as ``unary`` signs it)
+_PLAIN = re.compile(r"([-+−]?)(\d{1,%d}(?:[.,]\d+)?)" % MAX_DIGITS)
+
 _SYNONYMS = {"−": "-", "·": "*", "×": "*", "⋅": "*", "÷": "/"}
 
 
@@ -182,6 +186,10 @@ def parse_number(value) -> float:
             raise NumberError("leeg (empty)")
         if len(text) > MAX_TEXT:
             raise NumberError(f"te lang (too long): {len(text)} > {MAX_TEXT} tekens")
+        plain = _PLAIN.fullmatch(text)
+        if plain and sum(c.isdigit() for c in plain[2]) <= MAX_DIGITS:
+            sign = -1.0 if plain[1] in ("-", "−") else 1.0
+            return sign * float(plain[2].replace(",", "."))
         parser = _Parser(_tokens(text))
         try:
             number = parser.expr()
