@@ -23,8 +23,18 @@ import numpy as np
 # sympy is imported where exact numbers are made (the table, the exact paths below), not
 # here: float callers (the wheel, the GL worker) are spared its 0.2 s import.
 def is_exact(value) -> bool:
+    if isinstance(value, (float, int)):  # the float paths' entries, without the look-up
+        return False
     sympy = sys.modules.get("sympy")  # no sympy imported: no sympy value exists
     return sympy is not None and isinstance(value, sympy.Basic)
+
+
+def to_float(value) -> float:
+    """``float(value)``; an exact rational as ``p / q``: the same correctly rounded double as
+    sympy's ``float``, without its 30 µs through mpmath (a table's every number, per solve)."""
+    if is_exact(value) and value.is_Rational:
+        return value.p / value.q
+    return float(value)
 
 
 def sqrt(value):

@@ -14,7 +14,7 @@ import sympy as sp
 
 from .conventions import CONVENTIONS, Note, ViewRotation
 from .pipeline import (dehomogenise, is_exact, normalisation_scaling, normalisation_translation,
-                       perspective, product, transform, translation, vec, view_matrix,
+                       perspective, product, to_float, transform, translation, vec, view_matrix,
                        viewport_matrix)
 from .table import Student
 
@@ -72,7 +72,7 @@ class Solution:
 
 def student_parameters(student: Student, exact: bool) -> dict:
     """The student's numbers as exact rationals or as floats."""
-    conv = sp.sympify if exact else float
+    conv = sp.sympify if exact else to_float
     return {
         "camera": tuple(conv(c) for c in student.camera),
         "window": tuple(conv(getattr(student, k)) for k in ("xwmin", "xwmax", "ywmin", "ywmax")),

@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 
+from ..pipeline import to_float
 from .verdict import CheckResult
 
 TOLERANCE = 1e-6
@@ -42,8 +43,8 @@ def frustum_condition(window, near: float, far: float) -> float:
 
 def tolerance_of(student) -> float:
     """``TOLERANCE · κ`` for one student (see :func:`frustum_condition`)."""
-    window = [float(getattr(student, k)) for k in ("xwmin", "xwmax", "ywmin", "ywmax")]
-    return TOLERANCE * frustum_condition(window, float(student.near), float(student.far))
+    window = [to_float(getattr(student, k)) for k in ("xwmin", "xwmax", "ywmin", "ywmax")]
+    return TOLERANCE * frustum_condition(window, to_float(student.near), to_float(student.far))
 
 
 def deviation(gl, engine) -> float:

@@ -11,8 +11,10 @@ Per probe, on one reused :class:`~viewcalc.glcontext.OffscreenContext`:
    or nothing when GL clips the point; a ``glPassThrough(i)`` marker before each
    point says which vertex is whose;
 5. each point alone as one pixel (size 1, no smoothing, depth test ``GL_ALWAYS`` so
-   the depth is written) into a cleared ``b × h`` buffer; every lit pixel is found
-   by scanning the whole colour buffer and its depth read back.
+   the depth is written) into a cleared ``b × h`` colour buffer; every lit pixel is
+   found by scanning the whole colour buffer and its depth read back.  The depth
+   buffer is not cleared (half of llvmpipe's work per point): with ``GL_ALWAYS``
+   every fragment writes its depth, and only pixels the point itself lit are read.
 
 ``glGetDoublev`` returns column-major arrays: they are transposed here, so a
 reading is row-major like the engine's matrices.
@@ -48,7 +50,6 @@ class GLRunner:
         GL.glPointSize(1.0)
         GL.glDisable(GL.GL_POINT_SMOOTH)
         GL.glClearColor(0.0, 0.0, 0.0, 0.0)
-        GL.glClearDepth(1.0)
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthFunc(GL.GL_ALWAYS)  # the test passes always; enabled so that depth is written
         GL.glColor4f(1.0, 1.0, 1.0, 1.0)
@@ -119,11 +120,12 @@ class GLRunner:
 
     def _pixels(self, wc) -> list:
         GL = self._GL
-        GL.glClear(GL.GL_COLOR_BUFFER_BIT | GL.GL_DEPTH_BUFFER_BIT)
+        GL.glClear(GL.GL_COLOR_BUFFER_BIT)
         self._point(wc)
         GL.glFinish()
-        # OSMesa renders into this array; row 0 is the bottom row, like window y
-        lit = np.flatnonzero(self._ctx.pixels.view(np.uint32))
+        # OSMesa renders into this array; row 0 is the bottom row, like window y (a mask:
+        # numpy finds the non-zero entries of a bool array six times faster)
+        lit = np.flatnonzero(self._ctx.pixels.view(np.uint32) != 0)
         width = self._ctx.width
         out = []
         for index in lit.tolist():

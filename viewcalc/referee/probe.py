@@ -37,11 +37,14 @@ class Probe:
 
 def probe_of(student) -> Probe:
     """A :class:`~viewcalc.table.Student` (exact rationals) as a :class:`Probe` (floats)."""
-    return Probe(nr=student.nr, camera=tuple(float(c) for c in student.camera),
-                 window=tuple(float(getattr(student, k))
+    from ..pipeline import to_float
+
+    return Probe(nr=student.nr, camera=tuple(to_float(c) for c in student.camera),
+                 window=tuple(to_float(getattr(student, k))
                               for k in ("xwmin", "xwmax", "ywmin", "ywmax")),
-                 near=float(student.near), far=float(student.far), b=student.b, h=student.h,
-                 points={k: tuple(float(c) for c in p) for k, p in student.points.items()})
+                 near=to_float(student.near), far=to_float(student.far), b=student.b,
+                 h=student.h,
+                 points={k: tuple(to_float(c) for c in p) for k, p in student.points.items()})
 
 
 @dataclass(frozen=True)
