@@ -78,14 +78,15 @@ def grade_end_to_end(paths, repeats: int) -> list[tuple[str, float, str]]:
 
 
 def pile(corpus: Path) -> bool:
-    """Split ``scans/stapel.pdf`` per student (OCR, ``reading.pile.split_pile``) and print per
-    page right / wrong / left unattributed against its truth; True when none is wrong."""
-    from viewcalc.reading.ocr import ocr_pdf_pages
+    """Split ``scans/stapel.pdf`` per student (OCR side by side, ``reading.document.ocr_pages``;
+    ``reading.pile.split_pile``) and print per page right / wrong / left unattributed against
+    its truth, and how each page was attributed or why not; True when none is wrong."""
+    from viewcalc.reading.document import ocr_pages
     from viewcalc.reading.pile import split_pile
     from viewcalc.table import read_table
     truth = json.loads((corpus / "scans" / "stapel.truth.json").read_text(encoding="utf-8"))
     t0, c0 = time.perf_counter(), cpu_seconds()
-    pages = ocr_pdf_pages(corpus / "scans" / "stapel.pdf", list(range(len(truth["pages"]))))
+    pages = ocr_pages(corpus / "scans" / "stapel.pdf", list(range(len(truth["pages"]))))
     split = split_pile(pages, read_table(None))
     wall, cpu = time.perf_counter() - t0, cpu_seconds() - c0
     given = {p: r.student.nr for r in split.reports for p in r.pages}
@@ -100,10 +101,16 @@ def pile(corpus: Path) -> bool:
         else:
             counts["wrong"] += 1
             wrong.append(f"page {page}: {got} (truth {owner})")
-    print(f"\npile stapel.pdf, {len(truth['pages'])} pages: right {counts['right']}, wrong "
-          f"{counts['wrong']}, left unattributed {counts['unattributed']} (target: 0 wrong); "
-          f"{wall / len(truth['pages']):.2f} s/page, {cpu:.1f} CPU-s"
-          + "".join(f"\n  {w}" for w in wrong))
+    how = {p: h for r in split.reports for p, h in zip(r.pages, r.how)} | {
+        p: f"listed: {why}" for p, why in split.unattributed}
+    print(f"\npile stapel.pdf, {len(truth['pages'])} pages (a listed page without an owner "
+          f"counts as right): right {counts['right']}, wrong {counts['wrong']}, left "
+          f"unattributed {counts['unattributed']} (target: 0 wrong); "
+          f"{wall / len(truth['pages']):.2f} s/page wall, "
+          f"{cpu / len(truth['pages']):.2f} CPU-s/page"
+          + "".join(f"\n  {w}" for w in wrong)
+          + "".join(f"\n  page {p} (truth {truth['pages'][p]}): {how[p][:150]}"
+                    for p in sorted(how)))
     return counts["wrong"] == 0
 
 

@@ -5,7 +5,11 @@ from __future__ import annotations
 import csv
 import os
 import shutil
+import signal
 import subprocess
+import sys
+import time
+from pathlib import Path
 
 import pytest
 
@@ -84,3 +88,63 @@ def test_no_tesseract_is_exit_3_with_the_apt_line(pile, tmp_path, capsys):
 def test_grade_without_anything_is_bad_input(capsys):
     assert main(["grade"]) == 2
     assert "--scan" in capsys.readouterr().err
+
+
+def _descendants(pid: int) -> dict:
+    """pid → command name of every process below ``pid``."""
+    parents = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit():
+            try:
+                stat = (entry / "stat").read_text()
+            except OSError:
+                continue
+            rest = stat.rpartition(")")[2].split()
+            if rest[0] != "Z":
+                parents[int(entry.name)] = (int(rest[1]), stat[stat.index("(") + 1:
+                                                               stat.rindex(")")])
+    found, todo = {}, [pid]
+    while todo:
+        p = todo.pop()
+        for child, (parent, name) in parents.items():
+            if parent == p and child not in found:
+                found[child] = name
+                todo.append(child)
+    return found
+
+
+@needs_tesseract
+@pytest.mark.parametrize("sig,group", [(signal.SIGINT, True), (signal.SIGTERM, False)])
+def test_a_stop_signal_ends_the_pages_ocr_workers_and_their_tesseracts(pile, tmp_path, sig,
+                                                                      group):
+    """Ctrl-C (SIGINT to the terminal's process group) or a SIGTERM to viewcalc alone, while
+    two pages are OCR'd side by side: exit 128 + signal, no worker or tesseract left, no
+    temporary directory, nothing written."""
+    temp, out = tmp_path / "tmp", tmp_path / "uit"
+    temp.mkdir()
+    proc = subprocess.Popen([sys.executable, "-m", "viewcalc", "grade", "--scan", str(pile),
+                             "--out", str(out)], env=dict(os.environ, TMPDIR=str(temp)),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            start_new_session=True)
+    deadline = time.monotonic() + 120
+    while list(_descendants(proc.pid).values()).count("tesseract") < 2:
+        assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
+        time.sleep(0.02)
+    below = _descendants(proc.pid)
+    os.killpg(proc.pid, sig) if group else proc.send_signal(sig)
+    _, err = proc.communicate(timeout=60)
+    assert proc.returncode == 128 + sig, err
+    assert signal.Signals(sig).name in err and "Traceback" not in err
+    deadline = time.monotonic() + 15
+    while any(_alive(p) for p in below) and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert not [p for p in below if _alive(p)]
+    assert list(temp.iterdir()) == []
+    assert not out.exists() or not list(out.iterdir())
+
+
+def _alive(pid: int) -> bool:
+    try:
+        return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0] != "Z"
+    except OSError:
+        return False

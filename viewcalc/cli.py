@@ -217,8 +217,7 @@ def _run_sheets(args) -> int:
                 print("viewcalc: " + visible(exc, keep="\n"), file=sys.stderr)
                 return 3
     except Interrupted as stop:
-        print(f"viewcalc: onderbroken door {stop.name} (interrupted)", file=sys.stderr)
-        return stop.exit_status
+        return _interrupted(stop)
     build.report(result, sys.stderr)
     return 0 if result.ok else 1
 
@@ -235,10 +234,21 @@ def _add_form(sub) -> None:
     p.set_defaults(run=_run_form)
 
 
+def _interrupted(stop) -> int:
+    """A run stopped by a signal (:mod:`.interrupt`): say so; exit 128 + the signal."""
+    print(f"viewcalc: onderbroken door {stop.name} (interrupted)", file=sys.stderr)
+    return stop.exit_status
+
+
 def _run_form(args) -> int:
     from .grading.commands import run_form
+    from .interrupt import Interrupted, signals_raise
 
-    return run_form(args, _load_students(args))
+    try:
+        with signals_raise():  # a scan's OCR workers end with the run
+            return run_form(args, _load_students(args))
+    except Interrupted as stop:
+        return _interrupted(stop)
 
 
 def _add_grade(sub) -> None:
@@ -270,9 +280,14 @@ def _add_grade(sub) -> None:
 
 def _run_grade(args) -> int:
     from .grading.commands import run_grade
+    from .interrupt import Interrupted, signals_raise
     from .table import read_table
 
-    return run_grade(args, read_table(args.table))
+    try:
+        with signals_raise():  # the scans' OCR workers and pdflatex end with the run
+            return run_grade(args, read_table(args.table))
+    except Interrupted as stop:
+        return _interrupted(stop)
 
 
 # ---------------------------------------------------------------- table new
