@@ -12,12 +12,14 @@ end), < 5 s per scanned page.  Exit status 1 when a bar is missed.
 
     .venv/bin/python benchmarks/bench_reports.py                     # everything
     .venv/bin/python benchmarks/bench_reports.py --only typed --details
+    .venv/bin/python benchmarks/bench_reports.py --only scan --match '0[1-3]-*-200dpi.pdf'  # a few
     PYTHONPATH=/work/wt-reader /work/wt-reader/.venv/bin/python benchmarks/bench_reports.py \\
         --corpus /work/wt-corpus/tests/corpus                        # another tree's reader
 """
 from __future__ import annotations
 
 import argparse
+import fnmatch
 import json
 import resource
 import statistics
@@ -112,6 +114,8 @@ def main(argv=None) -> int:
     ap.add_argument("--corpus", type=Path, default=DEFAULT_CORPUS, help="the corpus folder")
     ap.add_argument("--only", action="append", choices=CHOICES,
                     help="kinds to read (repeatable)")
+    ap.add_argument("--match", metavar="GLOB",
+                    help="only the documents whose file name matches GLOB (e.g. '*-200dpi*')")
     ap.add_argument("--details", action="store_true", help="list the items behind the counts")
     ap.add_argument("--grade-repeats", type=int, default=3,
                     help="runs per end-to-end grading (the best is printed); 0: none")
@@ -119,7 +123,8 @@ def main(argv=None) -> int:
     sys.path.insert(0, str(args.corpus))
     from scoring import Score, documents, score
 
-    docs = [d for d in documents(args.corpus) if not args.only or d.kind in args.only]
+    docs = [d for d in documents(args.corpus) if (not args.only or d.kind in args.only)
+            and (not args.match or fnmatch.fnmatch(d.path.name, args.match))]
     groups: dict[str, dict] = {}
     failures = []
     for doc in docs:

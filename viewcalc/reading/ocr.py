@@ -56,6 +56,7 @@ import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
 from .model import Box, Page, ReportReading, Unplaced, Word
+from .ocr_labels import flatten, label_zone
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -407,26 +408,95 @@ def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
     return regions
 
 
-def _matrix_words(cleaned: np.ndarray, regions, work: Path, number: int, scale: float,
-                  what: str) -> list[Word]:
-    """The words inside the matrices, read on their own as blocks of rows (``--psm 6``),
-    all of a page's matrices stacked into one image."""
+def _text_height(words: list[Word], scale: float) -> float:
+    """The median height (px) of the page's words with letters (0: none)."""
+    text = [w.box.bottom - w.box.top for w in words if any(c.isalpha() for c in w.text)]
+    return float(np.median(text)) / scale if text else 0.0
+
+
+def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: float
+                ) -> list[tuple[int, int, int, int, int]]:
+    """Where the page's label symbols stand (px): (x0, top, x1, bottom, middle row), left of
+    every ``=`` the page pass read and left of every matrix's opening bracket (whose
+    ``T =`` the page pass may have dropped); overlapping zones once."""
+    height = _text_height(words, scale)
+    if not height:
+        return []
+    ends = [(int(w.box.x1 / scale) + 1, int((w.box.top + w.box.bottom) / 2 / scale))
+            for w in words if w.text.endswith("=")]
+    for x0, top, _x1, bottom in regions:
+        opening = [b for b in brackets if b[0] == "[" and b[3] == x0]
+        if opening:
+            ends.append((opening[0][1] - 1, (top + bottom) // 2))
+    zones: list[tuple[int, int, int, int, int]] = []
+    for right, middle in ends:
+        zone = label_zone(grey, right, middle, height)
+        if zone is None or zone[2] - zone[0] < 0.5 * height:
+            continue
+        if not any(z[0] < zone[2] and zone[0] < z[2] and z[1] < zone[3] and zone[1] < z[3]
+                   for z in zones):
+            zones.append(zone + (middle,))
+    return zones
+
+
+def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, height: float,
+                  work: Path, number: int, scale: float, what: str
+                  ) -> tuple[list[Word], list[list[Word]]]:
+    """The words inside the matrices, read on their own as blocks of rows, and each label
+    zone's words, its scripts set on the line (:func:`.ocr_labels.flatten`): all of a page's
+    matrices and labels stacked into one image, one tesseract run (``--psm 6``)."""
     crops = [Image.fromarray(cleaned[top:bottom, x0:x1]) for x0, top, x1, bottom in regions]
-    sheet, slots = _stack(crops)
-    png = work / "matrices.png"
+    flats = []
+    for x0, top, x1, bottom, middle in zones:
+        band = (int(middle - 0.4 * height) - top, int(middle + 0.4 * height) - top)
+        flats.append(flatten(text_only[top:bottom, x0:x1], band))
+    sheet, slots = _stack(crops + [f[0] for f in flats if f])
+    png = work / "pieces.png"
     sheet.save(png)
     found, _ = _tesseract_words(png, number, 1.0, what, psm=6)
-    out = []
+    owner = list(range(len(regions))) + [k for k, f in enumerate(flats) if f]
+    matrix_words, label_words = [], [[] for _ in zones]
     for w in found:
         middle = (w.box.top + w.box.bottom) / 2
-        k = next((k for k, (a, b) in enumerate(slots) if a <= middle <= b), None)
-        if k is None:
+        slot = next((k for k, (a, b) in enumerate(slots) if a <= middle <= b), None)
+        if slot is None:
             continue
-        dx, dy = regions[k][0] - STACK_GAP, regions[k][1] - slots[k][0]
-        out.append(Word(Box(number, (w.box.x0 + dx) * scale, (w.box.top + dy) * scale,
-                            (w.box.x1 + dx) * scale, (w.box.bottom + dy) * scale),
-                        w.text, w.confidence, w.source))
+        if slot < len(regions):
+            dx, dy = regions[slot][0] - STACK_GAP, regions[slot][1] - slots[slot][0]
+            matrix_words.append(Word(Box(number, (w.box.x0 + dx) * scale,
+                                         (w.box.top + dy) * scale, (w.box.x1 + dx) * scale,
+                                         (w.box.bottom + dy) * scale),
+                                     w.text, w.confidence, w.source))
+            continue
+        k = owner[slot]
+        x0, top, x1, bottom, middle_row = zones[k]
+        # back to the page: the parts of the flat label the word covers
+        fx0, fx1 = w.box.x0 - STACK_GAP, w.box.x1 - STACK_GAP
+        covered = [p for p in flats[k][1] if p[0] < fx1 and p[1] > fx0] or flats[k][1]
+        label_words[k].append(Word(Box(number, (x0 + min(p[2] for p in covered)) * scale,
+                                       (middle_row - height / 2) * scale,
+                                       (x0 + max(p[3] for p in covered)) * scale,
+                                       (middle_row + height / 2) * scale),
+                                   w.text, w.confidence, w.source))
+    return matrix_words, label_words
+
+
+def _replace_in_zones(words: list[Word], zones, label_words, scale: float) -> list[Word]:
+    """``words`` with the page pass's words inside each label zone replaced by the zone's own
+    (when it read any)."""
+    out = list(words)
+    for (x0, top, x1, bottom, _middle), found in zip(zones, label_words):
+        if not found:
+            continue
+        box = Box(found[0].page, x0 * scale - 1, top * scale - 1, x1 * scale + 1,
+                  bottom * scale + 1)
+        out = [w for w in out if not _inside(w, box)] + found
     return out
+
+
+def _is_number(text: str) -> bool:
+    """Digits and no letters: a number (``P1VC=``, a label from its zone, is not one)."""
+    return any(c.isdigit() for c in text) and not any(c.isalpha() for c in text)
 
 
 def _digits(text: str) -> str:
@@ -447,8 +517,7 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     whose digits differ between the two reads, or that the second read does
     not find, gets confidence 0 ("not read").
     """
-    sure = [i for i, w in enumerate(words)
-            if w.confidence >= MIN_CONFIDENCE and any(c.isdigit() for c in w.text)]
+    sure = [i for i, w in enumerate(words) if w.confidence >= MIN_CONFIDENCE and _is_number(w.text)]
     if not sure:
         return words
     pad, gap = 6, STACK_GAP
@@ -496,7 +565,7 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     free = ink & ~covered
     out = []
     for w in words:
-        if w.confidence > 0 and any(c.isdigit() for c in w.text):
+        if w.confidence > 0 and _is_number(w.text):
             top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
             x0, x1, h = int(w.box.x0 / scale), int(w.box.x1 / scale), bottom - top
             rows = slice(top + h // 5, bottom + 1)  # down to the baseline: a decimal point
@@ -525,8 +594,12 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             png = Path(work) / "page.png"
             Image.fromarray(text_only).save(png)
             words, sure = _tesseract_words(png, number, scale, what)
-            if regions:
-                words += _matrix_words(cleaned, regions, Path(work), number, scale, what)
+            zones = label_zones(text_only, words, brackets, regions, scale)
+            if regions or zones:
+                height = _text_height(words, scale)
+                in_matrices, in_zones = _pieces_words(cleaned, text_only, regions, zones,
+                                                      height, Path(work), number, scale, what)
+                words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
             return words, sure
