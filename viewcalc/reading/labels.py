@@ -47,7 +47,10 @@ STAGE_WORDS = (
     (("screen", "coordinat"), "DC"), (("pixelcoordinat",), "DC"),
 )
 
-_POINT_STAGE = re.compile(r"^(?:p([12]))?(vc|pch|pc|nc|dc|wc)(?:p([12]))?$")
+#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``): never 2.
+OCR_ONE = ("1i", "i1", "1l", "l1", "i", "l")
+_ONE = "|".join(OCR_ONE)
+_POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?(vc|pch|pc|nc|dc|wc)(?:p([12]|{_ONE}))?$")
 _POINT = re.compile(r"^(?:p|punt|point)([12])$")
 
 
@@ -96,13 +99,17 @@ def _names_point(words) -> bool:
     return any(_POINT_STAGE.match(symbol_key(w)) or _POINT.match(symbol_key(w)) for w in words)
 
 
+def _point_number(text: str | None) -> str | None:
+    return "1" if text in OCR_ONE else text
+
+
 def _point_stage(words) -> Meaning:
     points, stages = [], []
     keys = [symbol_key(w) for w in words]
     for i, key in enumerate(keys):
         m = _POINT_STAGE.match(key)
         if m and key:
-            p = m.group(1) or m.group(3)
+            p = _point_number(m.group(1) or m.group(3))
             if p:
                 points.append(f"P{p}")
             stages.append(STAGE_SYMBOLS[m.group(2)])
@@ -115,7 +122,7 @@ def _point_stage(words) -> Meaning:
     whole = _POINT_STAGE.match("".join(keys))
     if not stages and whole:  # "P Ch": a subscript set apart
         stages.append(STAGE_SYMBOLS[whole.group(2)])
-        points += [f"P{p}" for p in (whole.group(1), whole.group(3)) if p]
+        points += [f"P{_point_number(p)}" for p in (whole.group(1), whole.group(3)) if p]
     folded = " ".join(_fold(w) for w in words)
     if stages == ["PC"] and any(n in folded for n in ("homoge", "(h)", "voor de deling")):
         stages = ["PC_h"]  # "PC (homogeen)"

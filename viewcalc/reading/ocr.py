@@ -56,7 +56,7 @@ import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
 from .model import Box, Page, ReportReading, Unplaced, Word
-from .ocr_labels import flatten, label_zone
+from .ocr_labels import _glyph_runs, flatten, label_zone
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -408,6 +408,11 @@ def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
     return regions
 
 
+_TUPLE_START = re.compile(r"^\((?:[-\u2212\u2010-\u2015]|\d)")
+#: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``).
+_STRAY_MARK = re.compile(r"[^\w,.=:;()\-\u2212 ]")
+
+
 def _text_height(words: list[Word], scale: float) -> float:
     """The median height (px) of the page's words with letters (0: none)."""
     text = [w.box.bottom - w.box.top for w in words if any(c.isalpha() for c in w.text)]
@@ -424,6 +429,9 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
         return []
     ends = [(int(w.box.x1 / scale) + 1, int((w.box.top + w.box.bottom) / 2 / scale))
             for w in words if w.text.endswith("=")]
+    # a tuple's "(" when its "=" was read as a dash or not at all
+    ends += [(int(w.box.x0 / scale) - 1, int((w.box.top + w.box.bottom) / 2 / scale))
+             for w in words if _TUPLE_START.match(w.text)]
     for x0, top, _x1, bottom in regions:
         opening = [b for b in brackets if b[0] == "[" and b[3] == x0]
         if opening:
@@ -477,7 +485,8 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
                                        (middle_row - height / 2) * scale,
                                        (x0 + max(p[3] for p in covered)) * scale,
                                        (middle_row + height / 2) * scale),
-                                   w.text, w.confidence, w.source))
+                                   w.text, 0.0 if _STRAY_MARK.search(w.text) else w.confidence,
+                                   w.source))
     return matrix_words, label_words
 
 
@@ -549,6 +558,16 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     return out
 
 
+def _unread(free: np.ndarray, height: int) -> int:
+    """Pixels of ink in ``free`` that are not specks (a speck: a dot under a fifth of the
+    character ``height`` either way — dust; a minus is flat and wider, a digit taller)."""
+    if not free.any():
+        return 0
+    return sum(sum(e - s for _, s, e in runs) for runs in _glyph_runs(free)
+               if max(max(r[0] for r in runs) - min(r[0] for r in runs) + 1,
+                      max(r[2] for r in runs) - min(r[1] for r in runs)) >= height / 5)
+
+
 def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
     """Confidence 0 for a number with ink beside it that no word accounts for.
 
@@ -569,7 +588,8 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
             top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
             x0, x1, h = int(w.box.x0 / scale), int(w.box.x1 / scale), bottom - top
             rows = slice(top + h // 5, bottom + 1)  # down to the baseline: a decimal point
-            beside = free[rows, x1:x1 + h].sum() + free[rows, max(0, x0 - h // 2):x0].sum()
+            beside = _unread(free[rows, x1:x1 + h], h) + \
+                _unread(free[rows, max(0, x0 - h // 2):x0], h)
             if beside >= max(4, h // 3):
                 w = Word(w.box, w.text, 0.0, w.source)
         out.append(w)

@@ -162,8 +162,9 @@ def flatten(grey: np.ndarray, band: tuple[int, int] | None = None, depth: int = 
     for g in glyphs:
         if g.bottom > baseline + 0.12 * cap and g.top > cap_top + 0.3 * cap:
             g.kind = "sub"
-        elif g.top < cap_top - 0.12 * cap and g.bottom < baseline - 0.3 * cap:
-            g.kind = "sup"
+        elif g.bottom < baseline - 0.3 * cap and (g.top < cap_top - 0.12 * cap
+                                                  or g.height > 0.3 * cap):
+            g.kind = "sup"  # rises above the caps, or floats high (a script's own script)
     glyphs.sort(key=lambda g: g.x0)
     groups: list[tuple[str, list[_Glyph]]] = []   # letters, and the scripts after them
     for g in glyphs:
