@@ -54,11 +54,21 @@ _POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?(vc|pch|pc|nc|dc|wc)(?:p([12]|{
 _POINT = re.compile(r"^(?:p|punt|point)([12])$")
 
 
+#: Letters OCR reads for another in a scanned label's italic scripts (``M_{WC,VC}`` read
+#: ``MWCVG``); no symbol holds the first, so the fold never turns one symbol into another.
+OCR_LETTERS = {"g": "c"}
+_OCR_FOLD = str.maketrans(OCR_LETTERS)
+#: words with such a letter that are data, not symbols (place._DATA)
+_WORDS = {"origin", "oorsprong"}
+
+
 def symbol_key(text: str) -> str:
-    """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only."""
+    """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only; OCR's
+    misread letters (:data:`OCR_LETTERS`) set right."""
     text = _fold(text)
     text = re.sub(r"→|->|⟶|\bto\b|\bnaar\b", ",", text)
-    return re.sub(r"[^0-9a-z]", "", text)
+    key = re.sub(r"[^0-9a-z]", "", text)
+    return key if key in _WORDS else key.translate(_OCR_FOLD)
 
 
 def _fold(text: str) -> str:

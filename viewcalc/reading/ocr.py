@@ -160,20 +160,26 @@ class _HocrChars(HTMLParser):
         if cls == "ocrx_cinfo" and self._char is not None:
             c = self._char
             if c["text"].strip():
-                self.lines[-1][-1].append(_doubt_wide_digit(
-                    _Char(c["text"].strip(), *c["box"], c["conf"])))
+                word = self.lines[-1][-1]
+                word.append(_doubt_wide_digit(_Char(c["text"].strip(), *c["box"], c["conf"]),
+                                              word[-1] if word else None))
             self._char = None
 
 
-def _doubt_wide_digit(c: _Char) -> _Char:
-    """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height.
+def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
+    """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height where a minus
+    could stand before it (not after a digit or a decimal mark).
 
     Tesseract now and then takes a thin minus sign into the next digit's box
     and reads ``−4`` as ``4`` at 97 % confidence — a misread, the worst outcome.
     A digit is narrower than it is tall in every font; a box this wide holds
-    more than the digit, so the number is doubtful.
+    more than the digit, so the number is doubtful.  Inside a number
+    (``−0.600``'s last zeros, boxed over each other) the wide box is only
+    tesseract's estimate: no sign stands there.
     """
-    if c.text.isdigit() and len(c.text) == 1 and c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
+    inside = before is not None and (before.text[-1:].isdigit() or before.text in (".", ","))
+    if c.text.isdigit() and len(c.text) == 1 and not inside and \
+            c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
         return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
     return c
 
@@ -207,16 +213,22 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
     return joined
 
 
-#: Tesseract reads the long minus of printed maths as a dash; before a digit it is a minus.
-_DASH_MINUS = re.compile(r"[\u2010-\u2015~](?=\d)")
+#: Tesseract reads the long minus of printed maths as a dash (or a dash and a hyphen,
+#: ``—-1``); before a digit it is a minus.
+_DASH_MINUS = re.compile(r"(?:[\u2010-\u2015~]-*|-+[\u2010-\u2015~]|--+)(?=\d)")
+_LOST_POINT = re.compile(r"[(\[]?[-\u2212]?\d{4,}[,;)\]]*")
 _PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
 
 
-def words_from_hocr(hocr: str, page: int, scale: float) -> tuple[list[Word], float]:
+def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = float("inf")
+                    ) -> tuple[list[Word], float]:
     """The words of an hOCR text (``scale``: points per pixel) and the share of sure words.
 
     The share (words at ≥ 90 % confidence) is what decides between a page and
-    the page turned 180° (:func:`ocr_page_image`).
+    the page turned 180° (:func:`ocr_page_image`).  Words below the row
+    ``labels_from`` (px) are labels: their confidence is that of their letters and
+    digits, the only characters that name an item (a subscript's comma read as
+    ``;`` at 87 % names the same item).
     """
     parser = _HocrChars()
     parser.feed(hocr)
@@ -226,8 +238,12 @@ def words_from_hocr(hocr: str, page: int, scale: float) -> tuple[list[Word], flo
             text = _DASH_MINUS.sub("\u2212", "".join(c.text for c in chars))
             box = Box(page, min(c.x0 for c in chars) * scale, min(c.top for c in chars) * scale,
                       max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
-            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread
-            conf = 0.0 if _PLUS_SIGN.search(text) else min(c.conf for c in chars) / 100.0
+            named = [c for c in chars if c.text.isalnum()] \
+                if min(c.top for c in chars) >= labels_from else []
+            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread;
+            # nor 1435 for 1.435 (four digits and no decimal mark: a lost point)
+            conf = 0.0 if _PLUS_SIGN.search(text) or _LOST_POINT.fullmatch(text) else \
+                min(c.conf for c in (named or chars)) / 100.0
             words.append(Word(box, text, conf, "ocr"))
     return words, (sum(w.confidence >= 0.9 for w in words) / len(words) if words else 0.0)
 
@@ -273,11 +289,11 @@ def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
     return img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255), dpi, angle
 
 
-def _tesseract_words(png: Path, page: int, scale: float, what: str,
-                     psm: int = 3) -> tuple[list[Word], float]:
+def _tesseract_words(png: Path, page: int, scale: float, what: str, psm: int = 3,
+                     labels_from: float = float("inf")) -> tuple[list[Word], float]:
     done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", str(psm),
                  "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
-    return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale)
+    return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale, labels_from)
 
 
 def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, scale: float,
@@ -427,15 +443,16 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
     height = _text_height(words, scale)
     if not height:
         return []
-    ends = [(int(w.box.x1 / scale) + 1, int((w.box.top + w.box.bottom) / 2 / scale))
-            for w in words if w.text.endswith("=")]
-    # a tuple's "(" when its "=" was read as a dash or not at all
-    ends += [(int(w.box.x0 / scale) - 1, int((w.box.top + w.box.bottom) / 2 / scale))
-             for w in words if _TUPLE_START.match(w.text)]
+    ends = []  # the surest middle row first: a matrix's, an "=" alone, a word and its "="
     for x0, top, _x1, bottom in regions:
         opening = [b for b in brackets if b[0] == "[" and b[3] == x0]
         if opening:
             ends.append((opening[0][1] - 1, (top + bottom) // 2))
+    for w in sorted((w for w in words if w.text.endswith("=")), key=lambda w: w.text != "="):
+        ends.append((int(w.box.x1 / scale) + 1, int((w.box.top + w.box.bottom) / 2 / scale)))
+    # a tuple's "(" when its "=" was read as a dash or not at all
+    ends += [(int(w.box.x0 / scale) - 1, int((w.box.top + w.box.bottom) / 2 / scale))
+             for w in words if _TUPLE_START.match(w.text)]
     zones: list[tuple[int, int, int, int, int]] = []
     for right, middle in ends:
         zone = label_zone(grey, right, middle, height)
@@ -461,7 +478,9 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
     sheet, slots = _stack(crops + [f[0] for f in flats if f])
     png = work / "pieces.png"
     sheet.save(png)
-    found, _ = _tesseract_words(png, number, 1.0, what, psm=6)
+    labels_from = slots[len(regions)][0] - STACK_GAP / 2 if len(slots) > len(regions) \
+        else float("inf")
+    found, _ = _tesseract_words(png, number, 1.0, what, psm=6, labels_from=labels_from)
     owner = list(range(len(regions))) + [k for k, f in enumerate(flats) if f]
     matrix_words, label_words = [], [[] for _ in zones]
     for w in found:
@@ -746,7 +765,7 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
         weak = [w for w in r.words if w.confidence < threshold] + [
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
             w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
-            and w.confidence < LABEL_CONFIDENCE]
+            and w.confidence < LABEL_CONFIDENCE and any(c.isalnum() for c in w.text)]
         if weak:
             shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
             withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "

@@ -86,9 +86,11 @@ def _glyph_runs(mask: np.ndarray) -> list[list[tuple[int, int, int]]]:
     return list(pieces.values())
 
 
-def _glyphs(grey: np.ndarray, band: tuple[int, int] | None) -> tuple[list[_Glyph], np.ndarray]:
-    """The glyphs (no specks) touching the rows ``band`` and the image labelled by glyph
-    (0: none), the glyphs grown over their light blurred edges."""
+def _glyphs(grey: np.ndarray, band: tuple[int, int] | None, specks: bool = False
+            ) -> tuple[list[_Glyph], np.ndarray]:
+    """The glyphs touching the rows ``band`` and the image labelled by glyph (0: none), the
+    glyphs grown over their light blurred edges.  Without ``specks``, dots under a fifth of
+    the tallest glyph are left out (dust; a comma in a subscript, which no label needs)."""
     pieces = _glyph_runs(grey < DARK)
     boxes = []
     for runs in pieces:
@@ -102,8 +104,8 @@ def _glyphs(grey: np.ndarray, band: tuple[int, int] | None) -> tuple[list[_Glyph
     labels = np.zeros(grey.shape, np.int32)
     glyphs = []
     for (top, bottom, x0, x1), runs in boxes:
-        if max(bottom - top, x1 - x0) < 0.2 * tallest:
-            continue  # a speck of dust, a dot of toner
+        if not specks and max(bottom - top, x1 - x0) < 0.2 * tallest:
+            continue
         glyph = _Glyph(len(glyphs) + 1, top, bottom, x0, x1)
         for y, start, end in runs:
             labels[y, start:end] = glyph.ident
@@ -165,6 +167,15 @@ def flatten(grey: np.ndarray, band: tuple[int, int] | None = None, depth: int = 
         elif g.bottom < baseline - 0.3 * cap and (g.top < cap_top - 0.12 * cap
                                                   or g.height > 0.3 * cap):
             g.kind = "sup"  # rises above the caps, or floats high (a script's own script)
+    for g in glyphs:  # a piece of a letter (a C's serif, cut off by the blur) goes with it
+        if g.height < 0.5 * cap:
+            whole = next((o for o in glyphs if o.height > 2 * g.height and o.x0 < g.x1
+                          and g.x0 < o.x1 and o.top <= g.top and g.bottom <= o.bottom), None)
+            if whole is not None:
+                g.kind = whole.kind
+    # a script's comma (P_{1,VC}) names nothing, and OCR reads "1," as "ly" or "U"
+    glyphs = [g for g in glyphs if g.kind == "base" or g.height >= 0.38 * cap
+              or g.x1 - g.x0 >= 0.2 * cap]
     glyphs.sort(key=lambda g: g.x0)
     groups: list[tuple[str, list[_Glyph]]] = []   # letters, and the scripts after them
     for g in glyphs:
@@ -219,9 +230,11 @@ def label_zone(grey: np.ndarray, right: int, middle: int, text_height: float
     if window.size == 0:
         return None
     band = (int(middle - 0.4 * text_height) - top, int(middle + 0.4 * text_height) - top)
-    glyphs, _ = _glyphs(window, band)
+    glyphs, _ = _glyphs(window, band, specks=True)  # a subscript's comma bridges its gap
     if not glyphs:
         return None
+    # the label's own letters measure its gaps (the page's words are mostly lower case)
+    cap = min(max(max(g.height for g in glyphs), 0.5 * text_height), 1.5 * text_height)
     columns = np.zeros(window.shape[1], bool)
     for g in glyphs:
         columns[g.x0:g.x1] = True

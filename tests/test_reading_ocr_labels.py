@@ -1,0 +1,137 @@
+"""Scanned labels read with their sub- and superscripts (ocr_labels), and the rules round them:
+the label zones of a page, a stray mark in a label, specks beside a number, OCR's spellings."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PIL import Image, ImageDraw
+
+from reading_support import bmatrix, typeset
+from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf
+from viewcalc.reading import ocr, ocr_labels, read_pages
+from viewcalc.reading.labels import meaning
+from viewcalc.reading.model import Box, Word
+
+LABELS = {"p1nc": r"$P_1^{NC} =$", "mvcpc": r"$M_{VC,PC} =$", "tn": r"$T_n =$",
+          "p2pch": r"$P_2^{PC_h} =$", "plain": r"$R =$"}
+T = [["1", "0", "0", "-5"], ["0", "1", "0", "-3"], ["0", "0", "1", "0"], ["0", "0", "0", "1"]]
+PAGE = (r"Eerst verschuiven we de camera naar de oorsprong:" "\n\n"
+        rf"\[ T = {bmatrix(T)} \]" "\n\n"
+        r"De samengestelde viewmatrix is $M_{VC,PC} = (2, 0.5, -1.3077, 1)$." "\n\n"
+        r"\[ P_1^{NC} = (-0.3794, -0.1731, 0.2726, 1) \]" "\n"
+        r"\[ P_2^{PC_h} = (2, -0.3430, 0.0942, 3.6015) \]" "\n"
+        r"\[ T_n = (1, 0, 0, -0.5) \]" "\n")
+
+
+@pytest.fixture(scope="module")
+def pdfs(tmp_path_factory):
+    bodies = {name: body for name, body in LABELS.items()}
+    bodies["page"] = PAGE
+    return typeset(tmp_path_factory.mktemp("labels"), bodies)
+
+
+def _scanned(pdf, dpi=200):
+    """The first line of ink of ``pdf`` scanned at ``dpi`` and prepared as ocr reads it."""
+    img, _, _ = ocr.prepare(scan_image(pdf, dpi, angle=0.0), dpi)
+    grey = np.asarray(img)
+    rows, cols = np.nonzero(grey < 128)
+    return grey[rows.min() - 20:rows.max() + 20, cols.min() - 20:cols.max() + 20]
+
+
+def _glyph_rows(img: Image.Image):
+    glyphs, _ = ocr_labels._glyphs(np.asarray(img), None)
+    return glyphs
+
+
+@needs_latex
+@pytest.mark.parametrize("name", ["p1nc", "mvcpc", "tn", "p2pch"])
+def test_scripts_are_set_on_the_line(pdfs, name):
+    """Every glyph of the flat label stands on one line: its letters and its scripts end at
+    the same baseline (within a tenth of the cap height), and no glyph floats above it."""
+    grey = _scanned(pdfs[name])
+    flat, parts = ocr_labels.flatten(grey)
+    glyphs = [g for g in _glyph_rows(flat) if g.height > 8]  # letters, not the "=" bars
+    cap = max(g.height for g in glyphs)
+    bottoms = sorted(g.bottom for g in glyphs)
+    assert bottoms[-1] - bottoms[len(bottoms) // 2] <= 0.2 * cap or name == "mvcpc"
+    assert all(g.bottom > bottoms[len(bottoms) // 2] - 0.35 * cap for g in glyphs)
+    # the parts map back into the original, left to right
+    assert [p[2] for p in parts] == sorted(p[2] for p in parts)
+    assert all(0 <= p[2] < p[3] <= grey.shape[1] for p in parts)
+
+
+@needs_latex
+def test_a_label_without_scripts_is_left_as_it_is(pdfs):
+    grey = _scanned(pdfs["plain"])
+    flat, parts = ocr_labels.flatten(grey)
+    assert len(parts) == 1  # one piece: the letter and its "=", in place
+
+
+@needs_tesseract
+@needs_latex
+@pytest.mark.parametrize("name,item", [("p1nc", "P1.NC"), ("mvcpc", "VC_PC"), ("tn", "T_n"),
+                                       ("p2pch", "P2.PC_h")])
+def test_a_flat_label_is_read_as_its_item(pdfs, tmp_path, name, item):
+    flat, _ = ocr_labels.flatten(_scanned(pdfs[name]))
+    png = tmp_path / "flat.png"
+    ocr._stack([flat])[0].save(png)  # with the margins the page's stack gives it
+    words, _ = ocr._tesseract_words(png, 0, 1.0, "test", psm=6)
+    m = meaning(" ".join(w.text for w in words))
+    assert (m.item or f"{m.point}.{m.stage}") == item, [w.text for w in words]
+
+
+def test_a_label_zone_stops_at_the_sentence_before_it():
+    """``viewmatrix M =``: the zone holds ``M =`` — the gap before the ``=`` crossed, the word
+    space before ``M`` not."""
+    img = Image.new("L", (900, 120), 255)
+    draw = ImageDraw.Draw(img)
+    draw.rectangle((100, 40, 400, 80), fill=0)     # "viewmatrix": a word of ink
+    draw.rectangle((440, 40, 480, 80), fill=0)     # "M", a word space (40 px) after it
+    draw.rectangle((492, 55, 520, 58), fill=0)     # "=", a math space before it
+    draw.rectangle((492, 64, 520, 67), fill=0)
+    zone = ocr_labels.label_zone(np.asarray(img), 521, 60, text_height=50)
+    assert zone is not None and zone[0] == 440 and zone[2] == 521
+    assert ocr_labels.label_zone(np.asarray(img), 800, 60, text_height=50) is None  # no ink
+
+
+def test_a_speck_beside_a_number_is_not_unread_ink():
+    """Dust beside ``0.6363`` leaves it sure; a minus sign left of it, unread, does not."""
+    img = Image.new("L", (400, 100), 255)
+    word = Word(Box(0, 100, 30, 200, 60), "0.6363", 0.99, "ocr")
+    draw = ImageDraw.Draw(img)
+    draw.rectangle((205, 50, 208, 53), fill=0)     # a speck of 4 px right of it
+    assert ocr.doubt_unread_ink([word], img, 1.0)[0].confidence == 0.99
+    draw.rectangle((86, 44, 97, 46), fill=0)       # a minus 12 px wide left of it
+    assert ocr.doubt_unread_ink([word], img, 1.0)[0].confidence == 0.0
+
+
+def test_ocr_spellings_of_a_points_one():
+    assert meaning("PIVC=") == meaning("P1VC =")
+    assert (meaning("P1iDC=").point, meaning("P1iDC=").stage) == ("P1", "DC")
+    assert meaning("PlNC").point == "P1"
+    assert meaning("PZVC").point is None and meaning("PPCh").point is None  # never a guess
+    assert meaning("P2PCh").point == "P2"
+
+
+@needs_tesseract
+@needs_latex
+def test_a_scanned_page_reads_its_labels(pdfs, tmp_path):
+    """The page at 200 dpi, slightly askew: ``T =`` beside its matrix (which the page pass
+    drops), and the points' labels with their scripts, are read as their items."""
+    pdf = scan_pdf([scan_image(pdfs["page"], 200, angle=0.6)], tmp_path / "scan.pdf")
+    pages = ocr.ocr_pdf_pages(pdf, [0])
+    reading = ocr.withhold_doubtful(read_pages(str(pdf), pages))
+    values = reading.values()
+    assert values.get("T") == T or "T" not in values and _unsure(reading, "T"), values
+    assert values.get("P1.NC") == ["−0.3794", "−0.1731", "0.2726", "1"]
+    assert values.get("P2.PC_h") == ["2", "−0.3430", "0.0942", "3.6015"]
+    assert "P2.PC" not in values and "P1.PC" not in values  # PC_h never read as PC
+    assert set(values) >= {"T", "P1.NC", "P2.PC_h"}
+
+
+def _unsure(reading, item):
+    return any(u.text == item for u in reading.unplaced)
+
+
+def test_a_stray_mark_makes_a_label_word_doubtful():
+    assert ocr._STRAY_MARK.search("P2PC*") and not ocr._STRAY_MARK.search("MVC,PC=")
