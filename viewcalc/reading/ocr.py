@@ -490,10 +490,12 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
             continue
         if slot < len(regions):
             dx, dy = regions[slot][0] - STACK_GAP, regions[slot][1] - slots[slot][0]
+            # a letter O between a matrix's brackets is a 0 (the second read checks it)
             matrix_words.append(Word(Box(number, (w.box.x0 + dx) * scale,
                                          (w.box.top + dy) * scale, (w.box.x1 + dx) * scale,
                                          (w.box.bottom + dy) * scale),
-                                     w.text, w.confidence, w.source))
+                                     "0" if w.text in ("O", "o") else w.text, w.confidence,
+                                     w.source))
             continue
         k = owner[slot]
         x0, top, x1, bottom, middle_row = zones[k]
