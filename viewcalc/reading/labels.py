@@ -47,15 +47,28 @@ STAGE_WORDS = (
     (("screen", "coordinat"), "DC"), (("pixelcoordinat",), "DC"),
 )
 
-_POINT_STAGE = re.compile(r"^(?:p([12]))?(vc|pch|pc|nc|dc|wc)(?:p([12]))?$")
+#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``): never 2.
+OCR_ONE = ("1i", "i1", "1l", "l1", "i", "l")
+_ONE = "|".join(OCR_ONE)
+_POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?(vc|pch|pc|nc|dc|wc)(?:p([12]|{_ONE}))?$")
 _POINT = re.compile(r"^(?:p|punt|point)([12])$")
 
 
+#: Letters OCR reads for another in a scanned label's italic scripts (``M_{WC,VC}`` read
+#: ``MWCVG``); no symbol holds the first, so the fold never turns one symbol into another.
+OCR_LETTERS = {"g": "c"}
+_OCR_FOLD = str.maketrans(OCR_LETTERS)
+#: words with such a letter that are data, not symbols (place._DATA)
+_WORDS = {"origin", "oorsprong"}
+
+
 def symbol_key(text: str) -> str:
-    """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only."""
+    """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only; OCR's
+    misread letters (:data:`OCR_LETTERS`) set right."""
     text = _fold(text)
     text = re.sub(r"→|->|⟶|\bto\b|\bnaar\b", ",", text)
-    return re.sub(r"[^0-9a-z]", "", text)
+    key = re.sub(r"[^0-9a-z]", "", text)
+    return key if key in _WORDS else key.translate(_OCR_FOLD)
 
 
 def _fold(text: str) -> str:
@@ -96,13 +109,17 @@ def _names_point(words) -> bool:
     return any(_POINT_STAGE.match(symbol_key(w)) or _POINT.match(symbol_key(w)) for w in words)
 
 
+def _point_number(text: str | None) -> str | None:
+    return "1" if text in OCR_ONE else text
+
+
 def _point_stage(words) -> Meaning:
     points, stages = [], []
     keys = [symbol_key(w) for w in words]
     for i, key in enumerate(keys):
         m = _POINT_STAGE.match(key)
         if m and key:
-            p = m.group(1) or m.group(3)
+            p = _point_number(m.group(1) or m.group(3))
             if p:
                 points.append(f"P{p}")
             stages.append(STAGE_SYMBOLS[m.group(2)])
@@ -115,7 +132,7 @@ def _point_stage(words) -> Meaning:
     whole = _POINT_STAGE.match("".join(keys))
     if not stages and whole:  # "P Ch": a subscript set apart
         stages.append(STAGE_SYMBOLS[whole.group(2)])
-        points += [f"P{p}" for p in (whole.group(1), whole.group(3)) if p]
+        points += [f"P{_point_number(p)}" for p in (whole.group(1), whole.group(3)) if p]
     folded = " ".join(_fold(w) for w in words)
     if stages == ["PC"] and any(n in folded for n in ("homoge", "(h)", "voor de deling")):
         stages = ["PC_h"]  # "PC (homogeen)"

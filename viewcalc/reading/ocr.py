@@ -56,6 +56,7 @@ import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
 from .model import Box, Page, ReportReading, Unplaced, Word
+from .ocr_labels import _glyph_runs, flatten, label_zone
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -159,20 +160,26 @@ class _HocrChars(HTMLParser):
         if cls == "ocrx_cinfo" and self._char is not None:
             c = self._char
             if c["text"].strip():
-                self.lines[-1][-1].append(_doubt_wide_digit(
-                    _Char(c["text"].strip(), *c["box"], c["conf"])))
+                word = self.lines[-1][-1]
+                word.append(_doubt_wide_digit(_Char(c["text"].strip(), *c["box"], c["conf"]),
+                                              word[-1] if word else None))
             self._char = None
 
 
-def _doubt_wide_digit(c: _Char) -> _Char:
-    """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height.
+def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
+    """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height where a minus
+    could stand before it (not after a digit or a decimal mark).
 
     Tesseract now and then takes a thin minus sign into the next digit's box
     and reads ``−4`` as ``4`` at 97 % confidence — a misread, the worst outcome.
     A digit is narrower than it is tall in every font; a box this wide holds
-    more than the digit, so the number is doubtful.
+    more than the digit, so the number is doubtful.  Inside a number
+    (``−0.600``'s last zeros, boxed over each other) the wide box is only
+    tesseract's estimate: no sign stands there.
     """
-    if c.text.isdigit() and len(c.text) == 1 and c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
+    inside = before is not None and (before.text[-1:].isdigit() or before.text in (".", ","))
+    if c.text.isdigit() and len(c.text) == 1 and not inside and \
+            c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
         return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
     return c
 
@@ -206,16 +213,22 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
     return joined
 
 
-#: Tesseract reads the long minus of printed maths as a dash; before a digit it is a minus.
-_DASH_MINUS = re.compile(r"[\u2010-\u2015~](?=\d)")
+#: Tesseract reads the long minus of printed maths as a dash (or a dash and a hyphen,
+#: ``—-1``); before a digit it is a minus.
+_DASH_MINUS = re.compile(r"(?:[\u2010-\u2015~]-*|-+[\u2010-\u2015~]|--+)(?=\d)")
+_LOST_POINT = re.compile(r"[(\[]?[-\u2212]?\d{4,}[,;)\]]*")
 _PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
 
 
-def words_from_hocr(hocr: str, page: int, scale: float) -> tuple[list[Word], float]:
+def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = float("inf")
+                    ) -> tuple[list[Word], float]:
     """The words of an hOCR text (``scale``: points per pixel) and the share of sure words.
 
     The share (words at ≥ 90 % confidence) is what decides between a page and
-    the page turned 180° (:func:`ocr_page_image`).
+    the page turned 180° (:func:`ocr_page_image`).  Words below the row
+    ``labels_from`` (px) are labels: their confidence is that of their letters and
+    digits, the only characters that name an item (a subscript's comma read as
+    ``;`` at 87 % names the same item).
     """
     parser = _HocrChars()
     parser.feed(hocr)
@@ -225,8 +238,12 @@ def words_from_hocr(hocr: str, page: int, scale: float) -> tuple[list[Word], flo
             text = _DASH_MINUS.sub("\u2212", "".join(c.text for c in chars))
             box = Box(page, min(c.x0 for c in chars) * scale, min(c.top for c in chars) * scale,
                       max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
-            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread
-            conf = 0.0 if _PLUS_SIGN.search(text) else min(c.conf for c in chars) / 100.0
+            named = [c for c in chars if c.text.isalnum()] \
+                if min(c.top for c in chars) >= labels_from else []
+            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread;
+            # nor 1435 for 1.435 (four digits and no decimal mark: a lost point)
+            conf = 0.0 if _PLUS_SIGN.search(text) or _LOST_POINT.fullmatch(text) else \
+                min(c.conf for c in (named or chars)) / 100.0
             words.append(Word(box, text, conf, "ocr"))
     return words, (sum(w.confidence >= 0.9 for w in words) / len(words) if words else 0.0)
 
@@ -272,11 +289,11 @@ def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
     return img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255), dpi, angle
 
 
-def _tesseract_words(png: Path, page: int, scale: float, what: str,
-                     psm: int = 3) -> tuple[list[Word], float]:
+def _tesseract_words(png: Path, page: int, scale: float, what: str, psm: int = 3,
+                     labels_from: float = float("inf")) -> tuple[list[Word], float]:
     done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", str(psm),
                  "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
-    return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale)
+    return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale, labels_from)
 
 
 def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, scale: float,
@@ -407,26 +424,109 @@ def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
     return regions
 
 
-def _matrix_words(cleaned: np.ndarray, regions, work: Path, number: int, scale: float,
-                  what: str) -> list[Word]:
-    """The words inside the matrices, read on their own as blocks of rows (``--psm 6``),
-    all of a page's matrices stacked into one image."""
+_TUPLE_START = re.compile(r"^\((?:[-\u2212\u2010-\u2015]|\d)")
+#: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``).
+_STRAY_MARK = re.compile(r"[^\w,.=:;()\-\u2212 ]")
+
+
+def _text_height(words: list[Word], scale: float) -> float:
+    """The median height (px) of the page's words with letters (0: none)."""
+    text = [w.box.bottom - w.box.top for w in words if any(c.isalpha() for c in w.text)]
+    return float(np.median(text)) / scale if text else 0.0
+
+
+def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: float
+                ) -> list[tuple[int, int, int, int, int]]:
+    """Where the page's label symbols stand (px): (x0, top, x1, bottom, middle row), left of
+    every ``=`` the page pass read and left of every matrix's opening bracket (whose
+    ``T =`` the page pass may have dropped); overlapping zones once."""
+    height = _text_height(words, scale)
+    if not height:
+        return []
+    ends = []  # the surest middle row first: a matrix's, an "=" alone, a word and its "="
+    for x0, top, _x1, bottom in regions:
+        opening = [b for b in brackets if b[0] == "[" and b[3] == x0]
+        if opening:
+            ends.append((opening[0][1] - 1, (top + bottom) // 2))
+    for w in sorted((w for w in words if w.text.endswith("=")), key=lambda w: w.text != "="):
+        ends.append((int(w.box.x1 / scale) + 1, int((w.box.top + w.box.bottom) / 2 / scale)))
+    # a tuple's "(" when its "=" was read as a dash or not at all
+    ends += [(int(w.box.x0 / scale) - 1, int((w.box.top + w.box.bottom) / 2 / scale))
+             for w in words if _TUPLE_START.match(w.text)]
+    zones: list[tuple[int, int, int, int, int]] = []
+    for right, middle in ends:
+        zone = label_zone(grey, right, middle, height)
+        if zone is None or zone[2] - zone[0] < 0.5 * height:
+            continue
+        if not any(z[0] < zone[2] and zone[0] < z[2] and z[1] < zone[3] and zone[1] < z[3]
+                   for z in zones):
+            zones.append(zone + (middle,))
+    return zones
+
+
+def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, height: float,
+                  work: Path, number: int, scale: float, what: str
+                  ) -> tuple[list[Word], list[list[Word]]]:
+    """The words inside the matrices, read on their own as blocks of rows, and each label
+    zone's words, its scripts set on the line (:func:`.ocr_labels.flatten`): all of a page's
+    matrices and labels stacked into one image, one tesseract run (``--psm 6``)."""
     crops = [Image.fromarray(cleaned[top:bottom, x0:x1]) for x0, top, x1, bottom in regions]
-    sheet, slots = _stack(crops)
-    png = work / "matrices.png"
+    flats = []
+    for x0, top, x1, bottom, middle in zones:
+        band = (int(middle - 0.4 * height) - top, int(middle + 0.4 * height) - top)
+        flats.append(flatten(text_only[top:bottom, x0:x1], band))
+    sheet, slots = _stack(crops + [f[0] for f in flats if f])
+    png = work / "pieces.png"
     sheet.save(png)
-    found, _ = _tesseract_words(png, number, 1.0, what, psm=6)
-    out = []
+    labels_from = slots[len(regions)][0] - STACK_GAP / 2 if len(slots) > len(regions) \
+        else float("inf")
+    found, _ = _tesseract_words(png, number, 1.0, what, psm=6, labels_from=labels_from)
+    owner = list(range(len(regions))) + [k for k, f in enumerate(flats) if f]
+    matrix_words, label_words = [], [[] for _ in zones]
     for w in found:
         middle = (w.box.top + w.box.bottom) / 2
-        k = next((k for k, (a, b) in enumerate(slots) if a <= middle <= b), None)
-        if k is None:
+        slot = next((k for k, (a, b) in enumerate(slots) if a <= middle <= b), None)
+        if slot is None:
             continue
-        dx, dy = regions[k][0] - STACK_GAP, regions[k][1] - slots[k][0]
-        out.append(Word(Box(number, (w.box.x0 + dx) * scale, (w.box.top + dy) * scale,
-                            (w.box.x1 + dx) * scale, (w.box.bottom + dy) * scale),
-                        w.text, w.confidence, w.source))
+        if slot < len(regions):
+            dx, dy = regions[slot][0] - STACK_GAP, regions[slot][1] - slots[slot][0]
+            # a letter O between a matrix's brackets is a 0 (the second read checks it)
+            matrix_words.append(Word(Box(number, (w.box.x0 + dx) * scale,
+                                         (w.box.top + dy) * scale, (w.box.x1 + dx) * scale,
+                                         (w.box.bottom + dy) * scale),
+                                     "0" if w.text in ("O", "o") else w.text, w.confidence,
+                                     w.source))
+            continue
+        k = owner[slot]
+        x0, top, x1, bottom, middle_row = zones[k]
+        # back to the page: the parts of the flat label the word covers
+        fx0, fx1 = w.box.x0 - STACK_GAP, w.box.x1 - STACK_GAP
+        covered = [p for p in flats[k][1] if p[0] < fx1 and p[1] > fx0] or flats[k][1]
+        label_words[k].append(Word(Box(number, (x0 + min(p[2] for p in covered)) * scale,
+                                       (middle_row - height / 2) * scale,
+                                       (x0 + max(p[3] for p in covered)) * scale,
+                                       (middle_row + height / 2) * scale),
+                                   w.text, 0.0 if _STRAY_MARK.search(w.text) else w.confidence,
+                                   w.source))
+    return matrix_words, label_words
+
+
+def _replace_in_zones(words: list[Word], zones, label_words, scale: float) -> list[Word]:
+    """``words`` with the page pass's words inside each label zone replaced by the zone's own
+    (when it read any)."""
+    out = list(words)
+    for (x0, top, x1, bottom, _middle), found in zip(zones, label_words):
+        if not found:
+            continue
+        box = Box(found[0].page, x0 * scale - 1, top * scale - 1, x1 * scale + 1,
+                  bottom * scale + 1)
+        out = [w for w in out if not _inside(w, box)] + found
     return out
+
+
+def _is_number(text: str) -> bool:
+    """Digits and no letters: a number (``P1VC=``, a label from its zone, is not one)."""
+    return any(c.isdigit() for c in text) and not any(c.isalpha() for c in text)
 
 
 def _digits(text: str) -> str:
@@ -447,8 +547,7 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     whose digits differ between the two reads, or that the second read does
     not find, gets confidence 0 ("not read").
     """
-    sure = [i for i, w in enumerate(words)
-            if w.confidence >= MIN_CONFIDENCE and any(c.isdigit() for c in w.text)]
+    sure = [i for i, w in enumerate(words) if w.confidence >= MIN_CONFIDENCE and _is_number(w.text)]
     if not sure:
         return words
     pad, gap = 6, STACK_GAP
@@ -480,6 +579,16 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     return out
 
 
+def _unread(free: np.ndarray, height: int) -> int:
+    """Pixels of ink in ``free`` that are not specks (a speck: a dot under a fifth of the
+    character ``height`` either way — dust; a minus is flat and wider, a digit taller)."""
+    if not free.any():
+        return 0
+    return sum(sum(e - s for _, s, e in runs) for runs in _glyph_runs(free)
+               if max(max(r[0] for r in runs) - min(r[0] for r in runs) + 1,
+                      max(r[2] for r in runs) - min(r[1] for r in runs)) >= height / 5)
+
+
 def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
     """Confidence 0 for a number with ink beside it that no word accounts for.
 
@@ -496,11 +605,12 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     free = ink & ~covered
     out = []
     for w in words:
-        if w.confidence > 0 and any(c.isdigit() for c in w.text):
+        if w.confidence > 0 and _is_number(w.text):
             top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
             x0, x1, h = int(w.box.x0 / scale), int(w.box.x1 / scale), bottom - top
             rows = slice(top + h // 5, bottom + 1)  # down to the baseline: a decimal point
-            beside = free[rows, x1:x1 + h].sum() + free[rows, max(0, x0 - h // 2):x0].sum()
+            beside = _unread(free[rows, x1:x1 + h], h) + \
+                _unread(free[rows, max(0, x0 - h // 2):x0], h)
             if beside >= max(4, h // 3):
                 w = Word(w.box, w.text, 0.0, w.source)
         out.append(w)
@@ -525,8 +635,12 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             png = Path(work) / "page.png"
             Image.fromarray(text_only).save(png)
             words, sure = _tesseract_words(png, number, scale, what)
-            if regions:
-                words += _matrix_words(cleaned, regions, Path(work), number, scale, what)
+            zones = label_zones(text_only, words, brackets, regions, scale)
+            if regions or zones:
+                height = _text_height(words, scale)
+                in_matrices, in_zones = _pieces_words(cleaned, text_only, regions, zones,
+                                                      height, Path(work), number, scale, what)
+                words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
             return words, sure
@@ -653,7 +767,7 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
         weak = [w for w in r.words if w.confidence < threshold] + [
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
             w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
-            and w.confidence < LABEL_CONFIDENCE]
+            and w.confidence < LABEL_CONFIDENCE and any(c.isalnum() for c in w.text)]
         if weak:
             shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
             withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
