@@ -103,8 +103,6 @@ def test_glued_entries_split_only_where_one_split_fits():
     words = [Word(Box(0, 90, 100, 98, 111), "R"), Word(Box(0, 101, 100, 108, 111), "=")]
     for n, row in enumerate(rows):
         words += row_words(125 + 15 * n, row)
-    # a row of another 6-decimal matrix on the page: the usual decimals are 6
-    words += row_words(300, [(cols[0], "0.500000"), (cols[1], "0.250000")])
     got = read_pages("r", [Page(0, 595, 842, tuple(words))]).values()
     assert got["R"] == [["1", "0", "0", "0"], ["0", "0.928477", "-0.371391", "0"],
                         ["0", "0.371391", "0.928477", "0"], ["0", "0", "0", "1"]]

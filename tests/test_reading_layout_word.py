@@ -24,7 +24,10 @@ M = [["0.800", "0", "−0.600", "0"], ["0", "1", "0", "0"], ["−0.600", "0", "�
 T = [["1", "0", "0", "−3"], ["0", "1", "0", "0"], ["0", "0", "1", "−4"], ["0", "0", "0", "1"]]
 P1_VC = ["0.200", "1", "3.600", "1"]
 P1_PC_H = ["−0.600", "−3", "2.040", "−3.600"]
-# rows that glue on tab stops 1.45 cm apart: the first row, and the first two rows
+# rows that glue on tab stops 1.45 cm apart: the middle rows (00.3713910.928477 splits six
+# ways into numbers, one of them in the columns), the first row, the first two rows
+R = [["1", "0", "0", "0"], ["0", "0.928477", "-0.371391", "0"], ["0", "0.371391", "0.928477", "0"],
+     ["0", "0", "0", "1"]]
 T_N = [["1", "0", "0", "-0.500000"], ["0", "1", "0", "0"], ["0", "0", "1", "0"],
        ["0", "0", "0", "1"]]
 PC_NC = [["0.500000", "0", "0", "-0.250000"], ["0", "0.500000", "0", "0"], ["0", "0", "1", "0"],
@@ -46,12 +49,13 @@ RELS = """<?xml version="1.0" encoding="UTF-8"?>
 </Relationships>"""
 
 
-def _text(text: str) -> str:
-    return f'<w:r><w:rPr><w:sz w:val="22"/></w:rPr><w:t xml:space="preserve">{text}</w:t></w:r>'
+def _text(text: str, font: str = "Liberation Sans") -> str:
+    return (f'<w:r><w:rPr><w:rFonts w:ascii="{font}" w:hAnsi="{font}"/><w:sz w:val="22"/>'
+            f'</w:rPr><w:t xml:space="preserve">{text}</w:t></w:r>')
 
 
-def _para(text: str) -> str:
-    return f"<w:p>{_text(text)}</w:p>"
+def _para(text: str, font: str = "Liberation Sans") -> str:
+    return f"<w:p>{_text(text, font)}</w:p>"
 
 
 def _mr(text: str) -> str:
@@ -79,13 +83,13 @@ def omml_point(point: str, stage: str, values) -> str:
     return _equation(label, _mr("="), f"<m:d><m:e>{body}</m:e></m:d>")
 
 
-def tab_rows(label: str, rows) -> str:
+def tab_rows(label: str, rows, font: str = "Liberation Sans") -> str:
     """``label =`` and each row on right-aligned tab stops 2.6 cm + 1.45 cm × k (twips)."""
     stops = "".join(f'<w:tab w:val="right" w:pos="{round((2.6 + 1.45 * k) / 2.54 * 1440)}"/>'
                     for k in range(len(rows[0])))
-    out = _para(f"{label} =")
+    out = _para(f"{label} =", font)
     for row in rows:
-        cells = "".join(f"<w:r><w:tab/></w:r>{_text(v)}" for v in row)
+        cells = "".join(f"<w:r><w:tab/></w:r>{_text(v, font)}" for v in row)
         out += (f'<w:p><w:pPr><w:spacing w:after="0"/><w:tabs>{stops}</w:tabs></w:pPr>'
                 f"{cells}</w:p>")
     return out
@@ -109,13 +113,16 @@ def word_pdfs(tmp_path_factory):
     docx(folder / "omml.docx", _para("Verslag Deel 1 — VanAeken, nr. 15") +
          omml_matrix("T", "", T) + omml_matrix("M", "WC,VC", M) +
          omml_point("P1", "VC", P1_VC) + omml_point("P1", "PCh", P1_PC_H))
-    docx(folder / "tabs.docx", _para("Verslag Deel 1 — Kindt, nr. 12") +
-         tab_rows("T_n", T_N) + tab_rows("M_PC,NC", PC_NC))
+    for name, font in (("tabs", "Liberation Sans"), ("tabs-wide", "DejaVu Sans")):
+        docx(folder / f"{name}.docx", _para("Verslag Deel 1 — Kindt, nr. 12", font) +
+             tab_rows("R", R, font) + tab_rows("T_n", T_N, font) +
+             tab_rows("M_PC,NC", PC_NC, font))
+    names = ("omml", "tabs", "tabs-wide")
     subprocess.run([soffice, "--headless", f"-env:UserInstallation=file://{folder}/profile",
-                    "--convert-to", "pdf", "--outdir", str(folder),
-                    str(folder / "omml.docx"), str(folder / "tabs.docx")],
+                    "--convert-to", "pdf", "--outdir", str(folder)] +
+                   [str(folder / f"{name}.docx") for name in names],
                    check=True, capture_output=True, timeout=180)
-    return {name: folder / f"{name}.pdf" for name in ("omml", "tabs")}
+    return {name: folder / f"{name}.pdf" for name in names}
 
 
 def test_word_equations_matrices_and_points(word_pdfs):
@@ -133,9 +140,20 @@ def test_word_equations_matrices_and_points(word_pdfs):
 def test_rows_glued_by_tab_stops_split_against_the_row_below(word_pdfs):
     reading = read_report(word_pdfs["tabs"])
     words = " ".join(w.text for p in reading.pages for w in p.words)
-    assert "0-0.500000" in words and "00.500000" in words   # LibreOffice did glue them
-    assert reading.values() == {"T_n": T_N, "PC_NC": PC_NC}
+    for glued in ("00.3713910.928477", "0-0.500000", "00.500000"):  # LibreOffice glued them
+        assert glued in words
+    assert reading.values() == {"R": R, "T_n": T_N, "PC_NC": PC_NC}
     assert not reading.unplaced
+
+
+def test_a_glued_row_geometry_cannot_split_is_listed_not_guessed(word_pdfs):
+    """In DejaVu Sans (wider digits) both 0|0.371391|0.928477 and 0|0.37139|10.928477 push
+    their pieces past the stops: the same glyphs at the same places.  R stays empty and is
+    listed; the matrices after it, their labels between, are read."""
+    reading = read_report(word_pdfs["tabs-wide"])
+    assert reading.values() == {"T_n": T_N, "PC_NC": PC_NC}
+    assert [u for u in reading.unplaced if u.text.startswith("00.3713910.928477")]
+    assert [u for u in reading.unplaced if u.reason.startswith("R =") and "geplakte" in u.reason]
 
 
 def row_words(top, cells):

@@ -100,20 +100,21 @@ _GLUED = re.compile(r"[-−]?\d[\d.−-]*\d")
 _PLAIN = re.compile(r"[-−]?(?:0|[1-9]\d*)(?:\.\d+)?")
 
 
-def split_glued(run: list[Token], upper: list[Token], decimals: int | None = None
-                ) -> list[Token] | None:
+def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     """``run`` with its one glued word split so that every piece stands in its column of
     ``upper`` (a whole row of the same block), when exactly one split does; else ``None``
     (never a guess).
-
-    When no split fits by position (an entry too wide for its tab stop pushes the rest
-    along), a split fits whose every decimal piece has the page's usual ``decimals``
-    (``0|0.928477|-0.371391`` with 6) — again only when exactly one does.
 
     A piece's place is estimated from the word's box and the usual widths of its
     characters (a digit 1, a point 0.5, a hyphen 0.67); it fits its column when its right
     edge falls in that column's slot of a right-aligned table (after the column before,
     up to this one's end), or its left edge in the slot of a left-aligned one.
+
+    When no split fits so, an entry too wide for its tab stop has pushed the rest along:
+    on right-aligned stops, a split fits whose every piece ends at its stop or, pushed
+    by the piece before it, past it — never short of it (``0|0.928477|-0.371391``; the
+    word's first piece at its stop unless the word touches the entry before it).  Again
+    only when exactly one split does.
     """
     glued = [k for k, t in enumerate(run) if t.glued]
     if len(glued) != 1 or len(upper) <= len(run):
@@ -124,7 +125,8 @@ def split_glued(run: list[Token], upper: list[Token], decimals: int | None = Non
     scale = (g.box.x1 - g.box.x0) / sum(units)
     edges = [g.box.x0 + scale * sum(units[:n]) for n in range(len(text) + 1)]
     tol = 0.5 * scale
-    fits, by_decimals = [], []
+    touches = k > 0 and g.box.x0 - run[k - 1].box.x1 < tol
+    fits, pushed = [], []
     for cuts in _cut_positions(len(text), len(upper) - len(run) + 1):
         bounds = (0,) + cuts + (len(text),)
         parts = [text[a:b] for a, b in zip(bounds, bounds[1:])]
@@ -138,10 +140,13 @@ def split_glued(run: list[Token], upper: list[Token], decimals: int | None = Non
                    for c, a in zip(cols, bounds))
         if right or left:
             fits.append(parts)
-        if decimals and all(len(p.partition(".")[2]) in (0, decimals) and
-                            ("." in p or len(p.lstrip("-−")) == 1) for p in parts):
-            by_decimals.append(parts)
-    chosen = fits if len(fits) == 1 else by_decimals if len(by_decimals) == 1 else None
+        # a piece ending short of its stop would have stood at it, a gap before it: its own
+        # word (the estimate's error is within 0.15 of a digit for the usual fonts)
+        if all(upper[c].box.x1 - 0.3 * tol <= edges[b] and
+               (edges[b] <= upper[c].box.x1 + tol or c > k or touches)
+               for c, b in zip(cols, bounds[1:])):
+            pushed.append(parts)
+    chosen = fits if len(fits) == 1 else pushed if len(pushed) == 1 else None
     if chosen is None:
         return None
     split, start = [], 0
@@ -406,8 +411,7 @@ def aligned(upper, lower) -> bool:
 
 def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
     """Stack runs of successive lines into grids (same count, columns aligned, close lines)."""
-    decimals = _usual_decimals(run for _, run in loose)
-    loose = _unglued(lines, loose, decimals)
+    loose = _unglued(lines, loose)
     by_line: dict[int, list[list[Token]]] = {}
     for i, run in loose:
         by_line.setdefault(i, []).append(run)
@@ -439,6 +443,9 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
             if len(below) == 1 and any(t.glued for t in below[0]):
                 glued_stop = True
                 break
+            if pitch is None and j > idx[-1] + 1 and j + 1 < len(lines) and \
+                    by_line.get(j + 1) and gap > 1.5 * (lines[j + 1].centre - lines[j].centre):
+                break  # words between in a row's own slot (a label): rows are evenly spaced
             if len(below) != 1 or not aligned(block[-1], below[0]):
                 break
             glued = below[0][0].opens or block[-1][0].opens   # numpy's "[-0.6," row
@@ -458,7 +465,7 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
     return out
 
 
-def _unglued(lines: list[Line], loose, decimals):
+def _unglued(lines: list[Line], loose):
     """``loose`` with each glued run split against the nearest whole row of its block: above
     it (glued rows between passed over), else below it (a matrix's first rows glued)."""
     by_line: dict[int, list[list[Token]]] = {}
@@ -469,7 +476,7 @@ def _unglued(lines: list[Line], loose, decimals):
         if any(t.glued for t in run):
             whole = _whole_row_near(lines, by_line, i, run, -1) or \
                 _whole_row_near(lines, by_line, i, run, +1)
-            run = whole and split_glued(run, whole, decimals) or run
+            run = whole and split_glued(run, whole) or run
         out.append((i, run))
     return out
 
@@ -502,14 +509,6 @@ def _glued_above(lines: list[Line], by_line, i: int, run) -> bool:
         if over or _crosses(lines[j], run):
             return any(t.glued for r in over for t in r)
     return False
-
-
-def _usual_decimals(runs) -> int | None:
-    """The most common count of decimals (2 or more: results, not the table's data such as
-    ``-1.5``) in a page's rows of numbers (None: none)."""
-    counts = [len(n.partition(".")[2]) for run in runs for t in run for n in t.numbers
-              if len(n.partition(".")[2]) >= 2]
-    return max(set(counts), key=counts.count) if counts else None
 
 
 def _crosses(line: Line, run: list[Token]) -> bool:
