@@ -110,7 +110,7 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     edge falls in that column's slot of a right-aligned table (after the column before,
     up to this one's end), or its left edge in the slot of a left-aligned one.
 
-    When no split fits so, an entry too wide for its tab stop has pushed the rest along:
+    When none or several fit so, an entry too wide for its tab stop pushed the rest along:
     on right-aligned stops, a split fits whose every piece ends at its stop or, pushed
     by the piece before it, past it — never short of it (``0|0.928477|-0.371391``; the
     word's first piece at its stop unless the word touches the entry before it).  Again
@@ -443,8 +443,11 @@ def _grids(lines: list[Line], loose, brackets) -> list[Structure]:
             if len(below) == 1 and any(t.glued for t in below[0]):
                 glued_stop = True
                 break
+            row = Box.around(t.box for t in below[0])
             if pitch is None and j > idx[-1] + 1 and j + 1 < len(lines) and \
-                    by_line.get(j + 1) and gap > 1.5 * (lines[j + 1].centre - lines[j].centre):
+                    any(_overlap(Box.around(t.box for t in r), row) > 0
+                        for r in by_line.get(j + 1, ())) and \
+                    gap > 1.5 * (lines[j + 1].centre - lines[j].centre):
                 break  # words between in a row's own slot (a label): rows are evenly spaced
             if len(below) != 1 or not aligned(block[-1], below[0]):
                 break
