@@ -165,6 +165,18 @@ def test_points_outside_the_frustum_are_clipped_in_gl_too():
         assert fb.detail["gl_clipped"] and not fb.detail["engine_inside"]
 
 
+def test_two_points_on_one_pixel_are_each_found():
+    """The points are drawn together, each in a colour of its own; where the second covers the
+    first, the first is drawn again alone: each still has its own pixel and depth."""
+    good = probe_of(BY_NR[1])
+    same = dataclasses.replace(good, nr=2, points={"P1": good.points["P1"],
+                                                   "P2": good.points["P1"]})
+    r_good, r_same = run_isolated([good, same]).readings
+    assert len(r_good.pixels["P1"]) == len(r_good.pixels["P2"]) == 1
+    assert r_good.pixels["P1"] != r_good.pixels["P2"]
+    assert r_same.pixels["P1"] == r_same.pixels["P2"] == r_good.pixels["P1"]
+
+
 def test_one_failing_probe_does_not_spoil_the_others():
     good = probe_of(BY_NR[1])
     broken = dataclasses.replace(good, nr=2, points={"P1": (1.0, 1.0), "P2": (2.0, 1.0, -1.0, 1.0)})

@@ -10,11 +10,13 @@ Per probe, on one reused :class:`~viewcalc.glcontext.OffscreenContext`:
 4. P1, P2 as ``GL_POINTS`` in ``GL_FEEDBACK`` mode (``GL_3D``): window x, y and depth,
    or nothing when GL clips the point; a ``glPassThrough(i)`` marker before each
    point says which vertex is whose;
-5. each point alone as one pixel (size 1, no smoothing, depth test ``GL_ALWAYS`` so
-   the depth is written) into a cleared ``b × h`` colour buffer; every lit pixel is
-   found by scanning the whole colour buffer and its depth read back.  The depth
-   buffer is not cleared (half of llvmpipe's work per point): with ``GL_ALWAYS``
-   every fragment writes its depth, and only pixels the point itself lit are read.
+5. the points as pixels (size 1, no smoothing, depth test ``GL_ALWAYS`` so the depth
+   is written), each in a colour of its own, into a cleared ``b × h`` colour buffer;
+   every lit pixel is found by scanning the whole colour buffer, its colour says
+   whose it is, and its depth is read back.  A point that lit nothing while a point
+   drawn after it lit something may have been covered: it is drawn again alone.  The
+   depth buffer is not cleared (half of llvmpipe's work per point): with
+   ``GL_ALWAYS`` every fragment writes its depth, and only pixels lit now are read.
 
 ``glGetDoublev`` returns column-major arrays: they are transposed here, so a
 reading is row-major like the engine's matrices.
@@ -52,7 +54,11 @@ class GLRunner:
         GL.glClearColor(0.0, 0.0, 0.0, 0.0)
         GL.glEnable(GL.GL_DEPTH_TEST)
         GL.glDepthFunc(GL.GL_ALWAYS)  # the test passes always; enabled so that depth is written
-        GL.glColor4f(1.0, 1.0, 1.0, 1.0)
+        # a pixel gets the colour given and nothing else (the sheets' painter blends, the wheel
+        # lights and textures): the colour says which point lit it
+        for cap in (GL.GL_BLEND, GL.GL_LIGHTING, GL.GL_TEXTURE_2D, GL.GL_FOG, GL.GL_ALPHA_TEST,
+                    GL.GL_STENCIL_TEST, GL.GL_COLOR_LOGIC_OP, GL.GL_DITHER):
+            GL.glDisable(cap)
 
     @property
     def renderer(self) -> str:
@@ -86,7 +92,7 @@ class GLRunner:
             viewport=tuple(int(v) for v in GL.glGetIntegerv(GL.GL_VIEWPORT)),
             depth_range=tuple(float(v) for v in GL.glGetDoublev(GL.GL_DEPTH_RANGE)),
             feedback=self._feedback(probe.points),
-            pixels={name: self._pixels(wc) for name, wc in probe.points.items()},
+            pixels=self._pixels(probe.points),
         )
 
     def _matrix(self, which) -> list:
@@ -118,20 +124,35 @@ class GLRunner:
         finally:
             GL.glEnd()
 
-    def _pixels(self, wc) -> list:
+    def _pixels(self, points: dict) -> dict:
+        """``{name: [Lit]}``: every pixel each point lights in a cleared buffer."""
+        lit = self._lit(points)
+        names = list(points)
+        for i, name in enumerate(names):
+            if not lit[name] and any(lit[later] for later in names[i + 1:]):
+                lit.update(self._lit({name: points[name]}))
+        return lit
+
+    def _lit(self, points: dict) -> dict:
+        """The points drawn into a cleared colour buffer, the i-th in red ``i + 1``; the pixels
+        found per point, with the depth buffer there."""
         GL = self._GL
         GL.glClear(GL.GL_COLOR_BUFFER_BIT)
-        self._point(wc)
+        names = list(points)
+        for i, name in enumerate(names):
+            GL.glColor4ub(i + 1, 0, 0, 255)
+            self._point(points[name])
         GL.glFinish()
         # OSMesa renders into this array; row 0 is the bottom row, like window y (a mask:
         # numpy finds the non-zero entries of a bool array six times faster)
-        lit = np.flatnonzero(self._ctx.pixels.view(np.uint32) != 0)
+        rgba = self._ctx.pixels.view(np.uint32).ravel()
+        found = np.flatnonzero(rgba != 0)
         width = self._ctx.width
-        out = []
-        for index in lit.tolist():
+        out = {name: [] for name in names}
+        for index, colour in zip(found.tolist(), rgba[found].tolist()):
             x, y = index % width, index // width
             depth = GL.glReadPixels(x, y, 1, 1, GL.GL_DEPTH_COMPONENT, GL.GL_FLOAT)
-            out.append(Lit(x, y, float(np.asarray(depth).flat[0])))
+            out[names[(colour & 0xFF) - 1]].append(Lit(x, y, float(np.asarray(depth).flat[0])))
         return out
 
 

@@ -132,10 +132,9 @@ def _difference(item: str, other, opengl, names) -> Difference | None:
         return Difference(item, ({"at": "", "relation": "differs",
                                   "opengl": None if opengl is None else _f(opengl).tolist(),
                                   "other": None if other is None else _f(other).tolist()},))
-    o, g = _f(other).ravel()[:len(names)], _f(opengl).ravel()[:len(names)]
-    # the entries that differ found for all at once (_entry's test); most agree
-    off = np.abs(o - g) > ENGINE_TOLERANCE * np.maximum(1.0, np.abs(g))
-    entries = tuple(_entry(names[k], float(o[k]), float(g[k])) for k in np.flatnonzero(off))
+    # plain floats (tolist): numpy's scalars cost more than the test on them
+    pairs = zip(names, _f(other).ravel().tolist(), _f(opengl).ravel().tolist())
+    entries = tuple(e for at, o, g in pairs if (e := _entry(at, o, g)) is not None)
     return Difference(item, entries) if entries else None
 
 
