@@ -100,15 +100,19 @@ def _add_verify(sub) -> None:
 
 
 def _run_verify(args) -> int:
-    from .referee import ContextError, verify_students
-    from .referee import report
+    from .referee.worker import GLWorker
 
-    students = _load_students(args)
-    try:  # in this process unless something here already imported OpenGL
-        verifications = verify_students(students, isolated=None)
-    except ContextError as exc:
-        print(visible(report.no_context(exc, args.lang), keep="\n"), file=sys.stderr)
-        return 3
+    # first the GL worker: its OpenGL start-up overlaps sympy's import and the table
+    with GLWorker() as worker:
+        from .referee import ContextError, verify_students
+        from .referee import report
+
+        students = _load_students(args)
+        try:
+            verifications = verify_students(students, worker=worker)
+        except ContextError as exc:
+            print(visible(report.no_context(exc, args.lang), keep="\n"), file=sys.stderr)
+            return 3
     if args.format == "json":
         sys.stdout.write(report.dumps(students, verifications, args.lang) + "\n")
     else:

@@ -24,6 +24,11 @@ INSTALL_HINT = (
 )
 
 
+#: For a GL worker process, speed: the calls are fixed (no error check after each), and
+#: llvmpipe renders in the worker's own thread (the other core is the caller's)
+FAST_GL = {"PYOPENGL_ERROR_CHECKING": "0", "LP_NUM_THREADS": "0"}
+
+
 def worker_env() -> dict:
     """The environment for ``python -m viewcalc.…`` GL worker processes.
 

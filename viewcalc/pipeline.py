@@ -65,10 +65,14 @@ def simplify(value):
     return sp.expand(value)
 
 
+#: Entry types that are never exact (the float paths'), told apart without a call per entry
+_PLAIN = {float, int, np.float64}
+
+
 def mat(rows) -> np.ndarray:
     """A matrix from rows: ``dtype=object`` when any entry is exact, else float."""
     flat = [v for row in rows for v in row]
-    exact = any(is_exact(v) for v in flat)
+    exact = not set(map(type, flat)) <= _PLAIN and any(is_exact(v) for v in flat)
     if exact:
         import sympy as sp
         return np.array([[sp.sympify(v) for v in row] for row in rows], dtype=object)

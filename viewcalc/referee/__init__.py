@@ -12,7 +12,6 @@ to a solution for the answer sheets (``Verification.stamp(lang)``).
 """
 from __future__ import annotations
 
-import os
 import sys
 
 from ..glcontext import ContextError
@@ -34,47 +33,40 @@ def probes_of(students) -> list:
     return [probe_of(s) for s in students]
 
 
-def verdicts(students, readings, solutions=None) -> dict:
-    """``{nr: Verification}``: GL's ``readings`` of :func:`probes_of` judged against the engine
-    (``solutions``: :func:`.judge.solutions_of` per student, when the caller has them)."""
+def verdicts(students, readings) -> dict:
+    """``{nr: Verification}``: GL's ``readings`` of :func:`probes_of` judged against the engine."""
     from .judge import judge, solutions_of
 
-    if solutions is None:
-        solutions = [solutions_of(s) for s in students]
-    return {s.nr: judge(sol, r, readings.renderer, readings.version)
-            for s, sol, r in zip(students, solutions, readings.readings)}
+    return {s.nr: judge(solutions_of(s), r, readings.renderer, readings.version)
+            for s, r in zip(students, readings.readings)}
 
 
-def verify_students(students, *, isolated: bool | None = True) -> dict:
+def verify_students(students, *, isolated: bool | None = True, worker=None) -> dict:
     """``{nr: Verification}`` for ``students`` (:class:`~viewcalc.table.Student` s), all on
     one OpenGL context.
 
-    ``isolated=True`` (default) runs the GL work in a fresh process, so the
-    caller may use any other PyOpenGL platform (GLUT), and solves the students
-    here meanwhile; ``False`` runs it here (this process's PyOpenGL becomes
-    OSMesa); ``None`` runs it in a process of its own when this one has already
-    imported OpenGL or has a second core for the engine (a table of 1000: 8 s
-    instead of 12 on two cores), else here.  Raises
-    :class:`~viewcalc.glcontext.ContextError` when no context can be made.
+    ``isolated=True`` (default) runs the GL work in a fresh process (a
+    :class:`~.worker.GLWorker`, or ``worker``, one the caller started earlier), so the
+    caller may use any other PyOpenGL platform (GLUT), and judges each student here
+    while GL draws the next; ``False`` runs it here (this process's PyOpenGL becomes
+    OSMesa); ``None`` runs it here unless this process has already imported OpenGL.
+    Raises :class:`~viewcalc.glcontext.ContextError` when no context can be made.
     """
-    from .judge import solutions_of
-
     students = list(students)
     if isolated is None:
-        isolated = "OpenGL" in sys.modules or len(os.sched_getaffinity(0)) > 1
+        isolated = "OpenGL" in sys.modules
     probes = probes_of(students)
-    if isolated:
-        from concurrent.futures import ThreadPoolExecutor
-
-        from .worker import run_isolated
-
-        with ThreadPoolExecutor(1) as pool:  # the thread only waits for the GL process
-            gl = pool.submit(run_isolated, probes)
-            solutions = [solutions_of(s) for s in students]
-            readings = gl.result()
-    else:
+    if not (isolated or worker):
         from .glrun import run_probes
 
-        readings = run_probes(probes)
-        solutions = None
-    return verdicts(students, readings, solutions)
+        return verdicts(students, run_probes(probes))
+    from .judge import judge, solutions_of
+    from .worker import GLWorker
+
+    with worker or GLWorker() as gl:
+        renderer, version, readings = gl.run(probes)
+        out = {}
+        for s in students:
+            solutions = solutions_of(s)  # while GL draws this student and the next
+            out[s.nr] = judge(solutions, next(readings), renderer, version)
+        return out

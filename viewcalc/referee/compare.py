@@ -50,7 +50,7 @@ def tolerance_of(student) -> float:
 def deviation(gl, engine) -> float:
     """``max |gl − engine| / max(1, |engine|)`` over all entries."""
     gl, engine = np.asarray(gl, dtype=float), np.asarray(engine, dtype=float)
-    return float(np.max(np.abs(gl - engine) / np.maximum(1.0, np.abs(engine))))
+    return float((np.abs(gl - engine) / np.maximum(1.0, np.abs(engine))).max())
 
 
 def _rows(m) -> list:

@@ -74,6 +74,14 @@ class GLRunner:
         else:
             self._GL.glPopAttrib()
 
+    def reading(self, probe: Probe) -> Reading:
+        """:meth:`run`, or a :class:`Reading` with ``error`` set when GL fails on this probe
+        (one student's failure must not spoil the others)."""
+        try:
+            return self.run(probe)
+        except Exception as exc:
+            return Reading(nr=probe.nr, error=f"{type(exc).__name__}: {exc}")
+
     def run(self, probe: Probe) -> Reading:
         """All of OpenGL's numbers for one probe (see the module docstring)."""
         GL = self._GL
@@ -183,12 +191,6 @@ def run_probes(probes: list, ctx: OffscreenContext | None = None) -> Readings:
     """
     runner = GLRunner(ctx)
     try:
-        readings = []
-        for probe in probes:
-            try:
-                readings.append(runner.run(probe))
-            except Exception as exc:  # one student's GL failure must not spoil the others
-                readings.append(Reading(nr=probe.nr, error=f"{type(exc).__name__}: {exc}"))
-        return Readings(runner.renderer, runner.version, readings)
+        return Readings(runner.renderer, runner.version, [runner.reading(p) for p in probes])
     finally:
         runner.close()

@@ -117,12 +117,16 @@ def relation_checks(solutions: dict, reading=None) -> list:
     return checks
 
 
-def _entry(at: str, other: float, opengl: float) -> dict | None:
-    scale = ENGINE_TOLERANCE * max(1.0, abs(opengl))
-    if abs(other - opengl) <= scale:
-        return None
-    relation = "negated" if abs(other + opengl) <= scale else "differs"
-    return {"at": at, "relation": relation, "opengl": opengl, "other": other}
+def _entries(names, other: list, opengl: list) -> tuple:
+    """The entries (named by ``names``) where ``other`` parts from ``opengl``: negated, or
+    differs."""
+    out = []
+    for at, o, g in zip(names, other, opengl):
+        scale = ENGINE_TOLERANCE * max(1.0, abs(g))
+        if abs(o - g) > scale:
+            out.append({"at": at, "relation": "negated" if abs(o + g) <= scale else "differs",
+                        "opengl": g, "other": o})
+    return tuple(out)
 
 
 def _difference(item: str, other, opengl, names) -> Difference | None:
@@ -133,8 +137,7 @@ def _difference(item: str, other, opengl, names) -> Difference | None:
                                   "opengl": None if opengl is None else _f(opengl).tolist(),
                                   "other": None if other is None else _f(other).tolist()},))
     # plain floats (tolist): numpy's scalars cost more than the test on them
-    pairs = zip(names, _f(other).ravel().tolist(), _f(opengl).ravel().tolist())
-    entries = tuple(e for at, o, g in pairs if (e := _entry(at, o, g)) is not None)
+    entries = _entries(names, _f(other).ravel().tolist(), _f(opengl).ravel().tolist())
     return Difference(item, entries) if entries else None
 
 

@@ -110,6 +110,8 @@ def difference_text(diff, lang: str) -> str:
 
 
 def _wrapped(text: str, indent: str) -> list[str]:
+    if len(indent) + len(text) <= WIDTH and text.strip() == text and text.isprintable():
+        return [indent + text]  # what textwrap makes of a line that fits, at a tenth of the cost
     return textwrap.wrap(text, WIDTH, initial_indent=indent, subsequent_indent=indent + "  ")
 
 

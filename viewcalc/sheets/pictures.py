@@ -14,7 +14,7 @@ import sys
 import tempfile
 import threading
 
-from ..glcontext import ContextError, worker_env
+from ..glcontext import FAST_GL, ContextError, worker_env
 from ..referee.probe import Readings
 
 NO_CONTEXT = 3
@@ -38,9 +38,7 @@ class PictureWorker:
         self._proc = subprocess.Popen(
             [sys.executable, "-m", "viewcalc.sheets.gl_pictures"], stdin=subprocess.PIPE,
             stdout=subprocess.PIPE, stderr=self._stderr, text=True,
-            # speed: the calls are fixed (no error checks), and llvmpipe renders in the
-            # worker's own thread (LP_NUM_THREADS=0): the cores belong to pdflatex
-            env=dict(worker_env(), PYOPENGL_ERROR_CHECKING="0", LP_NUM_THREADS="0"))
+            env=dict(worker_env(), **FAST_GL))  # the cores belong to pdflatex
         self._reader = threading.Thread(target=self._read, daemon=True)
 
     def send(self, request: dict) -> None:
