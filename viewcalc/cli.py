@@ -273,6 +273,9 @@ def _add_grade(sub) -> None:
 
 
 def _run_grade(args) -> int:
+    from .reading.pdf_layer import read_ahead
+
+    read_ahead(args.submissions)  # the first report's parse overlaps the grader's imports
     from .grading.commands import run_grade
     from .table import read_table
 

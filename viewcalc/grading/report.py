@@ -14,8 +14,7 @@ import re
 import numpy as np
 
 from .. import exact
-from ..latex.filters import escape
-from ..latex.templates import preamble
+from .. import latex as tex  # as tex: latex() below is the feedback document
 from ..neutralise import markdown as md
 from . import items as it
 from .compare import shaped_expected
@@ -212,6 +211,12 @@ def markdown(grade, lang: str = "nl") -> str:
 
 
 # ---------------------------------------------------------------- LaTeX
+def escape(text: str) -> str:
+    """:func:`viewcalc.latex.escape`, imported on first use (pylatexenc): JSON and Markdown
+    feedback never load it."""
+    return tex.escape(text)
+
+
 def tex_value(value, cells=None) -> str:
     if value is None:
         return "---"
@@ -228,7 +233,7 @@ def tex_value(value, cells=None) -> str:
 def latex_preamble(lang: str = "nl") -> list[str]:
     """The feedback document's lines up to ``\\begin{document}`` (exclusive): the common
     preamble of every viewcalc document (:func:`viewcalc.latex.preamble`) and the margins."""
-    return [preamble(lang), r"\geometry{margin=18mm}"]
+    return [tex.preamble(lang), r"\geometry{margin=18mm}"]
 
 
 def latex(grade, lang: str = "nl") -> str:

@@ -14,8 +14,19 @@ Layers (``shared/READING.md``), one module each:
 - :mod:`.identify` — whose report: :func:`identify_student`;
 - the annotated copy of a report (``NN-Naam.nagekeken.pdf``).
 """
-from .document import read_report
-from .identify import identify_student
-from .place import read_pages
-
 __all__ = ["read_report", "read_pages", "identify_student"]
+
+
+def __getattr__(name: str):
+    """The layers load on first use, not with the package: ``viewcalc grade`` starts a
+    report's parse (:func:`.pdf_layer.read_ahead`) before sympy and numpy are imported."""
+    if name == "read_report":
+        from .document import read_report
+        return read_report
+    if name == "identify_student":
+        from .identify import identify_student
+        return identify_student
+    if name == "read_pages":
+        from .place import read_pages
+        return read_pages
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

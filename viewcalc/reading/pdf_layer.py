@@ -22,6 +22,8 @@ from __future__ import annotations
 import multiprocessing
 import os
 import resource
+import stat
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -45,32 +47,72 @@ class PdfText:
     blank: tuple[int, ...]
 
 
+class _Parse:
+    """One file's parse in a forked worker, started at once; :meth:`result` waits for it."""
+
+    def __init__(self, path: Path):
+        ctx = multiprocessing.get_context("fork")
+        self.path = path
+        self._receive, send = ctx.Pipe(duplex=False)
+        self._worker = ctx.Process(target=_worker, args=(str(path), send), daemon=True)
+        self._started = time.monotonic()
+        self._worker.start()
+        send.close()
+
+    def result(self) -> PdfText:
+        path, receive = self.path, self._receive
+        try:
+            if not receive.poll(max(0.0, TIME_LIMIT - (time.monotonic() - self._started))):
+                raise PdfError(f"{path}: lezen duurde langer dan {TIME_LIMIT:g} s "
+                               "(reading timed out)")
+            try:
+                kind, payload = receive.recv()
+            except (EOFError, OSError):
+                raise PdfError(f"{path}: de PDF-lezer stopte (te veel geheugen?) "
+                               "(the PDF parser died, out of memory?)") from None
+        finally:
+            if self._worker.is_alive():
+                self._worker.kill()
+            self._worker.join()
+            receive.close()
+        if kind == "error":
+            raise PdfError(f"{path}: {payload}")
+        return payload
+
+
+#: A parse started by :func:`read_ahead`, by file name, until :func:`read_pdf` takes it.
+_AHEAD: dict = {}
+
+
+def read_ahead(paths) -> None:
+    """Starts the parse of the first PDF among ``paths`` now, for :func:`read_pdf` to take
+    later: a command calls this before its own imports (sympy, the grader), which the parse
+    then overlaps on a second core.  Only a regular file that is no symbolic link and passes
+    the checks of :func:`read_pdf`; anything else is left to it (and its messages)."""
+    for name in paths:
+        path = Path(name)
+        if path.suffix.lower() != ".pdf":
+            continue
+        try:
+            regular = stat.S_ISREG(os.lstat(path).st_mode)  # never open a FIFO or a link here
+            if regular:
+                _check_file(path)
+        except (OSError, PdfError):
+            regular = False
+        if regular:
+            _AHEAD[str(path)] = _Parse(path)
+        return
+
+
 def read_pdf(path: Path) -> PdfText:
     """The words of every page of ``path``; raises :class:`PdfError` (Dutch with English)."""
     path = Path(path)
     _check_file(path)
-    import pdfplumber  # noqa: F401  (once here: every forked worker inherits it)
-    ctx = multiprocessing.get_context("fork")
-    receive, send = ctx.Pipe(duplex=False)
-    worker = ctx.Process(target=_worker, args=(str(path), send), daemon=True)
-    worker.start()
-    send.close()
-    try:
-        if not receive.poll(TIME_LIMIT):
-            raise PdfError(f"{path}: lezen duurde langer dan {TIME_LIMIT:g} s (reading timed out)")
-        try:
-            kind, payload = receive.recv()
-        except (EOFError, OSError):
-            raise PdfError(f"{path}: de PDF-lezer stopte (te veel geheugen?) "
-                           "(the PDF parser died, out of memory?)") from None
-    finally:
-        if worker.is_alive():
-            worker.kill()
-        worker.join()
-        receive.close()
-    if kind == "error":
-        raise PdfError(f"{path}: {payload}")
-    return payload
+    parse = _AHEAD.pop(str(path), None)
+    if parse is None:
+        import pdfplumber  # noqa: F401  (once here: every later forked worker inherits it)
+        parse = _Parse(path)
+    return parse.result()
 
 
 def _check_file(path: Path) -> None:
