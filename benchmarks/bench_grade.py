@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import contextlib
 import io
+import os
 import sys
 import tempfile
 import time
@@ -60,15 +61,16 @@ def main_bench(n: int = 500) -> float:
             path.write_text(yaml.safe_dump(to_form(values, st.nr)))
             paths.append(str(path))
         out = folder / "out"
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.process_time()
         with contextlib.redirect_stdout(io.StringIO()):
             code = main(["grade", *paths, "--out", str(out), "--no-pdf"])
-        seconds = time.perf_counter() - started
+        seconds, cpu = time.perf_counter() - started, time.process_time() - cpu
         assert code == 0, code
         rows = (out / "klas.csv").read_text().count("\n") - 1
         assert rows == n, rows
         print(f"graded {n} submissions (files, real CLI, Markdown+JSON+CSV, no PDF) in "
-              f"{seconds:.2f} s = {1000 * seconds / n:.1f} ms each "
+              f"{seconds:.2f} s ({cpu:.2f} CPU-s, load average {os.getloadavg()[0]:.1f}) = "
+              f"{1000 * seconds / n:.1f} ms each "
               f"(target < {TARGET_SECONDS:g} s): "
               f"{'OK' if seconds < TARGET_SECONDS else 'TOO SLOW'}")
 
