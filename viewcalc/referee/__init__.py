@@ -41,26 +41,32 @@ def verdicts(students, readings) -> dict:
             for s, r in zip(students, readings.readings)}
 
 
-def verify_students(students, *, isolated: bool | None = True) -> dict:
+def verify_students(students, *, isolated: bool | None = True, worker=None) -> dict:
     """``{nr: Verification}`` for ``students`` (:class:`~viewcalc.table.Student` s), all on
     one OpenGL context.
 
-    ``isolated=True`` (default) runs the GL work in a fresh process, so the
-    caller may use any other PyOpenGL platform (GLUT); ``False`` runs it here
-    (this process's PyOpenGL becomes OSMesa); ``None`` runs it here unless this
-    process has already imported OpenGL.  Raises
-    :class:`~viewcalc.glcontext.ContextError` when no context can be made.
+    ``isolated=True`` (default) runs the GL work in a fresh process (a
+    :class:`~.worker.GLWorker`, or ``worker``, one the caller started earlier), so the
+    caller may use any other PyOpenGL platform (GLUT), and judges each student here
+    while GL draws the next; ``False`` runs it here (this process's PyOpenGL becomes
+    OSMesa); ``None`` runs it here unless this process has already imported OpenGL.
+    Raises :class:`~viewcalc.glcontext.ContextError` when no context can be made.
     """
     students = list(students)
     if isolated is None:
         isolated = "OpenGL" in sys.modules
     probes = probes_of(students)
-    if isolated:
-        from .worker import run_isolated
-
-        readings = run_isolated(probes)
-    else:
+    if not (isolated or worker):
         from .glrun import run_probes
 
-        readings = run_probes(probes)
-    return verdicts(students, readings)
+        return verdicts(students, run_probes(probes))
+    from .judge import judge, solutions_of
+    from .worker import GLWorker
+
+    with worker or GLWorker() as gl:
+        renderer, version, readings = gl.run(probes)
+        out = {}
+        for s in students:
+            solutions = solutions_of(s)  # while GL draws this student and the next
+            out[s.nr] = judge(solutions, next(readings), renderer, version)
+        return out

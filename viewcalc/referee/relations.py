@@ -117,12 +117,16 @@ def relation_checks(solutions: dict, reading=None) -> list:
     return checks
 
 
-def _entry(at: str, other: float, opengl: float) -> dict | None:
-    scale = ENGINE_TOLERANCE * max(1.0, abs(opengl))
-    if abs(other - opengl) <= scale:
-        return None
-    relation = "negated" if abs(other + opengl) <= scale else "differs"
-    return {"at": at, "relation": relation, "opengl": opengl, "other": other}
+def _entries(names, other: list, opengl: list) -> tuple:
+    """The entries (named by ``names``) where ``other`` parts from ``opengl``: negated, or
+    differs."""
+    out = []
+    for at, o, g in zip(names, other, opengl):
+        scale = ENGINE_TOLERANCE * max(1.0, abs(g))
+        if abs(o - g) > scale:
+            out.append({"at": at, "relation": "negated" if abs(o + g) <= scale else "differs",
+                        "opengl": g, "other": o})
+    return tuple(out)
 
 
 def _difference(item: str, other, opengl, names) -> Difference | None:
@@ -132,10 +136,8 @@ def _difference(item: str, other, opengl, names) -> Difference | None:
         return Difference(item, ({"at": "", "relation": "differs",
                                   "opengl": None if opengl is None else _f(opengl).tolist(),
                                   "other": None if other is None else _f(other).tolist()},))
-    o, g = _f(other).ravel()[:len(names)], _f(opengl).ravel()[:len(names)]
-    # the entries that differ found for all at once (_entry's test); most agree
-    off = np.abs(o - g) > ENGINE_TOLERANCE * np.maximum(1.0, np.abs(g))
-    entries = tuple(_entry(names[k], float(o[k]), float(g[k])) for k in np.flatnonzero(off))
+    # plain floats (tolist): numpy's scalars cost more than the test on them
+    entries = _entries(names, _f(other).ravel().tolist(), _f(opengl).ravel().tolist())
     return Difference(item, entries) if entries else None
 
 
