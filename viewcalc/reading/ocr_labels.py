@@ -47,6 +47,7 @@ class _Glyph:
     x0: int
     x1: int
     kind: str = "base"
+    letter: int = 0   # the piece of ink it belongs to on the lighter threshold (a whole letter)
 
     @property
     def height(self) -> int:
@@ -101,12 +102,17 @@ def _glyphs(grey: np.ndarray, band: tuple[int, int] | None, specks: bool = False
     if not boxes:
         return [], np.zeros(grey.shape, np.int32)
     tallest = max(b[1] - b[0] for b, _ in boxes)
+    letters = np.zeros(grey.shape, np.int32)
+    for k, runs in enumerate(_glyph_runs(grey < LIGHT), 1):
+        for y, start, end in runs:
+            letters[y, start:end] = k
     labels = np.zeros(grey.shape, np.int32)
     glyphs = []
     for (top, bottom, x0, x1), runs in boxes:
         if not specks and max(bottom - top, x1 - x0) < 0.2 * tallest:
             continue
-        glyph = _Glyph(len(glyphs) + 1, top, bottom, x0, x1)
+        glyph = _Glyph(len(glyphs) + 1, top, bottom, x0, x1,
+                       letter=int(letters[runs[0][0], runs[0][1]]))
         for y, start, end in runs:
             labels[y, start:end] = glyph.ident
         glyphs.append(glyph)
@@ -124,6 +130,26 @@ def _letter_band(glyphs: list[_Glyph]) -> tuple[float, float]:
     tallest = max(g.height for g in glyphs)
     tall = [g for g in glyphs if g.height >= 0.8 * tallest]
     return float(np.median([g.top for g in tall])), float(np.median([g.bottom for g in tall]))
+
+
+def _whole_letters(glyphs: list[_Glyph], cap: float) -> None:
+    """The blur cuts a thin letter into pieces (an N's diagonal, a C's serif) on the dark
+    threshold; the pieces that join on the light one are one letter and take the kind of
+    its big pieces when they agree — else (a letter touching its superscript) each small
+    piece goes with the nearest big one."""
+    by_letter: dict[int, list[_Glyph]] = {}
+    for g in glyphs:
+        by_letter.setdefault(g.letter, []).append(g)
+    for members in by_letter.values():
+        big = [g for g in members if g.height >= 0.4 * cap]
+        if not big or len(members) == 1:
+            continue
+        kinds = {g.kind for g in big}
+        for g in members:
+            if len(kinds) == 1:
+                g.kind = big[0].kind
+            elif g not in big:
+                g.kind = min(big, key=lambda o: abs(o.x0 + o.x1 - g.x0 - g.x1)).kind
 
 
 def _paint(grey: np.ndarray, labels: np.ndarray, glyphs: list[_Glyph],
@@ -162,17 +188,14 @@ def flatten(grey: np.ndarray, band: tuple[int, int] | None = None, depth: int = 
     cap_top, baseline = _letter_band(glyphs)
     cap = max(baseline - cap_top, 1.0)
     for g in glyphs:
+        if g.height < 0.2 * cap and g.x1 - g.x0 > 2 * g.height:
+            continue  # a bar: the "="'s, a minus — on the line
         if g.bottom > baseline + 0.12 * cap and g.top > cap_top + 0.3 * cap:
             g.kind = "sub"
         elif g.bottom < baseline - 0.3 * cap and (g.top < cap_top - 0.12 * cap
                                                   or g.height > 0.3 * cap):
             g.kind = "sup"  # rises above the caps, or floats high (a script's own script)
-    for g in glyphs:  # a piece of a letter (a C's serif, cut off by the blur) goes with it
-        if g.height < 0.5 * cap:
-            whole = next((o for o in glyphs if o.height > 2 * g.height and o.x0 < g.x1
-                          and g.x0 < o.x1 and o.top <= g.top and g.bottom <= o.bottom), None)
-            if whole is not None:
-                g.kind = whole.kind
+    _whole_letters(glyphs, cap)
     # a script's comma (P_{1,VC}) names nothing, and OCR reads "1," as "ly" or "U"
     glyphs = [g for g in glyphs if g.kind == "base" or g.height >= 0.38 * cap
               or g.x1 - g.x0 >= 0.2 * cap]
