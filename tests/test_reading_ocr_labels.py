@@ -111,12 +111,25 @@ def test_a_speck_beside_a_number_is_not_unread_ink():
     assert ocr.doubt_unread_ink([word], img, 1.0)[0].confidence == 0.0
 
 
+def test_a_tables_rule_beside_a_number_is_not_unread_ink():
+    """A Writer table's vertical rule just right of ``0,8575`` runs over many lines: a rule,
+    not a digit the OCR left out."""
+    img = Image.new("L", (400, 300), 255)
+    word = Word(Box(0, 100, 130, 200, 160), "0,8575", 0.99, "ocr")
+    label = Word(Box(0, 100, 60, 160, 90), "Tabel", 0.99, "ocr")   # the text's height: 30 px
+    ImageDraw.Draw(img).rectangle((210, 10, 211, 290), fill=0)
+    assert ocr.doubt_unread_ink([word, label], img, 1.0)[0].confidence == 0.99
+    ImageDraw.Draw(img).rectangle((205, 135, 212, 158), fill=0)  # and a digit against it
+    assert ocr.doubt_unread_ink([word, label], img, 1.0)[0].confidence == 0.0
+
+
 def test_ocr_spellings_of_a_points_one():
     assert meaning("PIVC=") == meaning("P1VC =")
     assert (meaning("P1iDC=").point, meaning("P1iDC=").stage) == ("P1", "DC")
     assert meaning("PlNC").point == "P1"
     assert meaning("PZVC").point is None and meaning("PPCh").point is None  # never a guess
     assert meaning("P2PCh").point == "P2"
+    assert (meaning("Pl in VC.").point, meaning("Pl in VC.").stage) == ("P1", "VC")
 
 
 #: what PAGE prints, per item (the inline M_{VC,PC} tuple is no item: a 4-tuple matrix)

@@ -51,7 +51,7 @@ STAGE_WORDS = (
 OCR_ONE = ("1i", "i1", "1l", "l1", "i", "l")
 _ONE = "|".join(OCR_ONE)
 _POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?(vc|pch|pc|nc|dc|wc)(?:p([12]|{_ONE}))?$")
-_POINT = re.compile(r"^(?:p|punt|point)([12])$")
+_POINT = re.compile(rf"^(?:p|punt|point)([12]|{_ONE})$")
 
 
 #: Letters OCR reads for another in a scanned label's italic scripts (``M_{WC,VC}`` read
@@ -126,7 +126,7 @@ def _point_stage(words) -> Meaning:
             continue
         m = _POINT.match(key)
         if m:
-            points.append(f"P{m.group(1)}")
+            points.append(f"P{_point_number(m.group(1))}")
         elif key in ("punt", "point") and i + 1 < len(keys) and keys[i + 1] in ("1", "2"):
             points.append(f"P{keys[i + 1]}")
     whole = _POINT_STAGE.match("".join(keys))

@@ -579,6 +579,14 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     return out
 
 
+def _rules(ink: np.ndarray, length: int) -> np.ndarray:
+    """The pixels of ``ink`` on vertical runs at least ``length`` long, grown a pixel aside."""
+    out = np.zeros_like(ink)
+    for col, top, bottom in _vertical_strokes(ink, length):
+        out[top:bottom, max(0, col - 1):col + 2] = True
+    return out
+
+
 def _unread(free: np.ndarray, height: int) -> int:
     """Pixels of ink in ``free`` that are not specks (a speck: a dot under a fifth of the
     character ``height`` either way — dust; a minus is flat and wider, a digit taller)."""
@@ -602,6 +610,9 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     for w in words:
         covered[max(0, int(w.box.top / scale) - 2):int(w.box.bottom / scale) + 3,
                 max(0, int(w.box.x0 / scale) - 2):int(w.box.x1 / scale) + 3] = True
+    height = _text_height(words, scale)
+    if height:  # a table's rules: strokes longer than three lines of text, no digit's part
+        covered |= _rules(ink, int(3 * height)) | _rules(ink.T, int(3 * height)).T
     free = ink & ~covered
     out = []
     for w in words:
