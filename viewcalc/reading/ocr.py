@@ -25,8 +25,11 @@ Before tesseract:
 
 Tall brackets are lifted out of the page first (:func:`lift_brackets`) and
 handed on as words ``[``/``]``; what stands between a pair is read on its own
-as a block of rows (:func:`_matrix_words`), the page's text with the matrices
-whitened out, so a label ``T =`` beside a matrix is a line of its own.
+as a block of rows (:func:`_pieces_words`), the page's text with the matrices
+whitened out.  The labels are read again in their zones (:func:`label_zones`:
+left of every matrix, ``=`` and tuple), their sub- and superscripts set on the
+line (:mod:`.ocr_labels`), in the same tesseract run as the matrices, and
+replace the page pass's words there.
 After the page pass, the top and bottom bands are read again
 (:func:`_margin_words`): the layout pass drops a lone page number.
 
@@ -56,7 +59,7 @@ import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
 from .model import Box, Page, ReportReading, Unplaced, Word
-from .ocr_labels import _glyph_runs, flatten, label_zone
+from .ocr_labels import flatten, glyph_runs, label_zone
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -592,7 +595,7 @@ def _unread(free: np.ndarray, height: int) -> int:
     character ``height`` either way — dust; a minus is flat and wider, a digit taller)."""
     if not free.any():
         return 0
-    return sum(sum(e - s for _, s, e in runs) for runs in _glyph_runs(free)
+    return sum(sum(e - s for _, s, e in runs) for runs in glyph_runs(free)
                if max(max(r[0] for r in runs) - min(r[0] for r in runs) + 1,
                       max(r[2] for r in runs) - min(r[1] for r in runs)) >= height / 5)
 

@@ -54,7 +54,7 @@ class _Glyph:
         return self.bottom - self.top
 
 
-def _glyph_runs(mask: np.ndarray) -> list[list[tuple[int, int, int]]]:
+def glyph_runs(mask: np.ndarray) -> list[list[tuple[int, int, int]]]:
     """The 8-connected pieces of ``mask``, each as its runs (row, first column, end column)."""
     parent: list[int] = []
 
@@ -92,7 +92,7 @@ def _glyphs(grey: np.ndarray, band: tuple[int, int] | None, specks: bool = False
     """The glyphs touching the rows ``band`` and the image labelled by glyph (0: none), the
     glyphs grown over their light blurred edges.  Without ``specks``, dots under a fifth of
     the tallest glyph are left out (dust; a comma in a subscript, which no label needs)."""
-    pieces = _glyph_runs(grey < DARK)
+    pieces = glyph_runs(grey < DARK)
     boxes = []
     for runs in pieces:
         ys = [r[0] for r in runs]
@@ -103,7 +103,7 @@ def _glyphs(grey: np.ndarray, band: tuple[int, int] | None, specks: bool = False
         return [], np.zeros(grey.shape, np.int32)
     tallest = max(b[1] - b[0] for b, _ in boxes)
     letters = np.zeros(grey.shape, np.int32)
-    for k, runs in enumerate(_glyph_runs(grey < LIGHT), 1):
+    for k, runs in enumerate(glyph_runs(grey < LIGHT), 1):
         for y, start, end in runs:
             letters[y, start:end] = k
     labels = np.zeros(grey.shape, np.int32)
