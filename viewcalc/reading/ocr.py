@@ -71,8 +71,9 @@ PAPER = 200
 MAX_SKEW = 5.0
 #: A gap between two characters wider than this × the line's character height splits a word.
 SPLIT_GAP = 0.55
-#: A label word read below this confidence does not name an item (tesseract's clean words: 96–100 %).
-LABEL_CONFIDENCE = 0.95
+#: A label word read below this confidence does not name an item (``P2,nc`` read ``P2,vc¢`` at
+#: 89 %; a zone's label counts only its letters and digits, a stray mark makes it 0).
+LABEL_CONFIDENCE = 0.90
 #: A number read below this confidence is "not read", never a value (see the README's figures).
 MIN_CONFIDENCE = 0.80
 #: A page with fewer sure words (≥ 90 %) than this share is read turned 180° as well.
@@ -427,6 +428,7 @@ def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
     return regions
 
 
+_POINT_NAME = re.compile(r"P[^\w\s]?\w?[^\w\s]?")
 _TUPLE_START = re.compile(r"^\((?:[-\u2212\u2010-\u2015]|\d)")
 #: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``).
 _STRAY_MARK = re.compile(r"[^\w,.=:;()\-\u2212 ]")
@@ -456,6 +458,9 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
     # a tuple's "(" when its "=" was read as a dash or not at all
     ends += [(int(w.box.x0 / scale) - 1, int((w.box.top + w.box.bottom) / 2 / scale))
              for w in words if _TUPLE_START.match(w.text)]
+    # a point's name alone, a table's column header or a heading: "P," for P_1
+    ends += [(int(w.box.x1 / scale + height / 2), int((w.box.top + w.box.bottom) / 2 / scale))
+             for w in words if _POINT_NAME.fullmatch(w.text)]
     zones: list[tuple[int, int, int, int, int]] = []
     for right, middle in ends:
         zone = label_zone(grey, right, middle, height)
@@ -781,7 +786,7 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
         weak = [w for w in r.words if w.confidence < threshold] + [
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
             w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
-            and w.confidence < LABEL_CONFIDENCE and any(c.isalnum() for c in w.text)]
+            and w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)]
         if weak:
             shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
             withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
