@@ -158,3 +158,21 @@ def _numbers(values):
 
 def test_a_stray_mark_makes_a_label_word_doubtful():
     assert ocr._STRAY_MARK.search("P2PC*") and not ocr._STRAY_MARK.search("MVC,PC=")
+
+
+def test_a_point_named_below_the_numbers_is_withheld():
+    """A results table's row ``P_1`` unread, the next row's ``P2`` in the label's box: the
+    tuple is not P2's."""
+    from viewcalc.reading.model import Page, Reading, ReportReading
+
+    numbers = (Word(Box(0, 300, 100, 340, 110), "(−0.45,", 0.98, "ocr"),)
+    p2 = Word(Box(0, 100, 115, 112, 125), "P2", 0.99, "ocr")
+    header = Word(Box(0, 310, 80, 325, 90), "NC", 1.0, "ocr")
+    r = Reading("P2.NC", ("−0.45",), Box(0, 300, 100, 340, 110), Box(0, 100, 80, 325, 125),
+                words=numbers)
+    page = Page(0, 595, 842, numbers + (p2, header), ocr=True)
+    out = ocr.withhold_doubtful(ReportReading("s.pdf", (page,), (r,)))
+    assert not out.readings and "'P2'" in out.unplaced[-1].reason
+    above = Reading("P2.NC", ("−0.45",), Box(0, 300, 130, 340, 140), Box(0, 100, 80, 325, 125),
+                    words=numbers)  # P2 on the row above: a heading, it may name the tuple
+    assert ocr.withhold_doubtful(ReportReading("s.pdf", (page,), (above,))).readings

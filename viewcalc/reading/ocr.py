@@ -58,6 +58,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
+from .labels import meaning
 from .model import Box, Page, ReportReading, Unplaced, Word
 from .ocr_labels import flatten, glyph_runs, label_zone
 
@@ -220,7 +221,7 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
 #: Tesseract reads the long minus of printed maths as a dash (or a dash and a hyphen,
 #: ``—-1``); before a digit it is a minus.
 _DASH_MINUS = re.compile(r"(?:[\u2010-\u2015~]-*|-+[\u2010-\u2015~]|--+)(?=\d)")
-_LOST_POINT = re.compile(r"[(\[]?[-\u2212]?\d{4,}[,;)\]]*")
+_LOST_POINT = re.compile(r"[(\[]?[-\u2212]?(?:\d{4,}|0\d+)[,;)\]]*")
 _PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
 
 
@@ -245,7 +246,7 @@ def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = flo
             named = [c for c in chars if c.text.isalnum()] \
                 if min(c.top for c in chars) >= labels_from else []
             # nobody prints "+3" in a matrix: a plus before a digit is a minus misread;
-            # nor 1435 for 1.435 (four digits and no decimal mark: a lost point)
+            # nor 1435 for 1.435 or 05 for 0.5 (four digits, or a leading 0: a lost point)
             conf = 0.0 if _PLUS_SIGN.search(text) or _LOST_POINT.fullmatch(text) else \
                 min(c.conf for c in (named or chars)) / 100.0
             words.append(Word(box, text, conf, "ocr"))
@@ -777,7 +778,9 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
     its words, or any word whose centre lies inside its box — a digit the
     layout left out because it could not be parsed — has a confidence below
     ``threshold``, or a word of its label one below :data:`LABEL_CONFIDENCE`
-    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item): a missed item
+    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item), or its label
+    names a point on a line below its numbers (a results table's next row, taken
+    when OCR could not read the row's own ``P_1``): a missed item
     costs the teacher a look, a misread one a wrong grade.  Readings from a text layer (confidence 1) are untouched.
     """
     ocr_words = [w for p in reading.pages if p.ocr for w in p.words]
@@ -786,7 +789,9 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
         weak = [w for w in r.words if w.confidence < threshold] + [
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
             w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
-            and w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)]
+            and w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)] + [
+            w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
+            and w.box.top > r.box.bottom and meaning(w.text).point]
         if weak:
             shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
             withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
