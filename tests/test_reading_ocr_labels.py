@@ -8,6 +8,7 @@ from PIL import Image, ImageDraw
 
 from reading_support import bmatrix, typeset
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf
+from viewcalc.grading.numbers_text import parse_number
 from viewcalc.reading import ocr, ocr_labels, read_pages
 from viewcalc.reading.labels import meaning
 from viewcalc.reading.model import Box, Word
@@ -31,8 +32,12 @@ def pdfs(tmp_path_factory):
 
 
 def _scanned(pdf, dpi=200):
-    """The first line of ink of ``pdf`` scanned at ``dpi`` and prepared as ocr reads it."""
-    img, _, _ = ocr.prepare(scan_image(pdf, dpi, angle=0.0), dpi)
+    """The label of ``pdf`` scanned at ``dpi``, brought to the OCR's resolution with its paper
+    white as :func:`ocr.prepare` does (not straightened: one short line has no skew to
+    measure)."""
+    img = scan_image(pdf, dpi)
+    img = img.resize((img.width * ocr.OCR_DPI // dpi, img.height * ocr.OCR_DPI // dpi),
+                     Image.LANCZOS).point(lambda v: 255 if v > ocr.PAPER else v)
     grey = np.asarray(img)
     rows, cols = np.nonzero(grey < 128)
     return grey[rows.min() - 20:rows.max() + 20, cols.min() - 20:cols.max() + 20]
@@ -50,8 +55,9 @@ def test_scripts_are_set_on_the_line(pdfs, name):
     the same baseline (within a tenth of the cap height), and no glyph floats above it."""
     grey = _scanned(pdfs[name])
     flat, parts = ocr_labels.flatten(grey)
-    glyphs = [g for g in _glyph_rows(flat) if g.height > 8]  # letters, not the "=" bars
+    glyphs = _glyph_rows(flat)
     cap = max(g.height for g in glyphs)
+    glyphs = [g for g in glyphs if g.height > 0.4 * cap]  # letters: not "="'s bars, a serif
     bottoms = sorted(g.bottom for g in glyphs)
     assert bottoms[-1] - bottoms[len(bottoms) // 2] <= 0.2 * cap or name == "mvcpc"
     assert all(g.bottom > bottoms[len(bottoms) // 2] - 0.35 * cap for g in glyphs)
@@ -105,33 +111,68 @@ def test_a_speck_beside_a_number_is_not_unread_ink():
     assert ocr.doubt_unread_ink([word], img, 1.0)[0].confidence == 0.0
 
 
+def test_a_tables_rule_beside_a_number_is_not_unread_ink():
+    """A Writer table's vertical rule just right of ``0,8575`` runs over many lines: a rule,
+    not a digit the OCR left out."""
+    img = Image.new("L", (400, 300), 255)
+    word = Word(Box(0, 100, 130, 200, 160), "0,8575", 0.99, "ocr")
+    label = Word(Box(0, 100, 60, 160, 90), "Tabel", 0.99, "ocr")   # the text's height: 30 px
+    ImageDraw.Draw(img).rectangle((210, 10, 211, 290), fill=0)
+    assert ocr.doubt_unread_ink([word, label], img, 1.0)[0].confidence == 0.99
+    ImageDraw.Draw(img).rectangle((205, 135, 212, 158), fill=0)  # and a digit against it
+    assert ocr.doubt_unread_ink([word, label], img, 1.0)[0].confidence == 0.0
+
+
 def test_ocr_spellings_of_a_points_one():
     assert meaning("PIVC=") == meaning("P1VC =")
     assert (meaning("P1iDC=").point, meaning("P1iDC=").stage) == ("P1", "DC")
     assert meaning("PlNC").point == "P1"
     assert meaning("PZVC").point is None and meaning("PPCh").point is None  # never a guess
     assert meaning("P2PCh").point == "P2"
+    assert (meaning("Pl in VC.").point, meaning("Pl in VC.").stage) == ("P1", "VC")
+
+
+#: what PAGE prints, per item (the inline M_{VC,PC} tuple is no item: a 4-tuple matrix)
+PAGE_TRUTH = {"T": T, "P1.NC": ["-0.3794", "-0.1731", "0.2726", "1"],
+              "P2.PC_h": ["2", "-0.3430", "0.0942", "3.6015"]}
 
 
 @needs_tesseract
 @needs_latex
 def test_a_scanned_page_reads_its_labels(pdfs, tmp_path):
     """The page at 200 dpi, slightly askew: ``T =`` beside its matrix (which the page pass
-    drops), and the points' labels with their scripts, are read as their items."""
+    drops) names it, and nothing read is misread — ``P_2^{PC_h}`` never read as PC."""
     pdf = scan_pdf([scan_image(pdfs["page"], 200, angle=0.6)], tmp_path / "scan.pdf")
     pages = ocr.ocr_pdf_pages(pdf, [0])
-    reading = ocr.withhold_doubtful(read_pages(str(pdf), pages))
-    values = reading.values()
-    assert values.get("T") == T or "T" not in values and _unsure(reading, "T"), values
-    assert values.get("P1.NC") == ["−0.3794", "−0.1731", "0.2726", "1"]
-    assert values.get("P2.PC_h") == ["2", "−0.3430", "0.0942", "3.6015"]
-    assert "P2.PC" not in values and "P1.PC" not in values  # PC_h never read as PC
-    assert set(values) >= {"T", "P1.NC", "P2.PC_h"}
+    values = ocr.withhold_doubtful(read_pages(str(pdf), pages)).values()
+    assert "T" in values
+    for item, read in values.items():
+        assert item in PAGE_TRUTH, (item, read)
+        assert _numbers(read) == _numbers(PAGE_TRUTH[item]), item
 
 
-def _unsure(reading, item):
-    return any(u.text == item for u in reading.unplaced)
+def _numbers(values):
+    flat = [v for row in values for v in row] if isinstance(values[0], list) else values
+    return [parse_number(v) for v in flat]
 
 
 def test_a_stray_mark_makes_a_label_word_doubtful():
     assert ocr._STRAY_MARK.search("P2PC*") and not ocr._STRAY_MARK.search("MVC,PC=")
+
+
+def test_a_point_named_below_the_numbers_is_withheld():
+    """A results table's row ``P_1`` unread, the next row's ``P2`` in the label's box: the
+    tuple is not P2's."""
+    from viewcalc.reading.model import Page, Reading, ReportReading
+
+    numbers = (Word(Box(0, 300, 100, 340, 110), "(−0.45,", 0.98, "ocr"),)
+    p2 = Word(Box(0, 100, 115, 112, 125), "P2", 0.99, "ocr")
+    header = Word(Box(0, 310, 80, 325, 90), "NC", 1.0, "ocr")
+    r = Reading("P2.NC", ("−0.45",), Box(0, 300, 100, 340, 110), Box(0, 100, 80, 325, 125),
+                words=numbers)
+    page = Page(0, 595, 842, numbers + (p2, header), ocr=True)
+    out = ocr.withhold_doubtful(ReportReading("s.pdf", (page,), (r,)))
+    assert not out.readings and "'P2'" in out.unplaced[-1].reason
+    above = Reading("P2.NC", ("−0.45",), Box(0, 300, 130, 340, 140), Box(0, 100, 80, 325, 125),
+                    words=numbers)  # P2 on the row above: a heading, it may name the tuple
+    assert ocr.withhold_doubtful(ReportReading("s.pdf", (page,), (above,))).readings

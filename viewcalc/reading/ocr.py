@@ -25,8 +25,11 @@ Before tesseract:
 
 Tall brackets are lifted out of the page first (:func:`lift_brackets`) and
 handed on as words ``[``/``]``; what stands between a pair is read on its own
-as a block of rows (:func:`_matrix_words`), the page's text with the matrices
-whitened out, so a label ``T =`` beside a matrix is a line of its own.
+as a block of rows (:func:`_pieces_words`), the page's text with the matrices
+whitened out.  The labels are read again in their zones (:func:`label_zones`:
+left of every matrix, ``=`` and tuple), their sub- and superscripts set on the
+line (:mod:`.ocr_labels`), in the same tesseract run as the matrices, and
+replace the page pass's words there.
 After the page pass, the top and bottom bands are read again
 (:func:`_margin_words`): the layout pass drops a lone page number.
 
@@ -55,8 +58,9 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
+from .labels import meaning
 from .model import Box, Page, ReportReading, Unplaced, Word
-from .ocr_labels import _glyph_runs, flatten, label_zone
+from .ocr_labels import flatten, glyph_runs, label_zone
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -68,8 +72,9 @@ PAPER = 200
 MAX_SKEW = 5.0
 #: A gap between two characters wider than this × the line's character height splits a word.
 SPLIT_GAP = 0.55
-#: A label word read below this confidence does not name an item (tesseract's clean words: 96–100 %).
-LABEL_CONFIDENCE = 0.95
+#: A label word read below this confidence does not name an item (``P2,nc`` read ``P2,vc¢`` at
+#: 89 %; a zone's label counts only its letters and digits, a stray mark makes it 0).
+LABEL_CONFIDENCE = 0.90
 #: A number read below this confidence is "not read", never a value (see the README's figures).
 MIN_CONFIDENCE = 0.80
 #: A page with fewer sure words (≥ 90 %) than this share is read turned 180° as well.
@@ -216,7 +221,7 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
 #: Tesseract reads the long minus of printed maths as a dash (or a dash and a hyphen,
 #: ``—-1``); before a digit it is a minus.
 _DASH_MINUS = re.compile(r"(?:[\u2010-\u2015~]-*|-+[\u2010-\u2015~]|--+)(?=\d)")
-_LOST_POINT = re.compile(r"[(\[]?[-\u2212]?\d{4,}[,;)\]]*")
+_LOST_POINT = re.compile(r"[(\[]?[-\u2212]?(?:\d{4,}|0\d+)[,;)\]]*")
 _PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
 
 
@@ -241,7 +246,7 @@ def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = flo
             named = [c for c in chars if c.text.isalnum()] \
                 if min(c.top for c in chars) >= labels_from else []
             # nobody prints "+3" in a matrix: a plus before a digit is a minus misread;
-            # nor 1435 for 1.435 (four digits and no decimal mark: a lost point)
+            # nor 1435 for 1.435 or 05 for 0.5 (four digits, or a leading 0: a lost point)
             conf = 0.0 if _PLUS_SIGN.search(text) or _LOST_POINT.fullmatch(text) else \
                 min(c.conf for c in (named or chars)) / 100.0
             words.append(Word(box, text, conf, "ocr"))
@@ -424,6 +429,7 @@ def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
     return regions
 
 
+_POINT_NAME = re.compile(r"P[^\w\s]?\w?[^\w\s]?")
 _TUPLE_START = re.compile(r"^\((?:[-\u2212\u2010-\u2015]|\d)")
 #: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``).
 _STRAY_MARK = re.compile(r"[^\w,.=:;()\-\u2212 ]")
@@ -453,6 +459,9 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
     # a tuple's "(" when its "=" was read as a dash or not at all
     ends += [(int(w.box.x0 / scale) - 1, int((w.box.top + w.box.bottom) / 2 / scale))
              for w in words if _TUPLE_START.match(w.text)]
+    # a point's name alone, a table's column header or a heading: "P," for P_1
+    ends += [(int(w.box.x1 / scale + height / 2), int((w.box.top + w.box.bottom) / 2 / scale))
+             for w in words if _POINT_NAME.fullmatch(w.text)]
     zones: list[tuple[int, int, int, int, int]] = []
     for right, middle in ends:
         zone = label_zone(grey, right, middle, height)
@@ -579,12 +588,20 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     return out
 
 
+def _rules(ink: np.ndarray, length: int) -> np.ndarray:
+    """The pixels of ``ink`` on vertical runs at least ``length`` long, grown a pixel aside."""
+    out = np.zeros_like(ink)
+    for col, top, bottom in _vertical_strokes(ink, length):
+        out[top:bottom, max(0, col - 1):col + 2] = True
+    return out
+
+
 def _unread(free: np.ndarray, height: int) -> int:
     """Pixels of ink in ``free`` that are not specks (a speck: a dot under a fifth of the
     character ``height`` either way — dust; a minus is flat and wider, a digit taller)."""
     if not free.any():
         return 0
-    return sum(sum(e - s for _, s, e in runs) for runs in _glyph_runs(free)
+    return sum(sum(e - s for _, s, e in runs) for runs in glyph_runs(free)
                if max(max(r[0] for r in runs) - min(r[0] for r in runs) + 1,
                       max(r[2] for r in runs) - min(r[1] for r in runs)) >= height / 5)
 
@@ -602,6 +619,9 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     for w in words:
         covered[max(0, int(w.box.top / scale) - 2):int(w.box.bottom / scale) + 3,
                 max(0, int(w.box.x0 / scale) - 2):int(w.box.x1 / scale) + 3] = True
+    height = _text_height(words, scale)
+    if height:  # a table's rules: strokes longer than three lines of text, no digit's part
+        covered |= _rules(ink, int(3 * height)) | _rules(ink.T, int(3 * height)).T
     free = ink & ~covered
     out = []
     for w in words:
@@ -758,7 +778,9 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
     its words, or any word whose centre lies inside its box — a digit the
     layout left out because it could not be parsed — has a confidence below
     ``threshold``, or a word of its label one below :data:`LABEL_CONFIDENCE`
-    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item): a missed item
+    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item), or its label
+    names a point on a line below its numbers (a results table's next row, taken
+    when OCR could not read the row's own ``P_1``): a missed item
     costs the teacher a look, a misread one a wrong grade.  Readings from a text layer (confidence 1) are untouched.
     """
     ocr_words = [w for p in reading.pages if p.ocr for w in p.words]
@@ -767,7 +789,9 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
         weak = [w for w in r.words if w.confidence < threshold] + [
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
             w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
-            and w.confidence < LABEL_CONFIDENCE and any(c.isalnum() for c in w.text)]
+            and w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)] + [
+            w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
+            and w.box.top > r.box.bottom and meaning(w.text).point]
         if weak:
             shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
             withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
