@@ -62,6 +62,11 @@ def read_report_submission(path: Path, table, student=None) -> Submission:
     return from_reading(reading, str(found.nr))
 
 
+def nothing_read(reading) -> bool:
+    """A scan or photo of which OCR read no item (graded as empty, with a problem saying so)."""
+    return reading is not None and reading.ocr and not reading.readings
+
+
 @dataclass(frozen=True)
 class Outcome:
     """One submission's result: a :class:`Grade`, or the ``error`` that stopped it."""
@@ -122,6 +127,10 @@ def grade_one(sub, table, tol: Tolerance, weights: Weights, lang: str, copies) -
     error that stopped it (never raises)."""
     try:
         student, problems = _resolve(sub, table, lang)
+        if nothing_read(sub.reading):
+            # its 0 says so; the marked copy shows what was seen, the draft (form --from) is
+            # where to type it in
+            problems += (Problem("items", label("nothing_read", lang)),)
         result = grade(sub, student, tol, weights, copies.answers_of(student))
         if problems != sub.problems:
             result = replace(result, problems=problems)

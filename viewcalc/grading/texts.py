@@ -68,6 +68,10 @@ LABELS = {
                   "en": "more than one submission for this student: {sources}"},
     "copied_from": {"nl": "{who}: {fit} van {given} items", "en": "{who}: {fit} of {given} items"},
     "other_table": {"nl": "{who} uit {table}", "en": "{who} of {table}"},
+    "nothing_read": {"nl": "OCR las geen enkel item: nagekeken als leeg; neem over uit het "
+                           "verslag (form --from geeft een concept)",
+                     "en": "OCR read no item: graded as empty; take them from the report "
+                           "(form --from gives a draft)"},
     "naam_mismatch": {"nl": "naam '{given}' hoort niet bij nr {nr} ({naam})",
                       "en": "name '{given}' does not belong to nr {nr} ({naam})"},
     "not_found": {"nl": "Niet gevonden in het verslag (leeg gelaten): {items}",
