@@ -9,10 +9,10 @@ import signal
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
 
+from process_support import alive, descendants
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf, typeset
 from viewcalc.cli import main
 from viewcalc.neutralise import markdown
@@ -90,29 +90,6 @@ def test_grade_without_anything_is_bad_input(capsys):
     assert "--scan" in capsys.readouterr().err
 
 
-def _descendants(pid: int) -> dict:
-    """pid → command name of every process below ``pid``."""
-    parents = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                stat = (entry / "stat").read_text()
-            except OSError:
-                continue
-            rest = stat.rpartition(")")[2].split()
-            if rest[0] != "Z":
-                parents[int(entry.name)] = (int(rest[1]), stat[stat.index("(") + 1:
-                                                               stat.rindex(")")])
-    found, todo = {}, [pid]
-    while todo:
-        p = todo.pop()
-        for child, (parent, name) in parents.items():
-            if parent == p and child not in found:
-                found[child] = name
-                todo.append(child)
-    return found
-
-
 @needs_tesseract
 @pytest.mark.parametrize("sig,group", [(signal.SIGINT, True), (signal.SIGTERM, False)])
 def test_a_stop_signal_ends_the_pages_ocr_workers_and_their_tesseracts(pile, tmp_path, sig,
@@ -127,24 +104,18 @@ def test_a_stop_signal_ends_the_pages_ocr_workers_and_their_tesseracts(pile, tmp
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
                             start_new_session=True)
     deadline = time.monotonic() + 120
-    while list(_descendants(proc.pid).values()).count("tesseract") < 2:
+    while list(descendants(proc.pid).values()).count("tesseract") < 2:
         assert proc.poll() is None and time.monotonic() < deadline, proc.stderr.read()
         time.sleep(0.02)
-    below = _descendants(proc.pid)
+    below = descendants(proc.pid)
     os.killpg(proc.pid, sig) if group else proc.send_signal(sig)
     _, err = proc.communicate(timeout=60)
     assert proc.returncode == 128 + sig, err
     assert signal.Signals(sig).name in err and "Traceback" not in err
     deadline = time.monotonic() + 15
-    while any(_alive(p) for p in below) and time.monotonic() < deadline:
+    while any(alive(p) for p in below) and time.monotonic() < deadline:
         time.sleep(0.05)
-    assert not [p for p in below if _alive(p)]
+    assert not [p for p in below if alive(p)]
     assert list(temp.iterdir()) == []
     assert not out.exists() or not list(out.iterdir())
 
-
-def _alive(pid: int) -> bool:
-    try:
-        return Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0] != "Z"
-    except OSError:
-        return False

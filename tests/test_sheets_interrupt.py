@@ -14,6 +14,7 @@ from pathlib import Path
 
 import pytest
 
+from process_support import alive, children
 from viewcalc.latex import workdirs
 
 pytestmark = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex missing")
@@ -22,28 +23,6 @@ pytestmark = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflat
 #: a load average of 10 (the target is a second; before, 7–8 s); room here for a test run
 #: beside other heavy tests on a loaded machine (3 s seen).
 STOP_SECONDS = 5.0
-
-
-def children(pid: int) -> set:
-    """The processes whose parent is ``pid``."""
-    found = set()
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            try:
-                stat = (entry / "stat").read_text()
-            except OSError:
-                continue
-            if int(stat.rpartition(")")[2].split()[1]) == pid:
-                found.add(int(entry.name))
-    return found
-
-
-def alive(pid: int) -> bool:
-    try:
-        state = Path(f"/proc/{pid}/stat").read_text().rpartition(")")[2].split()[0]
-    except OSError:
-        return False
-    return state != "Z"
 
 
 def start(tmp_path: Path, *args: str) -> tuple:
