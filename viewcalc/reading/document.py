@@ -7,10 +7,10 @@ PDF, a photo as JPEG/PNG) go to :mod:`.ocr` (tesseract), imported only when
 such a page exists, so typed PDFs never need tesseract; an item read from OCR'd
 words that tesseract was unsure of is withheld (``ocr.withhold_doubtful``).
 
-A PDF's scanned pages are OCR'd side by side (:func:`ocr_pages`): one worker
-process per core (``os.sched_getaffinity``), each page's tesseract still on one
-thread, so a page's wall time is about halved on 2 cores while its CPU time
-stays.  A stop signal (Ctrl-C) ends the workers: each one's page unwinds (its
+A PDF's scanned pages are OCR'd side by side (:func:`ocr_pages`): a forked
+process per page, as many at once as there are cores (``os.sched_getaffinity``),
+each page's tesseract still on one thread, so on 2 idle cores a page's wall time
+is about halved while its CPU time stays.  A stop signal (Ctrl-C) ends the workers: each one's page unwinds (its
 tesseract killed, its temporary directory removed) before the run exits.
 """
 from __future__ import annotations
@@ -56,49 +56,72 @@ def cores() -> int:
 
 def ocr_pages(path, page_numbers, workers: int | None = None) -> list:
     """``ocr.ocr_pdf_pages(path, page_numbers)``, the pages OCR'd ``workers`` at a time (default:
-    :func:`cores`) in forked worker processes; the pages in the order asked.  The first
+    :func:`cores`), each in a forked process of its own (nothing shared between them: no
+    queue or lock a killed worker could leave held); the pages in the order asked.  The first
     ``OcrError``/``OcrMissing`` of a page ends the other workers and is raised."""
-    from .ocr import ocr_pdf_pages
+    from .ocr import OcrError, ocr_pdf_pages
 
     page_numbers = list(page_numbers)
     workers = min(workers or cores(), len(page_numbers))
     if workers <= 1:
         return ocr_pdf_pages(path, page_numbers)
     import multiprocessing
+    from multiprocessing.connection import wait
 
-    with multiprocessing.get_context("fork").Pool(workers, initializer=_worker_signals) as pool:
-        # leaving the block terminates the pool: on an error or a stop signal here, each
-        # worker is sent SIGTERM and its page unwinds (_worker_signals); then they are joined
-        return pool.map(_ocr_page, [(str(path), n) for n in page_numbers], chunksize=1)
+    ctx = multiprocessing.get_context("fork")
+    todo, running, done = list(page_numbers), {}, {}  # running: pipe's end → (process, page)
+    try:
+        while todo or running:
+            while todo and len(running) < workers:
+                receive, send = ctx.Pipe(duplex=False)
+                worker = ctx.Process(target=_ocr_page, args=(str(path), todo[0], send),
+                                     daemon=True)
+                worker.start()
+                send.close()
+                running[receive] = (worker, todo.pop(0))
+            for receive in wait(list(running)):
+                worker, n = running.pop(receive)
+                try:
+                    kind, payload = receive.recv()
+                except (EOFError, OSError):
+                    kind, payload = "error", OcrError(
+                        f"{path}, pagina (page) {n + 1}: de OCR stopte (the OCR worker died)")
+                receive.close()
+                worker.join()
+                if kind == "error":
+                    raise payload
+                done[n] = payload
+    finally:  # an error, or a stop signal here: SIGTERM, each page unwinds (_ocr_page)
+        for worker, _ in running.values():
+            worker.terminate()
+        for receive, (worker, _) in running.items():
+            worker.join()
+            receive.close()
+    return [done[n] for n in page_numbers]
 
 
-_busy = False  # in a worker: a page is being read
+def _ocr_page(path: str, number: int, send) -> None:
+    """In a worker: OCR one page and send ``("ok", Page)`` or ``("error", exception)``.
 
-
-def _worker_signals() -> None:
-    """In a worker: a stop signal (the pool's SIGTERM, Ctrl-C's SIGINT) unwinds the page being
-    read — ``subprocess.run`` kills its tesseract, the ``with`` blocks remove its temporary
-    directories — and the worker ends quietly; further signals are ignored meanwhile."""
+    A stop signal (the parent's SIGTERM, Ctrl-C's SIGINT) raises :class:`Interrupted`
+    in the page being read — ``subprocess.run`` kills its tesseract, the ``with`` blocks
+    remove its temporary directories — and the worker ends quietly; further signals are
+    ignored meanwhile."""
     def stop(signum, frame):
         for s in SIGNALS:
             signal.signal(s, signal.SIG_IGN)
-        if _busy:
-            raise Interrupted(signum)
-        os._exit(128 + signum)
+        raise Interrupted(signum)
 
     for s in SIGNALS:
         signal.signal(s, stop)
-
-
-def _ocr_page(job):
-    from .ocr import ocr_pdf_pages
-
-    global _busy
-    path, n = job
-    _busy = True
     try:
-        return ocr_pdf_pages(path, [n])[0]
-    except Interrupted as stopped:
-        os._exit(stopped.exit_status)  # unwound: no traceback from the pool's worker loop
+        from .ocr import ocr_pdf_pages
+
+        send.send(("ok", ocr_pdf_pages(path, [number])[0]))
+    except Interrupted:
+        pass
+    except Exception as exc:  # noqa: BLE001 — OcrError, OcrMissing: raised in the parent
+        send.send(("error", exc))
     finally:
-        _busy = False
+        send.close()
+        os._exit(0)
