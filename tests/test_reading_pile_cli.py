@@ -8,11 +8,12 @@ import shutil
 import signal
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
 
-from process_support import alive, descendants
+from process_support import alive, children, descendants
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf, typeset
 from viewcalc.cli import main
 from viewcalc.neutralise import markdown
@@ -119,3 +120,32 @@ def test_a_stop_signal_ends_the_pages_ocr_workers_and_their_tesseracts(pile, tmp
     assert list(temp.iterdir()) == []
     assert not out.exists() or not list(out.iterdir())
 
+
+
+@needs_tesseract
+def test_a_worker_killed_with_its_page_is_an_error_not_a_hang(pile):
+    """A page's worker killed outright (SIGKILL, the OOM killer): its page is an OcrError
+    naming the file and page, the other workers are ended, nothing waits for ever."""
+    from viewcalc.reading.document import ocr_pages
+    from viewcalc.reading.ocr import OcrError
+
+    killed = []
+
+    def kill_a_worker():
+        deadline = time.monotonic() + 120
+        while not killed and time.monotonic() < deadline:
+            for worker in children(os.getpid()):
+                if "tesseract" in descendants(worker).values():
+                    os.kill(worker, signal.SIGKILL)
+                    killed.append(worker)
+                    return
+            time.sleep(0.02)
+
+    killer = threading.Thread(target=kill_a_worker)
+    killer.start()
+    try:
+        with pytest.raises(OcrError, match=r"stapel\.pdf, pagina \(page\) \d: de OCR stopte"):
+            ocr_pages(pile, [0, 1, 2, 3], workers=2)
+    finally:
+        killer.join()
+    assert killed and not [w for w in children(os.getpid()) if alive(w)]
