@@ -119,10 +119,11 @@ def run_grade(args, table) -> int:
     for o in outcomes:
         if o.error:
             print(f"viewcalc: {visible(o.error)}", file=sys.stderr)
-        elif batch.nothing_read(o.reading):
+            continue
+        if batch.nothing_read(o.reading):
             print(f"viewcalc: {visible(o.source)}: {visible(label('nothing_read', args.lang))}",
                   file=sys.stderr)
-        elif o.grade.duplicates:
+        if o.grade.duplicates:
             print(f"viewcalc: {visible(o.source)}: " +
                   visible(label("duplicate", args.lang, sources=", ".join(o.grade.duplicates))),
                   file=sys.stderr)
