@@ -1,5 +1,7 @@
 """Splitting a pile of scanned reports per student: named pages, continuation pages by their
-printed numbering, and every other page listed with its reason, never guessed."""
+printed numbering or by their items on the same layout, and every other page listed with its
+reason, never guessed — another student's unnamed first page, a page of another layout, items
+going back, a shuffled pile among them."""
 from __future__ import annotations
 
 import random
