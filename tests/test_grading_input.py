@@ -1,5 +1,8 @@
 """Reading submissions: numbers as students write them, bounded YAML/JSON, every bad field named."""
+import json
 import math
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -69,7 +72,7 @@ student: [*g,*g,*g,*g,*g,*g,*g,*g,*g]
 """
 
 
-@pytest.mark.parametrize("text, words", [
+HOSTILE_YAML = [
     (BILLION_LAUGHS, "aliassen"),
     ("student: 12\nmatrices:\n  T: &t [[1,0,0,0]]\n  R: *t\n", "aliassen"),
     ("<<: *base\nstudent: 12\n", "aliassen"),
@@ -78,7 +81,12 @@ student: [*g,*g,*g,*g,*g,*g,*g,*g,*g]
     ("student: !!python/object/apply:os.system ['echo hacked']\n", "constructor"),
     ("student: 12\nmatrices: [1, 2\n", "ongeldige YAML"),
     ("x: [" + ", ".join(["1"] * 6000) + "]\n", "elementen"),
-])
+]
+FORM = ("student: 12\nmatrices:\n  T: [[1, 0, 0, -4], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]\n"
+        "points:\n  P1:\n    VC: ['0,4472', 1, -2]\nclosest: P1\n")
+
+
+@pytest.mark.parametrize("text, words", HOSTILE_YAML)
 def test_hostile_yaml_is_refused_with_a_clear_message(text, words):
     with pytest.raises(LoadError) as info:
         load_yaml(text, "inzending.yaml")
@@ -201,3 +209,26 @@ def test_every_named_mistake_has_words_in_both_languages():
         for lang in ("nl", "en"):
             title, text = MISTAKES[code][lang]
             assert title and len(text) > 60
+
+
+def test_without_libyaml_the_same_refusals_and_the_same_form():
+    """A PyYAML built without libyaml (``yaml.cyaml`` missing): PyYAML's own scanner, same bounds."""
+    cases = [text for text, _ in HOSTILE_YAML] + [FORM]
+    script = (
+        "import json, sys\n"
+        "sys.modules['yaml.cyaml'] = None\n"   # import yaml.cyaml raises ImportError
+        "from viewcalc.grading import safe_load\n"
+        "assert safe_load._EventParser.__module__ == 'viewcalc.grading.safe_load'\n"
+        "out = []\n"
+        "for text in json.load(sys.stdin):\n"
+        "    try:\n"
+        "        out.append(['ok', safe_load.load_yaml(text, 'inzending.yaml')])\n"
+        "    except safe_load.LoadError as e:\n"
+        "        out.append(['refused', str(e)])\n"
+        "print(json.dumps(out))\n")
+    done = subprocess.run([sys.executable, "-c", script], input=json.dumps(cases),
+                          capture_output=True, text=True, timeout=120, check=True)
+    results = json.loads(done.stdout)
+    for (kind, message), (_, words) in zip(results, HOSTILE_YAML):
+        assert kind == "refused" and message.startswith("inzending.yaml: ") and words in message
+    assert results[-1] == ["ok", load_yaml(FORM, "inzending.yaml")]

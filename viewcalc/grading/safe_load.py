@@ -30,8 +30,20 @@ from pathlib import Path
 import yaml
 from yaml.composer import Composer
 from yaml.constructor import SafeConstructor
-from yaml.cyaml import CParser
 from yaml.resolver import Resolver
+
+try:
+    from yaml.cyaml import CParser as _EventParser
+except ImportError:  # a PyYAML built without libyaml: its pure-Python scanner, slower, the same
+    from yaml.parser import Parser
+    from yaml.reader import Reader
+    from yaml.scanner import Scanner
+
+    class _EventParser(Reader, Scanner, Parser):
+        def __init__(self, stream):
+            Reader.__init__(self, stream)
+            Scanner.__init__(self)
+            Parser.__init__(self)
 
 from ..neutralise import odd_character, visible
 
@@ -54,7 +66,7 @@ _TOO_DEEP = f"dieper genest dan {MAX_DEPTH} niveaus (nested deeper than {MAX_DEP
 _LIBYAML_TOO_DEEP = "exceeded maximum nesting depth"
 
 
-class _BoundedLoader(CParser, Composer, SafeConstructor, Resolver):
+class _BoundedLoader(_EventParser, Composer, SafeConstructor, Resolver):
     """A safe loader without aliases, with a depth and a node budget; scalars stay text.
 
     libyaml scans and parses (PyYAML's pure-Python scanner took some 40 ms a form, most
@@ -68,7 +80,7 @@ class _BoundedLoader(CParser, Composer, SafeConstructor, Resolver):
     check_node = Composer.check_node
 
     def __init__(self, stream):
-        CParser.__init__(self, stream)
+        _EventParser.__init__(self, stream)
         Composer.__init__(self)
         SafeConstructor.__init__(self)
         Resolver.__init__(self)
