@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import re
 
+import numpy as np
 import pytest
 from PIL import Image
 
@@ -223,3 +224,35 @@ def test_matrix_brackets_are_lifted_and_paired(typed):
         cx, cy = (w["x0"] + w["x1"]) / 2 / scale, (w["top"] + w["bottom"]) / 2 / scale
         assert any(x0 - 12 <= cx <= x1 + 12 and top - 12 <= cy <= bottom + 12
                    for x0, top, x1, bottom in regions), w
+
+
+def _flood(mask, seed):
+    """The reference: an 8-connected flood fill, one pixel at a time."""
+    piece = np.zeros_like(mask)
+    todo = [seed] if mask[seed] else []
+    while todo:
+        y, x = todo.pop()
+        if 0 <= y < mask.shape[0] and 0 <= x < mask.shape[1] and mask[y, x] and not piece[y, x]:
+            piece[y, x] = True
+            todo += [(y + dy, x + dx) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if dy or dx]
+    return piece
+
+
+@pytest.mark.parametrize("density", [0.3, 0.45, 0.6])
+def test_a_piece_of_ink_is_the_flood_fill_of_its_seed(density):
+    """The bracket finder's component (walked over runs) is exactly the pixel flood fill:
+    random masks around the percolation threshold, where pieces wind and touch diagonally."""
+    rng = np.random.default_rng(int(density * 100))
+    for _ in range(40):
+        mask = rng.random((int(rng.integers(1, 40)), int(rng.integers(1, 40)))) < density
+        seed = (int(rng.integers(mask.shape[0])), int(rng.integers(mask.shape[1])))
+        assert np.array_equal(ocr._component(mask, seed), _flood(mask, seed))
+
+
+def test_a_shadow_the_size_of_a_page_is_one_piece():
+    """A photo's shadow (a dark ring 900 px across, winding through every row) is one piece,
+    the whole of it; bench_reports times the photo."""
+    y, x = np.mgrid[:900, :900]
+    ring = np.abs(np.hypot(y - 450, x - 450) - 400) < 6
+    assert np.array_equal(ocr._component(ring, (450, 50)), ring)
+    assert not ocr._component(ring, (450, 450)).any()  # no ink at the seed: no piece
