@@ -83,6 +83,18 @@ def test_identify_never_guesses(table):
     assert student is None and "geen naam of nr" in why
 
 
+def test_identify_reads_a_line_whose_words_stand_a_little_apart_in_height(table):
+    """OCR boxes one line's words at tops a few points apart (``12.`` at 154, ``nr`` at 156,
+    a photo's): the number after ``nr`` is the next word on its line, not a matrix entry of
+    the line below that sorts between them by its top."""
+    words = [Word(Box(0, x0, top, x0 + width, top + h), text) for x0, top, width, h, text in [
+        (119, 154, 40, 11, "Student:"), (164, 154, 18, 11, "Jan"), (185, 154, 28, 13, "Kindt,"),
+        (219, 156, 10, 9, "nr"), (234, 154, 14, 11, "12."), (256, 174, 6, 11, "4"),
+        (201, 177, 5, 48, "["), (206, 178, 5, 11, "1")]]
+    student, why = identify_student([Page(0, 595, 842, tuple(words))], table)
+    assert student is not None and student.nr == 12, why
+
+
 def row_words(top, cells):
     """Words of one table row: ``cells`` are (x0, text); characters 6 pt wide, a point 3."""
     out = []

@@ -10,6 +10,8 @@ from PIL import Image
 
 from scan_support import needs_latex, needs_tesseract, scan_image, typeset
 from viewcalc.cli import main
+from viewcalc.grading.items import ITEMS
+from viewcalc.reading import read_report
 
 
 @pytest.fixture(scope="module")
@@ -40,10 +42,11 @@ def test_grade_a_folder_of_photos(photos, tmp_path, capsys):
     for nr, stem, name in (("12", "12-Kindt", "kindt.jpg"), ("09", "09-DeWit", "dewit.png")):
         row = rows[nr.lstrip("0")]
         assert row["score"] != ""  # graded: what OCR read, or nothing and a note saying so
-        items = [row[i] for i in ("T", "R", "P1.VC", "P2.VC", "P1.NC")]
-        assert any(v not in ("", "0") for v in items) or "geen enkel item" in row["opmerking"]
-        if "geen enkel item" in row["opmerking"]:
-            assert f"{name}: OCR las geen enkel item" in err
+        assert all(row[i] != "" for i in ITEMS)
+        # the note (first in the remark, and on stderr) exactly when OCR read no item
+        nothing = not read_report(photos / name).readings
+        assert (f"{name}: OCR las geen enkel item" in err) == nothing
+        assert row["opmerking"].startswith("items: OCR las geen enkel item") == nothing
         # feedback, and the photo marked up
         assert (out / f"{stem}.md").exists() and (out / f"{stem}.nagekeken.pdf").exists()
 

@@ -128,9 +128,9 @@ def grade_one(sub, table, tol: Tolerance, weights: Weights, lang: str, copies) -
     try:
         student, problems = _resolve(sub, table, lang)
         if nothing_read(sub.reading):
-            # its 0 says so; the marked copy shows what was seen, the draft (form --from) is
-            # where to type it in
-            problems += (Problem("items", label("nothing_read", lang)),)
+            # its 0 says so, first (klas.csv shortens a long remark); the marked copy shows
+            # what was seen, the draft (form --from) is where to type it in
+            problems = (Problem("items", label("nothing_read", lang)),) + problems
         result = grade(sub, student, tol, weights, copies.answers_of(student))
         if problems != sub.problems:
             result = replace(result, problems=problems)
