@@ -106,11 +106,14 @@ def _ocr_page(path: str, number: int, send) -> None:
     A stop signal (the parent's SIGTERM, Ctrl-C's SIGINT) raises :class:`Interrupted`
     in the page being read — ``subprocess.run`` kills its tesseract, the ``with`` blocks
     remove its temporary directories — and the worker ends quietly; further signals are
-    ignored meanwhile."""
+    ignored meanwhile (by this handler: a handler switched to ``SIG_IGN`` while a second
+    signal is arriving makes Python print "Signal 15 ignored due to race condition")."""
+    stopped = []
+
     def stop(signum, frame):
-        for s in SIGNALS:
-            signal.signal(s, signal.SIG_IGN)
-        raise Interrupted(signum)
+        if not stopped:
+            stopped.append(signum)
+            raise Interrupted(signum)
 
     for s in SIGNALS:
         signal.signal(s, stop)
