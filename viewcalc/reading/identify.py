@@ -11,6 +11,8 @@ from __future__ import annotations
 import re
 import unicodedata
 
+from .layout import lines_of
+
 _NUMBER_WORDS = {"nr", "nr.", "nr:", "nummer", "studentnummer", "studentnr", "student",
                  "number", "no", "no."}
 
@@ -26,7 +28,8 @@ def identify_student(pages, table):
     ``reason`` is Dutch with English, for the pile splitter's list of pages it
     could not attribute.
     """
-    words = [w.text for page in pages for w in _reading_order(page.words)]
+    # line by line (layout's lines): OCR boxes one line's words a few points apart in top
+    words = [t.word.text for page in pages for line in lines_of(page) for t in line.tokens]
     keys = [_key(w) for w in words]
     by_name = {_key(s.naam): s for s in table.students}
     longest = max((len(k) for k in by_name), default=0)
@@ -57,26 +60,6 @@ def identify_student(pages, table):
         return None, (f"meerdere studenten genoemd (several students named): "
                       f"{_names(both, by_nr)}")
     return None, "geen naam of nr van een student gevonden (no student's name or number found)"
-
-
-def _reading_order(words) -> list:
-    """The words line by line, each line left to right: a word whose middle lies above the
-    bottom of the line so far is on it (OCR's boxes of one line differ by a few points in
-    top, and ``nr 12`` must stay ``nr``, ``12``, not ``nr`` and the first word of the line
-    below).  A tall word (a matrix's bracket) does not stretch its line."""
-    heights = sorted(w.box.bottom - w.box.top for w in words)
-    tall = 2 * heights[len(heights) // 2] if heights else 0
-    lines: list[list] = []
-    bottom = float("-inf")
-    for w in sorted(words, key=lambda w: (w.box.top + w.box.bottom) / 2):
-        middle = (w.box.top + w.box.bottom) / 2
-        if middle > bottom:
-            lines.append([])
-            bottom = middle
-        lines[-1].append(w)
-        if w.box.bottom - w.box.top <= tall:
-            bottom = max(bottom, w.box.bottom)
-    return [w for line in lines for w in sorted(line, key=lambda w: w.box.x0)]
 
 
 def _names(nrs, by_nr) -> str:

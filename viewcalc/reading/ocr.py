@@ -353,33 +353,16 @@ def _vertical_strokes(ink: np.ndarray, min_run: int) -> list[tuple[int, int, int
 
 
 def _component(mask: np.ndarray, seed: tuple[int, int]) -> np.ndarray:
-    """The 8-connected piece of ``mask`` holding ``seed``: a walk over the runs of ink of its rows.
-
-    Runs, not pixels: a photo's shadow is one dark piece hundreds of pixels across, which a
-    pixel-at-a-time growth took a minute a page to fill.
-    """
+    """The 8-connected piece of ``mask`` holding ``seed``, from its runs of ink
+    (:func:`.ocr_labels.glyph_runs`; a photo's shadow is one piece hundreds of pixels
+    across, which a pixel-at-a-time growth took a minute a page to fill)."""
     piece = np.zeros_like(mask)
-    if not mask[seed]:
-        return piece
-    padded = np.zeros((mask.shape[0], mask.shape[1] + 2), np.int8)
-    padded[:, 1:-1] = mask
-    edges = np.diff(padded, axis=1)
-    (start_rows, starts), (_, ends) = np.nonzero(edges == 1), np.nonzero(edges == -1)
-    rows: dict[int, list[tuple[int, int]]] = {}  # row → its runs [start, end), left to right
-    for y, start, end in zip(start_rows.tolist(), starts.tolist(), ends.tolist()):
-        rows.setdefault(y, []).append((start, end))
     y, x = seed
-    first = next(run for run in rows[y] if run[0] <= x < run[1])
-    todo, seen = [(y, first)], {(y, first[0])}
-    while todo:
-        y, (start, end) = todo.pop()
-        piece[y, start:end] = True
-        for row in (y - 1, y + 1):
-            for run in rows.get(row, ()):
-                # touching diagonally joins: the run may start at end, or end at start
-                if run[0] <= end and run[1] >= start and (row, run[0]) not in seen:
-                    seen.add((row, run[0]))
-                    todo.append((row, run))
+    for runs in glyph_runs(mask):
+        if any(row == y and start <= x < end for row, start, end in runs):
+            for row, start, end in runs:
+                piece[row, start:end] = True
+            break
     return piece
 
 
