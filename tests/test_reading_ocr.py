@@ -256,3 +256,78 @@ def test_a_shadow_the_size_of_a_page_is_one_piece():
     ring = np.abs(np.hypot(y - 450, x - 450) - 400) < 6
     assert np.array_equal(ocr._component(ring, (450, 50)), ring)
     assert not ocr._component(ring, (450, 450)).any()  # no ink at the seed: no piece
+
+
+def _row(texts, y, confidence=0.99, width=30, gap=20, x=0):
+    """Words of one matrix row at height ``y``: the texts left to right, ``width`` apart."""
+    words = []
+    for t in texts:
+        words.append(Word(Box(0, x, y, x + width, y + 20), t, confidence, "ocr"))
+        x += width + gap
+    return words
+
+
+def _voted(reads):
+    return [[w.text for w in row] for row in ocr._rows(ocr.vote_rows(reads))]
+
+
+@pytest.mark.parametrize("reads, expected", [
+    # the page's read wins when another read agrees with it
+    ([["0", "1"]], [["0", "1"]]),
+    # two other reads that agree stand in for a slip of the first
+    ([["0.78087", "O0"], ["0.78087", "0"], ["0.78087", "0"]], [["0.78087", "0"]]),
+    # a dash or a hyphen before a digit is a minus in every read
+    ([["—l"], ["-1"], ["\u22121"]], [["-1"]]),
+    # an entry no two reads agree on stays as the first read has it (and its checks decide)
+    ([["OQ"], ["0"], ["O0"]], [["OQ"]]),
+    # a row only one other read found is not made up
+    ([[], ["0", "1"], []], []),
+    # a bracket's trace is no entry
+    ([["\u00b0", "1"], ["1"], ["~", "1"]], [["1"]]),
+])
+def test_matrix_rows_are_voted_entry_by_entry(reads, expected):
+    assert _voted([_row(r, 100) for r in reads]) == expected
+
+
+def test_reads_never_outvote_a_sure_first_read():
+    sure, other = _row(["0", "0"], 100), _row(["0", "6"], 100)
+    voted = ocr.vote_rows([sure, other, _row(["0", "6"], 100)])
+    assert [(w.text, w.confidence) for w in voted] == [("0", 0.99), ("0", 0.0)]
+    # unsure reads that agree leave a sure first read as it is
+    unsure = _row(["0", "04"], 100, confidence=0.0)
+    voted = ocr.vote_rows([_row(["0", "0.4"], 100), unsure, unsure])
+    assert [(w.text, w.confidence) for w in voted] == [("0", 0.99), ("0.4", 0.99)]
+
+
+def test_a_word_read_across_two_entries_joins_their_columns():
+    first = _row(["0", "1", "0", "0"], 100)
+    glued = _row(["0", "1"], 100) + [Word(Box(0, 100, 100, 180, 120), "0.0", 0.9, "ocr")]
+    third = _row(["0", "1", "0", "0"], 101, confidence=0.5)
+    assert _voted([first, glued, third]) == [["0", "1", "0", "0"]]
+    # agreeing reads give their words the surest confidence any of them had
+    assert {w.confidence for w in ocr.vote_rows([third, glued, first])} == {0.99}
+
+
+def test_rows_are_voted_each_at_its_own_height():
+    reads = [_row(["1", "0"], 100) + _row(["0", "l"], 140),
+             _row(["1", "0"], 101) + _row(["0", "1"], 141),
+             _row(["1", "0"], 99) + _row(["0", "1"], 139)]
+    assert _voted(reads) == [["1", "0"], ["0", "1"]]
+
+
+@pytest.mark.parametrize("dot, doubted", [
+    ((34, 36, 20, 24), True),    # on the baseline between the digits: the point OCR lost
+    (None, False),               # no dot: 15 is fifteen
+    ((18, 20, 20, 24), False),   # at mid height: no decimal point
+    ((34, 36, 2, 6), False),     # left of the first digit: a speck, not inside the number
+])
+def test_a_point_in_the_ink_of_a_number_read_without_one_makes_it_doubtful(dot, doubted):
+    ink = np.full((40, 60), 255, np.uint8)
+    ink[4:36, 8:14] = 0          # the two digits, as tall as the box
+    ink[4:36, 30:36] = 0
+    if dot:
+        top, bottom, x0, x1 = dot
+        ink[top:bottom, x0:x1] = 0
+    word = Word(Box(0, 0, 4, 50, 36), "\u221215", 0.97, "ocr")
+    checked = ocr.doubt_lost_point([word], Image.fromarray(ink), 1.0)[0]
+    assert checked.confidence == (0.0 if doubted else 0.97)

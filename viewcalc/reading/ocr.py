@@ -31,7 +31,7 @@ left of every matrix, ``=`` and tuple), their sub- and superscripts set on the
 line (:mod:`.ocr_labels`), in the same tesseract run as the matrices, and
 replace the page pass's words there.
 After the page pass, the top and bottom bands are read again
-(:func:`_margin_words`): the layout pass drops a lone page number.
+(:func:`margin_words`): the layout pass drops a lone page number.
 
 Coordinates: pixels of the straightened, scaled image → PDF points by the
 image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
@@ -85,6 +85,8 @@ MARGIN_BAND = 0.16  # as pile.NUMBER_BAND: where page numbers are printed
 BRACKET_MIN_INCH = 0.2
 #: Pixels between the pieces stacked into one image for one tesseract run.
 STACK_GAP = 36
+#: The matrices are read again at these scales of the page's (see :func:`vote_rows`).
+VOTE_SCALES = (2 / 3, 4 / 3)
 #: A digit's box wider than this × its height holds more than the digit (a swallowed minus).
 DIGIT_WIDTH = 0.9
 #: Seconds one tesseract or pdftoppm run may take before the page is given up.
@@ -294,29 +296,52 @@ def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
     return img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255), dpi, angle
 
 
-def _tesseract_words(png: Path, page: int, scale: float, what: str, psm: int = 3,
+def _save(img: Image.Image, path: Path) -> None:
+    """An image for tesseract, as a plain grey map (``.pgm``: a page's PNG took 0.3–0.7 CPU-s
+    to compress, the PGM 0.02)."""
+    img.save(path, format="PPM")
+
+
+def _tesseract_words(image: Path, page: int, scale: float, what: str, psm: int = 3,
                      labels_from: float = float("inf")) -> tuple[list[Word], float]:
-    done = _run(["tesseract", str(png), "-", "-l", LANGUAGES, "--psm", str(psm),
+    return _tesseract_many([image], page, scale, what, psm, labels_from)[0]
+
+
+def _tesseract_many(images: list[Path], page: int, scale: float, what: str, psm: int = 3,
+                    labels_from: float = float("inf")) -> list[tuple[list[Word], float]]:
+    """Each image's words (:func:`words_from_hocr`), all read by one tesseract process (a
+    list of images: its start, some 0.6 CPU-s with two languages, paid once)."""
+    source = str(images[0])
+    if len(images) > 1:
+        source = str(images[0].with_name("images.txt"))
+        Path(source).write_text("".join(f"{p}\n" for p in images), encoding="utf-8")
+    done = _run(["tesseract", source, "-", "-l", LANGUAGES, "--psm", str(psm),
                  "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
-    return words_from_hocr(done.stdout.decode("utf-8", "replace"), page, scale, labels_from)
+    hocr = done.stdout.decode("utf-8", "replace")
+    parts = re.split(r"(?=<div class=.ocr_page.)", hocr)[1:] or [hocr]
+    return [words_from_hocr(part, page, scale, labels_from if k == 0 else float("inf"))
+            for k, part in enumerate(parts)]
 
 
-def _margin_words(img: Image.Image, words: list[Word], work: Path, number: int, scale: float,
-                  what: str) -> list[Word]:
-    """Words of the top and bottom :data:`MARGIN_BAND` that the page's layout pass left out.
-
-    Tesseract's page layout drops a lone footer number (``2``) as noise; the
-    two bands, stacked into one image, are read again as a plain block of
-    lines (``--psm 6``; sparse text, 11, drops it too), and a word found
-    there that no word of the first pass covers is added, in the page's coordinates.
-    """
+def margin_strip(img: Image.Image) -> Image.Image:
+    """The top and bottom :data:`MARGIN_BAND` of the page, one above the other, 40 px apart."""
     band = int(img.height * MARGIN_BAND)
     strip = Image.new("L", (img.width, 2 * band + 40), 255)
     strip.paste(img.crop((0, 0, img.width, band)), (0, 0))
     strip.paste(img.crop((0, img.height - band, img.width, img.height)), (0, band + 40))
-    png = work / "margins.png"
-    strip.save(png)
-    found, _ = _tesseract_words(png, number, scale, what, psm=6)
+    return strip
+
+
+def margin_words(found: list[Word], img: Image.Image, words: list[Word], number: int,
+                 scale: float) -> list[Word]:
+    """Words of the :func:`margin_strip` (``found``, read as a plain block of lines) that the
+    page pass (``words``) left out, in the page's coordinates.
+
+    Tesseract's page layout drops a lone footer number (``2``) as noise; the two
+    bands are read again with ``--psm 6`` (sparse text, 11, drops it too), and a word
+    found there that no word of the first pass covers is added.
+    """
+    band = int(img.height * MARGIN_BAND)
     shift = (img.height - 2 * band - 40) * scale  # the bottom band back to its place
     added = []
     for w in found:
@@ -470,38 +495,175 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
     return zones
 
 
+def _region_words(found: list[Word], slots, regions, factor: float = 1.0
+                  ) -> list[list[Word]]:
+    """Words read on a stacked sheet of matrix crops (each scaled by ``factor``) → each region's
+    words, in the page's pixels; a letter O between a matrix's brackets is a 0."""
+    out: list[list[Word]] = [[] for _ in regions]
+    for w in found:
+        middle = (w.box.top + w.box.bottom) / 2
+        k = next((k for k, (a, b) in enumerate(slots[:len(regions)]) if a <= middle <= b), None)
+        if k is None:
+            continue
+        x0, top = regions[k][0], regions[k][1]
+
+        def back(v, origin, start):
+            return (v - start) / factor + origin
+        out[k].append(Word(Box(w.box.page, back(w.box.x0, x0, STACK_GAP),
+                               back(w.box.top, top, slots[k][0]),
+                               back(w.box.x1, x0, STACK_GAP),
+                               back(w.box.bottom, top, slots[k][0])),
+                           "0" if w.text in ("O", "o") else w.text, w.confidence, w.source))
+    return out
+
+
+def _rows(words: list[Word]) -> list[list[Word]]:
+    """A matrix's words in rows, top to bottom (a word joins the row whose middle is within
+    half its height of its own), each row left to right."""
+    rows: list[list[Word]] = []
+    for w in sorted(words, key=lambda w: (w.box.top + w.box.bottom) / 2):
+        middle, half = (w.box.top + w.box.bottom) / 2, (w.box.bottom - w.box.top) / 2
+        if rows and abs(middle - sum((o.box.top + o.box.bottom) / 2 for o in rows[-1])
+                        / len(rows[-1])) <= half:
+            rows[-1].append(w)
+        else:
+            rows.append([w])
+    return [sorted(r, key=lambda w: w.box.x0) for r in rows]
+
+
+#: Marks that stand for no number: a bracket's or a speck's trace read inside a matrix.
+_JUNK = re.compile(r"[\u00b0~\"'`\u2018\u2019\u201c\u201d\u00ab\u00bb^*\u2022\u00b7]+")
+
+
+def _same_text(text: str) -> str:
+    """A word as reads are compared: every dash before a digit and every hyphen a minus."""
+    return _DASH_MINUS.sub("\u2212", text).replace("-", "\u2212")
+
+
+def _columns(row_reads: dict[int, list[Word]]) -> list[dict[int, list[Word]]]:
+    """The words of one row as several reads read it, in columns: words whose spans overlap
+    (through one another: ``0.0`` read across two entries joins their columns), left to
+    right, each column's words per read."""
+    spans = sorted(((w.box.x0, w.box.x1, k, w) for k, row in row_reads.items() for w in row),
+                   key=lambda t: t[0])
+    columns: list[tuple[float, dict[int, list[Word]]]] = []
+    for x0, x1, k, w in spans:
+        if columns and x0 < columns[-1][0]:
+            right, words = columns[-1]
+            columns[-1] = (max(right, x1), words)
+        else:
+            columns.append((x1, {}))
+        columns[-1][1].setdefault(k, []).append(w)
+    return [words for _, words in columns]
+
+
+def _sure(words: list[Word]) -> bool:
+    """Numbers all, each read sure."""
+    return bool(words) and all(w.confidence >= MIN_CONFIDENCE and _is_number(w.text)
+                               for w in words)
+
+
+def vote_rows(reads: list[list[Word]]) -> list[Word]:
+    """One matrix's words from several reads of it (the first the page's own), entry by entry:
+    in each row, each column as at least two reads read it; else as the first read has it.
+
+    Tesseract's slips in a matrix depend on the scale it reads at (``01 0 0`` for
+    ``0 1 0 0`` at one, ``0.78087 O0`` for ``0.78087 0`` at another, ``—l`` for ``−1``
+    at a third), so two reads that agree on an entry stand in for a first read that is
+    not sure of it.  Words the reads agree on keep the highest confidence any of them
+    gave (a word zeroed by a rule — a plus sign, a lost point, a swallowed minus — is
+    zeroed in each).  Reads never outvote a sure first read: when two sure reads agree on
+    other numbers than it (``6`` for ``0``, twice), the entry is doubtful.  An entry no
+    two reads agree on is left to the first read and the checks after it: voting never
+    makes a number up.  Marks that stand for no number (:data:`_JUNK`) are dropped first.
+    """
+    rows = [_rows([w for w in words if not _JUNK.fullmatch(w.text)]) for words in reads]
+    used = [set() for _ in reads]
+    out: list[Word] = []
+    for i, read_rows in enumerate(rows):
+        for j, row in enumerate(read_rows):
+            if j in used[i]:
+                continue
+            middle = sum((w.box.top + w.box.bottom) / 2 for w in row) / len(row)
+            half = max(w.box.bottom - w.box.top for w in row) / 2
+            same_place = {i: j}  # the row in every other read that stands at the same height
+            for k in range(i + 1, len(reads)):
+                near = [m for m, r in enumerate(rows[k]) if m not in used[k] and abs(
+                    sum((w.box.top + w.box.bottom) / 2 for w in r) / len(r) - middle) <= half]
+                if near:
+                    same_place[k] = near[0]
+            for k, m in same_place.items():
+                used[k].add(m)
+            for column in _columns({k: rows[k][m] for k, m in same_place.items()}):
+                texts = {k: tuple(_same_text(w.text) for w in ws) for k, ws in column.items()}
+                agreed = [k for k in texts if sum(t == texts[k] for t in texts.values()) >= 2]
+                first = column.get(0, [])
+                if not agreed:
+                    out += first
+                    continue
+                peers = [column[k] for k in agreed]
+                voted = [replace(w, confidence=max(p[n].confidence for p in peers))
+                         for n, w in enumerate(column[agreed[0]])]
+                if 0 in agreed or not _sure(first):
+                    out += voted
+                elif _sure(voted):  # sure reads that differ: neither is believed
+                    out += [replace(w, confidence=0.0) for w in first]
+                else:
+                    out += first
+    return out
+
+
+def _points(words: list[Word], scale: float) -> list[Word]:
+    """Words with boxes in pixels → in points (``scale``: points per pixel)."""
+    return [Word(Box(w.box.page, w.box.x0 * scale, w.box.top * scale, w.box.x1 * scale,
+                     w.box.bottom * scale), w.text, w.confidence, w.source) for w in words]
+
+
 def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, height: float,
-                  work: Path, number: int, scale: float, what: str
-                  ) -> tuple[list[Word], list[list[Word]]]:
-    """The words inside the matrices, read on their own as blocks of rows, and each label
-    zone's words, its scripts set on the line (:func:`.ocr_labels.flatten`): all of a page's
-    matrices and labels stacked into one image, one tesseract run (``--psm 6``)."""
+                  work: Path, number: int, scale: float, what: str, extra=()
+                  ) -> tuple[list[Word], list[list[Word]], list[list[Word]]]:
+    """The words inside the matrices, read on their own as blocks of rows, each label zone's
+    words, its scripts set on the line (:func:`.ocr_labels.flatten`), and the words of each
+    ``extra`` image (in its pixels): all of a page's matrices and labels stacked into one
+    image, read as a block (``--psm 6``); the matrices read again at each of
+    :data:`VOTE_SCALES` and their entries voted on (:func:`vote_rows`); one tesseract run
+    for all the images."""
     crops = [Image.fromarray(cleaned[top:bottom, x0:x1]) for x0, top, x1, bottom in regions]
     flats = []
     for x0, top, x1, bottom, middle in zones:
         band = (int(middle - 0.4 * height) - top, int(middle + 0.4 * height) - top)
         flats.append(flatten(text_only[top:bottom, x0:x1], band))
-    sheet, slots = _stack(crops + [f[0] for f in flats if f])
-    png = work / "pieces.png"
-    sheet.save(png)
-    labels_from = slots[len(regions)][0] - STACK_GAP / 2 if len(slots) > len(regions) \
-        else float("inf")
-    found, _ = _tesseract_words(png, number, 1.0, what, psm=6, labels_from=labels_from)
+    pieces = crops + [f[0] for f in flats if f]
+    images, sheets, slots, labels_from = [], [], [], float("inf")
+    if pieces:
+        sheet, slots = _stack(pieces)
+        images.append(sheet)
+        if len(slots) > len(regions):
+            labels_from = slots[len(regions)][0] - STACK_GAP / 2
+    for factor in VOTE_SCALES if regions else ():
+        scaled, scaled_slots = _stack([c.resize((max(1, round(c.width * factor)),
+                                                 max(1, round(c.height * factor))),
+                                                Image.LANCZOS) for c in crops])
+        images.append(scaled)
+        sheets.append((scaled_slots, factor))
+    images += extra
+    paths = [work / f"pieces{n}.pgm" for n in range(len(images))]
+    for image, path in zip(images, paths):
+        _save(image, path)
+    read = [words for words, _ in _tesseract_many(paths, number, 1.0, what, psm=6,
+                                                  labels_from=labels_from)]
+    found = read[0] if pieces else []
+    reads = [_region_words(found, slots, regions)] + [
+        _region_words(words, scaled_slots, regions, factor)
+        for words, (scaled_slots, factor) in zip(read[1:], sheets)]
+    matrix_words = _points([w for k in range(len(regions))
+                            for w in vote_rows([r[k] for r in reads])], scale)
     owner = list(range(len(regions))) + [k for k, f in enumerate(flats) if f]
-    matrix_words, label_words = [], [[] for _ in zones]
+    label_words: list[list[Word]] = [[] for _ in zones]
     for w in found:
         middle = (w.box.top + w.box.bottom) / 2
         slot = next((k for k, (a, b) in enumerate(slots) if a <= middle <= b), None)
-        if slot is None:
-            continue
-        if slot < len(regions):
-            dx, dy = regions[slot][0] - STACK_GAP, regions[slot][1] - slots[slot][0]
-            # a letter O between a matrix's brackets is a 0 (the second read checks it)
-            matrix_words.append(Word(Box(number, (w.box.x0 + dx) * scale,
-                                         (w.box.top + dy) * scale, (w.box.x1 + dx) * scale,
-                                         (w.box.bottom + dy) * scale),
-                                     "0" if w.text in ("O", "o") else w.text, w.confidence,
-                                     w.source))
+        if slot is None or slot < len(regions):
             continue
         k = owner[slot]
         x0, top, x1, bottom, middle_row = zones[k]
@@ -514,7 +676,7 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
                                        (middle_row + height / 2) * scale),
                                    w.text, 0.0 if _STRAY_MARK.search(w.text) else w.confidence,
                                    w.source))
-    return matrix_words, label_words
+    return matrix_words, label_words, read[len(read) - len(extra):]
 
 
 def _replace_in_zones(words: list[Word], zones, label_words, scale: float) -> list[Word]:
@@ -563,9 +725,9 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
         crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
                                int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
     sheet, slots = _stack(crops)
-    png = work / "numbers.png"
-    sheet.save(png)
-    done = _run(["tesseract", str(png), "-", "--psm", "6", "-c",
+    path = work / "numbers.pgm"
+    _save(sheet, path)
+    done = _run(["tesseract", str(path), "-", "--psm", "6", "-c",
                  "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
     read = [""] * len(sure)
     for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
@@ -634,6 +796,44 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     return out
 
 
+def _lost_point(ink: np.ndarray) -> bool:
+    """A decimal point in the ink of a number read without one: a dot (at most a quarter of
+    the box's height either way) whose middle is in the box's lowest third, between the
+    number's first and last digit."""
+    height = ink.shape[0]
+    pieces = []
+    for runs in glyph_runs(ink):
+        rows = [r[0] for r in runs]
+        pieces.append((min(rows), max(rows) + 1, min(r[1] for r in runs), max(r[2] for r in runs)))
+    tall = [p for p in pieces if p[1] - p[0] > height / 2]  # the digits
+    if len(tall) < 2:
+        return False
+    left, right = min(p[2] for p in tall), max(p[3] for p in tall)
+    return any(b - t <= height / 4 and x1 - x0 <= height / 4 and (t + b) / 2 > 2 * height / 3
+               and left < x0 and x1 < right for t, b, x0, x1 in pieces)
+
+
+def doubt_lost_point(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
+    """Confidence 0 for a number read without a decimal mark whose ink holds one.
+
+    A faint decimal point is what a soft scan loses first: tesseract reads
+    ``−1.5`` as ``−15``, in each of its reads and at every scale, and sure of it.
+    The ink inside the number's box (darker than the paper's :data:`PAPER`) is cut
+    into pieces; a dot on the baseline between its digits (:func:`_lost_point`) is
+    a point the reading lacks.
+    """
+    grey = np.asarray(img)
+    out = []
+    for w in words:
+        if w.confidence > 0 and _is_number(w.text) and not {".", ","} & set(w.text):
+            box = grey[max(0, int(w.box.top / scale)):int(w.box.bottom / scale) + 2,
+                       max(0, int(w.box.x0 / scale)):int(w.box.x1 / scale) + 1]
+            if box.size and _lost_point(box < PAPER):
+                w = Word(w.box, w.text, 0.0, w.source)
+        out.append(w)
+    return out
+
+
 def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page:
     """One page image (any mode, ``dpi`` its resolution) → a :class:`Page` of OCR words.
 
@@ -649,15 +849,15 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             text_only = cleaned.copy()
             for x0, top, x1, bottom in regions:
                 text_only[top:bottom, x0:x1] = 255
-            png = Path(work) / "page.png"
-            Image.fromarray(text_only).save(png)
-            words, sure = _tesseract_words(png, number, scale, what)
+            path = Path(work) / "page.pgm"
+            _save(Image.fromarray(text_only), path)
+            words, sure = _tesseract_words(path, number, scale, what)
             zones = label_zones(text_only, words, brackets, regions, scale)
-            if regions or zones:
-                height = _text_height(words, scale)
-                in_matrices, in_zones = _pieces_words(cleaned, text_only, regions, zones,
-                                                      height, Path(work), number, scale, what)
-                words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices
+            in_matrices, in_zones, (margins,) = _pieces_words(
+                cleaned, text_only, regions, zones, _text_height(words, scale), Path(work),
+                number, scale, what, extra=[margin_strip(image)])
+            words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices
+            words += margin_words(_points(margins, scale), image, words, number, scale)
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
             return words, sure
@@ -667,8 +867,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words_180, sure_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
-        words += _margin_words(img, words, Path(work), number, scale, what)
-        words = doubt_unread_ink(words, img, scale)
+        words = doubt_lost_point(doubt_unread_ink(words, img, scale), img, scale)
         words = second_opinion(img, words, Path(work), scale, what)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
@@ -731,12 +930,12 @@ def ocr_pdf_pages(path, page_numbers) -> list[Page]:
                 pages.append(ocr_page_image(scanned[0], scanned[1], n, what))
                 continue
             dpi = min(OCR_DPI, (MAX_PIXELS / max(width * height / 72 ** 2, 1e-6)) ** 0.5)
-            png = Path(work) / f"p{n}.png"
+            pgm = Path(work) / f"p{n}.pgm"  # pdftoppm -gray's own format: nothing to compress
             _run(["pdftoppm", "-f", str(n + 1), "-l", str(n + 1), "-r", f"{dpi:.2f}", "-gray",
-                  "-png", "-singlefile", str(path), str(png.with_suffix(""))], what)
-            with Image.open(png) as img:
+                  "-singlefile", str(path), str(pgm.with_suffix(""))], what)
+            with Image.open(pgm) as img:
                 pages.append(ocr_page_image(img, dpi, n, what))
-            png.unlink()
+            pgm.unlink()
     return pages
 
 
