@@ -29,9 +29,12 @@ MATRIX_SYMBOLS = {
     "mpcncmp": "VC_NC", "mpcncmvcpc": "VC_NC",
 }
 
-#: stage symbols (after :func:`symbol_key`) → stage
-STAGE_SYMBOLS = {"vc": "VC", "pch": "PC_h", "pchom": "PC_h", "pc": "PC", "nc": "NC",
-                 "dc": "DC", "wc": "WC"}
+#: stage symbols (after :func:`symbol_key`) → stage.  OCR reads the script ``h`` of a scanned
+#: ``P_1^{PC_h}`` as ``l`` or ``t`` (``P2PCl=``, ``P2PCt=``: its ascender, the bowl lost); no
+#: stage is spelt so, and a letter attached to ``PC`` is never a stray mark (a table's rule is
+#: read ``|``, which the key drops).
+STAGE_SYMBOLS = {"vc": "VC", "pch": "PC_h", "pchom": "PC_h", "pcl": "PC_h", "pct": "PC_h",
+                 "pc": "PC", "nc": "NC", "dc": "DC", "wc": "WC"}
 
 #: words (casefolded, accents dropped) that name a stage, checked in this order
 STAGE_WORDS = (
@@ -50,8 +53,10 @@ STAGE_WORDS = (
 #: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``): never 2.
 OCR_ONE = ("1i", "i1", "1l", "l1", "i", "l")
 _ONE = "|".join(OCR_ONE)
-_POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?(vc|pch|pc|nc|dc|wc)(?:p([12]|{_ONE}))?$")
-_POINT = re.compile(rf"^(?:p|punt|point)([12]|{_ONE})$")
+_STAGE = "|".join(sorted(STAGE_SYMBOLS, key=len, reverse=True))
+_POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?({_STAGE})(?:p([12]|{_ONE}))?$")
+#: a point alone, or glued to the ``in`` of ``P1 in DC`` (OCR: ``Pí-in DC``)
+_POINT = re.compile(rf"^(?:p|punt|point)([12]|{_ONE})(?:in)?$")
 
 
 #: Letters OCR reads for another in a scanned label's italic scripts (``M_{WC,VC}`` read
@@ -60,6 +65,10 @@ OCR_LETTERS = {"g": "c"}
 _OCR_FOLD = str.maketrans(OCR_LETTERS)
 #: words with such a letter that are data, not symbols (place._DATA)
 _WORDS = {"origin", "oorsprong"}
+#: A letter OCR reads for another that some symbols hold (``M_{PC,NC}`` read ``Mpene``,
+#: ``nede`` for ``ncdc``; but ``mview``): tried only on a label that as read names nothing,
+#: and for a point's stage only beside the point (``Pive`` for ``P1vc``; a lone ``de`` is Dutch).
+OCR_LETTERS_AGAIN = str.maketrans({"e": "c"})
 
 
 def symbol_key(text: str) -> str:
@@ -95,14 +104,40 @@ def meaning(text: str) -> Meaning:
     text = text.strip().rstrip("=:").strip()
     if not text:
         return Meaning()
-    key = symbol_key(text)
-    if key in MATRIX_SYMBOLS:
-        return Meaning(item=MATRIX_SYMBOLS[key])
-    words = text.split()
-    last = symbol_key(words[-1]) if words else ""
-    if len(words) > 1 and last in MATRIX_SYMBOLS and not _names_point(words[:-1]):
-        return Meaning(item=MATRIX_SYMBOLS[last])
+    words = _without_echo(text.split())
+    item = _matrix(" ".join(words))
+    if item:
+        return Meaning(item=item)
+    # the symbol at the end (``viewmatrix M_WC,VC``), or its subscript's two stages set apart
+    # there when OCR lost the M (``viewmatrix WC VC``; not a header of stages ``VC PC NC DC``)
+    for n in (1, 2):
+        tail, before = words[-n:], words[:-n]
+        if before and (n == 1 or all(symbol_key(w) in STAGE_SYMBOLS for w in tail) and
+                       not any(symbol_key(w) in STAGE_SYMBOLS for w in before)):
+            item = _matrix("".join(tail))
+            if item and not _names_point(before):
+                return Meaning(item=item)
     return _point_stage(words)
+
+
+def _matrix(text: str) -> str | None:
+    """The matrix item ``text`` spells, as read or with :data:`OCR_LETTERS_AGAIN` set right."""
+    key = symbol_key(text)
+    return MATRIX_SYMBOLS.get(key) or MATRIX_SYMBOLS.get(key.translate(OCR_LETTERS_AGAIN))
+
+
+def _without_echo(words: list[str]) -> list[str]:
+    """``words`` without a last word that repeats the end of the one before: a label's script
+    read twice, set on the line in its zone and left beside it by the page pass (``Tn n``,
+    ``Mvene NC`` for ``M_{VC,NC}``)."""
+    if len(words) < 2:
+        return words
+    last = symbol_key(words[-1])
+    before = symbol_key(words[-2])
+    if last and not last.isdigit() and len(before) > len(last) and any(
+            b.endswith(last) for b in (before, before.translate(OCR_LETTERS_AGAIN))):
+        return words[:-1]
+    return words
 
 
 def _names_point(words) -> bool:
@@ -118,6 +153,9 @@ def _point_stage(words) -> Meaning:
     keys = [symbol_key(w) for w in words]
     for i, key in enumerate(keys):
         m = _POINT_STAGE.match(key)
+        if not m and not _POINT.match(key):
+            m = _POINT_STAGE.match(key.translate(OCR_LETTERS_AGAIN))
+            m = m if m and (m.group(1) or m.group(3)) else None
         if m and key:
             p = _point_number(m.group(1) or m.group(3))
             if p:

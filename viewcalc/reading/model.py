@@ -98,6 +98,9 @@ class Reading:
     label_box: Box | None = None
     evidence: str = ""
     words: tuple[Word, ...] = field(default=(), repr=False, compare=False)
+    #: the label's words when they stand apart (a results table's row label and column
+    #: header: ``label_box`` spans the cells between); empty: the label is ``label_box``'s
+    label_words: tuple[Word, ...] = field(default=(), repr=False, compare=False)
 
 
 @dataclass(frozen=True)

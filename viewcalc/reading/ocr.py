@@ -775,20 +775,24 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
     its words, or any word whose centre lies inside its box — a digit the
     layout left out because it could not be parsed — has a confidence below
     ``threshold``, or a word of its label one below :data:`LABEL_CONFIDENCE`
-    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item), or its label
-    names a point on a line below its numbers (a results table's next row, taken
-    when OCR could not read the row's own ``P_1``): a missed item
+    (``P2,nc`` read as ``P2,vc¢`` at 89 % names the wrong item; the label: the
+    words in ``label_box``, or in the boxes of ``label_words`` when it has them — a
+    results table's row label and column header, not the cells between), or its label
+    names a point on a line below its numbers on their page (a results table's next row,
+    taken when OCR could not read the row's own ``P_1``): a missed item
     costs the teacher a look, a misread one a wrong grade.  Readings from a text layer (confidence 1) are untouched.
     """
     ocr_words = [w for p in reading.pages if p.ocr for w in p.words]
     kept, withheld = [], []
     for r in reading.readings:
+        parts = [w.box for w in r.label_words] or [r.label_box] * (r.label_box is not None)
+        label = [w for w in ocr_words if any(_inside(w, part) for part in parts)]
         weak = [w for w in r.words if w.confidence < threshold] + [
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
-            w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
-            and w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)] + [
-            w for w in ocr_words if r.label_box is not None and _inside(w, r.label_box)
-            and w.box.top > r.box.bottom and meaning(w.text).point]
+            w for w in label
+            if w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)] + [
+            w for w in label if w.page == r.box.page and w.box.top > r.box.bottom
+            and meaning(w.text).point]  # a label continued from the page before is above
         if weak:
             shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
             withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "

@@ -48,6 +48,7 @@ class _Candidate:
     label_box: Box | None
     evidence: str
     words: tuple
+    label_words: tuple = ()
 
 
 def read_pages(source: str, pages) -> ReportReading:
@@ -281,11 +282,15 @@ def _chains(found, left):
 
 
 def _before_first_equals(tokens):
+    """The tokens up to the first ``=``: a word of their own, or the end of one (OCR's
+    ``MWC VC= R-T =``: the label is ``MWC VC``)."""
     out = []
     for t in tokens:
         if t.text == "=":
             break
         out.append(t)
+        if t.text.endswith("="):
+            break
     return out
 
 
@@ -352,7 +357,7 @@ def _point_of_heading(s: Structure, headings) -> str | None:
 def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, unplaced,
            last=False):
     near, tokens = left[id(s)]
-    where = "links (left)"
+    where, apart = "links (left)", False
     if id(s) in chain_labels:
         tokens, where = chain_labels[id(s)]
     elif not tokens and captions.get(id(s)):
@@ -379,6 +384,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
                 (h.point is None) != (m.point is None):
             m = Meaning(point=m.point or h.point, stage=m.stage or h.stage)
             tokens, where = list(tokens) + list(header), "tabel (table: row and column)"
+            apart = True
         elif m.stage and not m.point and _point_of_heading(s, headings):
             m = Meaning(point=_point_of_heading(s, headings), stage=m.stage)
             where += ", onder kop (under heading)"
@@ -387,6 +393,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         return  # the exercise's data (camera C, up-vector, P1 in WC)
     label = _label_text(tokens)
     label_box = Box.around(t.box for t in tokens) if tokens else None
+    label_words = tuple(t.word for t in tokens) if apart else ()
     words = tuple(t.word for t in s.tokens)
     evidence = f"{where}: {label}" if label else where
     if m.item:
@@ -406,7 +413,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         values = _vector(s, lines)
         if values is not None and len(values) in it.VECTOR_LENGTHS[m.stage]:
             out.append(_Candidate(f"{m.point}.{m.stage}", values, s.box, label_box, evidence,
-                                  words))
+                                  words, label_words))
         elif last and s.kind == "grid" and s.shape[1] == 1:
             return s, m, tokens, where, f"{label}: {s.shape[0]} getal(len), de pagina eindigt " \
                 "(the page ends)"
@@ -492,7 +499,8 @@ def _resolve(candidates):
             continue
         if len({_same_key(c.values) for c in found}) == 1:
             c = found[0]
-            readings.append(Reading(item, c.values, c.box, c.label_box, c.evidence, c.words))
+            readings.append(Reading(item, c.values, c.box, c.label_box, c.evidence, c.words,
+                                    c.label_words))
         else:
             for c in found:
                 clashes.append(Unplaced(c.box, " ; ".join(map(str, c.values)),
