@@ -321,7 +321,8 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
                               if abs(r[0].box.x0 - run[0].box.x0) < 4 or
                               r[-1] is lines[i - 1].tokens[-1] and run[0] is line.tokens[0]),
                              None)  # a table cell's second line, or a sentence's next line
-                if start is not None and run[0].box.top - start[0].box.bottom < \
+                if start is not None and _cell_ends(start, lines[i - 1]) and \
+                        run[0].box.top - start[0].box.bottom < \
                         start[0].box.bottom - start[0].box.top:
                     opened[i - 1].remove(start)
                     run = start + run
@@ -344,6 +345,13 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
     out = [t for t in out if id(t.tokens[0]) not in in_grid] + grids
     out.sort(key=lambda s: (s.box.top, s.box.x0))
     return out
+
+
+def _cell_ends(start, line: Line) -> bool:
+    """The start of a wrapped tuple ends its line, or the next cell's tuple follows it: words
+    between (OCR's ``(661,8761; | 435 6594`` with a number unread) are its own, lost."""
+    after = [t for t in line.tokens if t.box.x0 >= start[-1].box.x1 - 0.5]
+    return not after or after[0].opens
 
 
 def _line_of(run, i: int) -> int:

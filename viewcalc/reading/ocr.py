@@ -59,7 +59,8 @@ import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
 from .labels import meaning
-from .model import Box, Page, ReportReading, Unplaced, Word
+from ..grading.items import ITEMS
+from .model import Box, Page, Reading, ReportReading, Unplaced, Word
 from .ocr_labels import flatten, glyph_runs, label_zone
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
@@ -780,25 +781,52 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
     results table's row label and column header, not the cells between), or its label
     names a point on a line below its numbers on their page (a results table's next row,
     taken when OCR could not read the row's own ``P_1``): a missed item
-    costs the teacher a look, a misread one a wrong grade.  Readings from a text layer (confidence 1) are untouched.
+    costs the teacher a look, a misread one a wrong grade.  Readings from a text layer
+    (confidence 1) are untouched.
+
+    One doubt is lifted: a label whose only doubtful words are still above ``threshold``
+    (``P2PC=`` at 88 %) is kept when the assignment's order confirms it — the sure items
+    just before and after it on the pages are the items just before and after it in
+    :data:`~viewcalc.grading.items.ITEMS` (``P2.PC_h`` above, ``P2.NC`` below): two
+    sources then name the same item, and a report that keeps another order is withheld.
     """
     ocr_words = [w for p in reading.pages if p.ocr for w in p.words]
-    kept, withheld = [], []
+    sure, doubted = [], []
     for r in reading.readings:
         parts = [w.box for w in r.label_words] or [r.label_box] * (r.label_box is not None)
         label = [w for w in ocr_words if any(_inside(w, part) for part in parts)]
         weak = [w for w in r.words if w.confidence < threshold] + [
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
-            w for w in label
-            if w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)] + [
             w for w in label if w.page == r.box.page and w.box.top > r.box.bottom
             and meaning(w.text).point]  # a label continued from the page before is above
-        if weak:
-            shown = ", ".join(f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])
-            withheld.append(Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): "
-                                                    f"{shown}"))
+        unsure = [w for w in label
+                  if w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)]
+        if weak or unsure:
+            fair = not weak and all(w.confidence >= threshold for w in unsure)
+            doubted.append((r, weak + unsure, fair))
         else:
-            kept.append(r)
-    if not withheld:
+            sure.append(r)
+    kept = sure + [r for r, _, fair in doubted if fair and _order_confirms(r, sure)]
+    withheld = [Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): " + ", ".join(
+        f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])) for r, weak, _ in doubted
+        if r not in kept]
+    if not withheld and len(kept) == len(reading.readings):
         return reading
+    kept.sort(key=reading.readings.index)
     return replace(reading, readings=tuple(kept), unplaced=reading.unplaced + tuple(withheld))
+
+
+def _order_confirms(r: Reading, sure: list[Reading]) -> bool:
+    """The sure readings nearest before and after ``r`` on the pages (page, then top, then
+    left) are the items before and after ``r.item`` in the assignment's order."""
+    k = ITEMS.index(r.item)
+    if not 0 < k < len(ITEMS) - 1:
+        return False
+    where = (r.box.page, r.box.top, r.box.x0)
+    before = [o for o in sure if (o.box.page, o.box.top, o.box.x0) < where]
+    after = [o for o in sure if (o.box.page, o.box.top, o.box.x0) > where]
+    if not before or not after:
+        return False
+    previous = max(before, key=lambda o: (o.box.page, o.box.top, o.box.x0))
+    following = min(after, key=lambda o: (o.box.page, o.box.top, o.box.x0))
+    return previous.item == ITEMS[k - 1] and following.item == ITEMS[k + 1]

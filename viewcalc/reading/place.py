@@ -328,7 +328,10 @@ def _above(s: Structure, lines, in_structure, captions):
 def _column_header(s: Structure, label, lines, in_structure):
     """The words heading ``s``'s column: on the nearest line above with words over its
     x-range that is no other row of the table; else over the label's and its own range
-    (``P1`` above ``VC: (…)`` in side-by-side columns)."""
+    (``P1`` above ``VC: (…)`` in side-by-side columns).
+
+    Another row: numbers of a structure over the range, or a stage named where ``label``
+    stands (``VC`` above ``PC (homogeen)``: the row before, whose numbers OCR garbled)."""
     spans = [s.box]
     if label and -1 <= s.box.x0 - label[-1].box.x1 < 2 * (s.box.bottom - s.box.top):
         spans.append(Box.around([s.box] + [t.box for t in label]))
@@ -340,13 +343,24 @@ def _column_header(s: Structure, label, lines, in_structure):
             if not over:
                 continue
             if any(id(t.word) in in_structure for t in line.tokens
-                   if min(t.box.x1, box.x1) > max(t.box.x0, box.x0)):
+                   if min(t.box.x1, box.x1) > max(t.box.x0, box.x0)) or \
+                    _row_label(line, label):
                 continue  # another row of the same table
             m = meaning(_label_text(over))
             if m.point or m.stage:
                 return over
             break  # text above that heads nothing: try the wider range
     return []
+
+
+def _row_label(line: Line, label) -> bool:
+    """``line`` names a stage alone where ``label`` (a row label) stands."""
+    if not label:
+        return False
+    x0, x1 = label[0].box.x0, max(t.box.x1 for t in label)
+    at = [t for t in line.tokens if t.box.x0 < x1 and t.box.x1 > x0]
+    m = meaning(_label_text(at)) if at else Meaning()
+    return bool(m.stage) and not m.point and not m.item
 
 
 def _point_of_heading(s: Structure, headings) -> str | None:
