@@ -176,3 +176,144 @@ def test_a_point_named_below_the_numbers_is_withheld():
     above = Reading("P2.NC", ("−0.45",), Box(0, 300, 130, 340, 140), Box(0, 100, 80, 325, 125),
                     words=numbers)  # P2 on the row above: a heading, it may name the tuple
     assert ocr.withhold_doubtful(ReportReading("s.pdf", (page,), (above,))).readings
+
+
+# ------------------------------------------------ OCR's spellings of labels, and what they name
+@pytest.mark.parametrize("text,point,stage", [
+    ("P2PCl=", "P2", "PC_h"), ("P2PCt=", "P2", "PC_h"), ("P2 PCl=", "P2", "PC_h"),
+    ("P1iPCl=", "P1", "PC_h"), ("P1PC=", "P1", "PC"), ("P1PC|=", "P1", "PC"),
+    ("Pí-in DC", "P1", "DC"), ("P2in NC:", "P2", "NC"), ("Pive =", "P1", "VC")])
+def test_ocr_spellings_of_a_points_label(text, point, stage):
+    m = meaning(text)
+    assert (m.item, m.point, m.stage) == (None, point, stage)
+
+
+@pytest.mark.parametrize("text,item", [
+    ("viewmatrix WC VC", "WC_VC"), ("Tn n =", "T_n"), ("Mvene NC =", "VC_NC"),
+    ("Mpene =", "PC_NC"), ("nede =", "NC_DC"), ("mview", "WC_VC"), ("Mper", "VC_PC")])
+def test_ocr_spellings_of_a_matrix_label(text, item):
+    assert meaning(text).item == item
+
+
+@pytest.mark.parametrize("text", [
+    "n =", "P> NC", "Moc, nc =", "VC PC NC DC", "Voor de viewport", "de", "Sin n =",
+    "Viewtransformatie (WC naar VC)", "P1 WC VC", "P 1"])
+def test_ocr_spellings_that_could_name_two_things_name_none(text):
+    """``n`` is T_n's or S_n's, ``P>`` is no point's number, ``oc`` is pc or vc, a row of
+    stages heads a table, Dutch ``de`` is no DC: nothing is read from them alone."""
+    m = meaning(text)
+    assert m.item is None and not (m.point and m.stage), m
+
+
+# ------------------------------------------------ placement on made-up OCR words
+def _words(page, *cells, confidence=0.99):
+    """OCR words: ``cells`` are (x0, top, text); characters 6 pt wide, 11 high."""
+    return [Word(Box(page, x0, top, x0 + 6.0 * len(text), top + 11), text, confidence, "ocr")
+            for x0, top, text in cells]
+
+
+def _read(*pages):
+    from viewcalc.reading.model import Page
+    return ocr.withhold_doubtful(read_pages("s.pdf", [
+        Page(n, 595, 842, tuple(words), ocr=True) for n, words in enumerate(pages)]))
+
+
+def test_a_table_header_above_a_row_ocr_garbled():
+    """Rows stages × columns P1, P2; the VC row's P1 cell garbled (no tuple): the PC_h row
+    below still finds its header ``P1`` over it, and a doubtful word in the garbled cell —
+    between P2.PC_h's row label and header, not one of them — does not withhold it (P2.VC,
+    whose words left of it hold that word, is withheld)."""
+    header = _words(0, (150, 100, "P1"), (300, 100, "P2"))
+    vc = _words(0, (60, 120, "VC"), (100, 120, "Tt"), (150, 120, "(0,44;"), (200, 120, "=T3"),
+                (300, 120, "(2,2;"), (340, 120, "2;"), (360, 120, "-4,4;"), (400, 120, "1)"))
+    vc[1] = Word(vc[1].box, "Tt", 0.88, "ocr")
+    pch = _words(0, (60, 140, "pc"), (75, 140, "(homogeen)"), (150, 140, "(0,44;"),
+                 (190, 140, "1;"), (205, 140, "1,51;"), (240, 140, "3,13)"),
+                 (300, 140, "(2,2;"), (340, 140, "2;"), (360, 140, "3,1;"), (400, 140, "4,4)"))
+    got = _read(header + vc + pch).values()
+    assert got == {"P1.PC_h": ["0,44", "1", "1,51", "3,13"],
+                   "P2.PC_h": ["2,2", "2", "3,1", "4,4"]}
+    # the header itself unsure: its column is not read
+    header[0] = Word(header[0].box, "P1", 0.85, "ocr")
+    assert "P1.PC_h" not in _read(header + vc + pch).values()
+
+
+def test_a_wrapped_cell_with_words_between_is_not_joined():
+    """``(661,87; | 435 6594`` then ``2,32; 3,13)`` on the next line: the words after the
+    cell's start are its own numbers, unread — a tuple of the rest would be a misread."""
+    header = _words(0, (150, 100, "P1"), (300, 100, "P2"))
+    first = _words(0, (60, 120, "DC"), (150, 120, "(661,87;"), (205, 120, "|"),
+                   (215, 120, "435"), (240, 120, "6594"), (300, 120, "(1073,31;"),
+                   (360, 120, "656,65;"))
+    second = _words(0, (150, 134, "2,32;"), (185, 134, "3,13)"), (300, 134, "3,78;"),
+                    (340, 134, "4,47)"))
+    got = _read(header + first + second).values()
+    assert got == {"P2.DC": ["1073,31", "656,65", "3,78", "4,47"]}
+    first = [w for w in first if w.text not in ("|", "435", "6594")]  # the cell read whole
+    assert _read(header + first + second).values()["P1.DC"] == ["661,87", "2,32", "3,13"]
+
+
+def test_a_heading_heads_the_top_of_the_next_page():
+    """``Punt P2`` ends page 1; page 2 begins with ``DC = (…)``, its ``P2,`` unread."""
+    end = _words(0, (60, 700, "Punt"), (90, 700, "P2"), (60, 730, "P2VC="), (100, 730, "(2,"),
+                 (120, 730, "1,"), (140, 730, "3,"), (160, 730, "1)"))
+    top = _words(1, (60, 80, "DC"), (80, 80, "="), (100, 80, "(83,3,"), (150, 80, "155,"),
+                 (180, 80, "1,65,"), (220, 80, "1)"))
+    got = _read(end, top).values()
+    assert got["P2.DC"] == ["83,3", "155", "1,65", "1"] and got["P2.VC"] == ["2", "1", "3", "1"]
+    assert "P2.DC" not in _read(end[2:], top).values()  # no heading: a stage alone names nothing
+
+
+def test_a_label_ends_at_a_word_ending_in_equals():
+    """A chain ``M_{WC,VC} = R·T = [R][T] = [M]`` as OCR reads it, ``MWC VC= R-T T= =`` (the
+    zone's ``T=`` over the page pass's ``R-T``): the result is WC_VC, not T."""
+    from viewcalc.reading.model import Page
+    words = _words(0, (20, 118, "MWC"), (50, 118, "VC="), (72, 118, "R-T"), (82, 118, "T="),
+                   (100, 118, "="))
+    for k, x in enumerate((120, 200, 300)):
+        words += [Word(Box(0, x - 6, 98, x - 1, 160), "[", 0.99, "ocr"),
+                  Word(Box(0, x + 61, 98, x + 66, 160), "]", 0.99, "ocr")]
+        for r in range(4):
+            words += _words(0, *[(x + 15 * c, 100 + 14 * r, str(int(r == c) + k))
+                                 for c in range(4)])
+    words += _words(0, (282, 118, "="))
+    got = read_pages("s.pdf", [Page(0, 595, 842, tuple(words), ocr=True)]).values()
+    assert list(got) == ["WC_VC"] and got["WC_VC"][0] == ["3", "2", "2", "2"]
+
+
+def _reading(item, top, label_confidence=0.99, page=0):
+    from viewcalc.reading.model import Reading
+    numbers = tuple(_words(page, (200, top, "(1,"), (220, top, "2,"), (240, top, "3)")))
+    label = Word(Box(page, 100, top, 130, top + 11), "P2PC=", label_confidence, "ocr")
+    return Reading(item, ("1", "2", "3"), Box(page, 200, top, 250, top + 11),
+                   label.box, words=numbers), numbers + (label,)
+
+
+def test_an_unsure_label_kept_only_where_the_assignments_order_confirms_it():
+    """``P2PC=`` at 88 % between sure P2.PC_h and P2.NC is P2.PC; out of order, with one
+    side missing, or below 80 % it is withheld."""
+    from viewcalc.reading.model import Page, ReportReading
+
+    def run(*readings):
+        words = tuple(w for _, ws in readings for w in ws)
+        page = Page(0, 595, 842, words, ocr=True)
+        out = ocr.withhold_doubtful(ReportReading("s.pdf", (page,),
+                                                  tuple(r for r, _ in readings)))
+        return [r.item for r in out.readings]
+
+    before, after = _reading("P2.PC_h", 100), _reading("P2.NC", 140)
+    assert run(before, _reading("P2.PC", 120, 0.88), after) == ["P2.PC_h", "P2.PC", "P2.NC"]
+    assert run(before, _reading("P2.PC", 120, 0.88)) == ["P2.PC_h"]
+    assert run(_reading("P2.PC_h", 140), _reading("P2.PC", 120, 0.88), _reading("P2.NC", 100)) \
+        == ["P2.PC_h", "P2.NC"]
+    assert run(before, _reading("P2.PC", 120, 0.60), after) == ["P2.PC_h", "P2.NC"]
+
+
+def test_a_label_on_the_page_before_is_above_its_numbers():
+    from viewcalc.reading.model import Page, Reading, ReportReading
+    label = Word(Box(0, 60, 755, 90, 766), "P1PC=", 0.98, "ocr")
+    numbers = tuple(_words(1, (60, 70, "-0.83"), (120, 70, "-0.17"), (180, 70, "3.67")))
+    r = Reading("P1.PC", ("-0.83", "-0.17", "3.67"), Box(1, 60, 70, 210, 81), label.box,
+                words=numbers)
+    pages = (Page(0, 595, 842, (label,), ocr=True), Page(1, 595, 842, numbers, ocr=True))
+    assert ocr.withhold_doubtful(ReportReading("s.pdf", pages, (r,))).readings == (r,)

@@ -57,8 +57,9 @@ def read_pages(source: str, pages) -> ReportReading:
     candidates: list[_Candidate] = []
     unplaced: list[Unplaced] = []
     carried = None   # a labelled grid cut off by the end of its page
+    heading = None   # the point of the last heading so far (``Punt P2``): it heads a page's top
     for page in pages:
-        carried = _read_page(page, candidates, unplaced, carried)
+        carried, heading = _read_page(page, candidates, unplaced, carried, heading)
     if carried is not None and carried[0] is not None:  # no page after it to continue on
         unplaced.append(Unplaced(carried[0].box, _text(carried[0]), carried[4]))
     readings, clashes = _resolve(candidates)
@@ -66,8 +67,9 @@ def read_pages(source: str, pages) -> ReportReading:
 
 
 # ---------------------------------------------------------------- one page
-def _read_page(page: Page, out: list, unplaced: list, carried):
-    """Read one page into ``out``/``unplaced``; returns a grid its end cut off (or None).
+def _read_page(page: Page, out: list, unplaced: list, carried, heading: str | None):
+    """Read one page into ``out``/``unplaced``; returns a grid its end cut off (or None) and
+    the point of its last heading (else ``heading``, the one before it).
 
     ``carried`` is such a grid of the page before, with its meaning and label: when this
     page begins with an unlabelled grid of the same columns that completes it, the two are
@@ -77,7 +79,7 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
     found = [s for s in structures(page, lines)  # "Columns 1 through 3:" holds no answer
              if not _OCTAVE_COLUMNS.match(_line_text(lines[s.lines[0]]))]
     in_structure = {id(t.word) for s in found for t in s.tokens}
-    headings = _headings(lines, in_structure)
+    headings = [(float("-inf"), heading)] * (heading is not None) + _headings(lines, in_structure)
     found = _join_octave_columns(found, lines, in_structure)
     left = {id(s): _left_of(s, found, lines, in_structure) for s in found}
     factors, labels = _chains(found, left)
@@ -120,7 +122,8 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}",
                                   tuple(t.word for t in line.tokens)))
-    return cut or _dangling_label(lines, found, in_structure)
+    return cut or _dangling_label(lines, found, in_structure), \
+        headings[-1][1] if headings else None
 
 
 _GLUED_NL = "aan elkaar geplakte getallen, niet eenduidig te splitsen"
