@@ -11,7 +11,8 @@ Where a structure's label is looked for, in this order:
    skipped), within about two lines;
 3. for a tuple whose label names only a stage or only a point: the **column
    header** above it (a results table, rows stages × columns points or the
-   other way round), else the heading ``Punt P1`` it stands under.
+   other way round; over rows whose numbers OCR garbled), else the heading
+   ``Punt P1`` it stands under (at a page's top: the last one before).
 
 Octave splits wide matrices (``Columns 1 through 3:`` … ``Column 4:``); the
 pieces are joined before labelling.  What a structure *is* comes only from
