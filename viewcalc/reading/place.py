@@ -11,7 +11,8 @@ Where a structure's label is looked for, in this order:
    skipped), within about two lines;
 3. for a tuple whose label names only a stage or only a point: the **column
    header** above it (a results table, rows stages × columns points or the
-   other way round), else the heading ``Punt P1`` it stands under.
+   other way round; over rows whose numbers OCR garbled), else the heading
+   ``Punt P1`` it stands under (at a page's top: the last one before).
 
 Octave splits wide matrices (``Columns 1 through 3:`` … ``Column 4:``); the
 pieces are joined before labelling.  What a structure *is* comes only from
@@ -48,6 +49,7 @@ class _Candidate:
     label_box: Box | None
     evidence: str
     words: tuple
+    label_words: tuple = ()
 
 
 def read_pages(source: str, pages) -> ReportReading:
@@ -56,8 +58,9 @@ def read_pages(source: str, pages) -> ReportReading:
     candidates: list[_Candidate] = []
     unplaced: list[Unplaced] = []
     carried = None   # a labelled grid cut off by the end of its page
+    heading = None   # the point of the last heading so far (``Punt P2``): it heads a page's top
     for page in pages:
-        carried = _read_page(page, candidates, unplaced, carried)
+        carried, heading = _read_page(page, candidates, unplaced, carried, heading)
     if carried is not None and carried[0] is not None:  # no page after it to continue on
         unplaced.append(Unplaced(carried[0].box, _text(carried[0]), carried[4]))
     readings, clashes = _resolve(candidates)
@@ -65,8 +68,9 @@ def read_pages(source: str, pages) -> ReportReading:
 
 
 # ---------------------------------------------------------------- one page
-def _read_page(page: Page, out: list, unplaced: list, carried):
-    """Read one page into ``out``/``unplaced``; returns a grid its end cut off (or None).
+def _read_page(page: Page, out: list, unplaced: list, carried, heading: str | None):
+    """Read one page into ``out``/``unplaced``; returns a grid its end cut off (or None) and
+    the point of its last heading (else ``heading``, the one before it).
 
     ``carried`` is such a grid of the page before, with its meaning and label: when this
     page begins with an unlabelled grid of the same columns that completes it, the two are
@@ -76,7 +80,7 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
     found = [s for s in structures(page, lines)  # "Columns 1 through 3:" holds no answer
              if not _OCTAVE_COLUMNS.match(_line_text(lines[s.lines[0]]))]
     in_structure = {id(t.word) for s in found for t in s.tokens}
-    headings = _headings(lines, in_structure)
+    headings = [(float("-inf"), heading)] * (heading is not None) + _headings(lines, in_structure)
     found = _join_octave_columns(found, lines, in_structure)
     left = {id(s): _left_of(s, found, lines, in_structure) for s in found}
     factors, labels = _chains(found, left)
@@ -119,7 +123,8 @@ def _read_page(page: Page, out: list, unplaced: list, carried):
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}",
                                   tuple(t.word for t in line.tokens)))
-    return cut or _dangling_label(lines, found, in_structure)
+    return cut or _dangling_label(lines, found, in_structure), \
+        headings[-1][1] if headings else None
 
 
 _GLUED_NL = "aan elkaar geplakte getallen, niet eenduidig te splitsen"
@@ -281,11 +286,15 @@ def _chains(found, left):
 
 
 def _before_first_equals(tokens):
+    """The tokens up to the first ``=``: a word of their own, or the end of one (OCR's
+    ``MWC VC= R-T =``: the label is ``MWC VC``)."""
     out = []
     for t in tokens:
         if t.text == "=":
             break
         out.append(t)
+        if t.text.endswith("="):
+            break
     return out
 
 
@@ -323,7 +332,10 @@ def _above(s: Structure, lines, in_structure, captions):
 def _column_header(s: Structure, label, lines, in_structure):
     """The words heading ``s``'s column: on the nearest line above with words over its
     x-range that is no other row of the table; else over the label's and its own range
-    (``P1`` above ``VC: (…)`` in side-by-side columns)."""
+    (``P1`` above ``VC: (…)`` in side-by-side columns).
+
+    Another row: numbers of a structure over the range, or a stage named where ``label``
+    stands (``VC`` above ``PC (homogeen)``: the row before, whose numbers OCR garbled)."""
     spans = [s.box]
     if label and -1 <= s.box.x0 - label[-1].box.x1 < 2 * (s.box.bottom - s.box.top):
         spans.append(Box.around([s.box] + [t.box for t in label]))
@@ -335,13 +347,24 @@ def _column_header(s: Structure, label, lines, in_structure):
             if not over:
                 continue
             if any(id(t.word) in in_structure for t in line.tokens
-                   if min(t.box.x1, box.x1) > max(t.box.x0, box.x0)):
+                   if min(t.box.x1, box.x1) > max(t.box.x0, box.x0)) or \
+                    _row_label(line, label):
                 continue  # another row of the same table
             m = meaning(_label_text(over))
             if m.point or m.stage:
                 return over
             break  # text above that heads nothing: try the wider range
     return []
+
+
+def _row_label(line: Line, label) -> bool:
+    """``line`` names a stage alone where ``label`` (a row label) stands."""
+    if not label:
+        return False
+    x0, x1 = label[0].box.x0, max(t.box.x1 for t in label)
+    at = [t for t in line.tokens if t.box.x0 < x1 and t.box.x1 > x0]
+    m = meaning(_label_text(at)) if at else Meaning()
+    return bool(m.stage) and not m.point and not m.item
 
 
 def _point_of_heading(s: Structure, headings) -> str | None:
@@ -352,7 +375,7 @@ def _point_of_heading(s: Structure, headings) -> str | None:
 def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, unplaced,
            last=False):
     near, tokens = left[id(s)]
-    where = "links (left)"
+    where, apart = "links (left)", False
     if id(s) in chain_labels:
         tokens, where = chain_labels[id(s)]
     elif not tokens and captions.get(id(s)):
@@ -379,6 +402,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
                 (h.point is None) != (m.point is None):
             m = Meaning(point=m.point or h.point, stage=m.stage or h.stage)
             tokens, where = list(tokens) + list(header), "tabel (table: row and column)"
+            apart = True
         elif m.stage and not m.point and _point_of_heading(s, headings):
             m = Meaning(point=_point_of_heading(s, headings), stage=m.stage)
             where += ", onder kop (under heading)"
@@ -387,6 +411,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         return  # the exercise's data (camera C, up-vector, P1 in WC)
     label = _label_text(tokens)
     label_box = Box.around(t.box for t in tokens) if tokens else None
+    label_words = tuple(t.word for t in tokens) if apart else ()
     words = tuple(t.word for t in s.tokens)
     evidence = f"{where}: {label}" if label else where
     if m.item:
@@ -406,7 +431,7 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         values = _vector(s, lines)
         if values is not None and len(values) in it.VECTOR_LENGTHS[m.stage]:
             out.append(_Candidate(f"{m.point}.{m.stage}", values, s.box, label_box, evidence,
-                                  words))
+                                  words, label_words))
         elif last and s.kind == "grid" and s.shape[1] == 1:
             return s, m, tokens, where, f"{label}: {s.shape[0]} getal(len), de pagina eindigt " \
                 "(the page ends)"
@@ -492,7 +517,8 @@ def _resolve(candidates):
             continue
         if len({_same_key(c.values) for c in found}) == 1:
             c = found[0]
-            readings.append(Reading(item, c.values, c.box, c.label_box, c.evidence, c.words))
+            readings.append(Reading(item, c.values, c.box, c.label_box, c.evidence, c.words,
+                                    c.label_words))
         else:
             for c in found:
                 clashes.append(Unplaced(c.box, " ; ".join(map(str, c.values)),
