@@ -33,9 +33,10 @@ _BRACKET_PIECES = set("[]()|{}⎡⎢⎣⎤⎥⎦⎛⎜⎝⎞⎟⎠⎧⎨⎩⎫�
 def is_delimiter(text: str) -> bool:
     """A bracket or a piece of a big one (TeX's private-use glyphs) and nothing else.
 
-    numpy's ``array([[`` counts as one: it opens the matrix as ``[[`` does.
+    numpy's ``array([[`` counts as one: it opens the matrix as ``[[`` does; so does
+    ``array(`` alone (OCR reads ``array( [[``).
     """
-    text = text[len("array("):] if text.startswith("array(") else text
+    text = (text[len("array("):] or "(") if text.startswith("array(") else text
     return bool(text) and all(c in _BRACKET_PIECES or 0xE000 <= ord(c) <= 0xF8FF for c in text)
 
 
@@ -63,6 +64,8 @@ class Token:
 def token(word: Word) -> Token:
     """Classify one word: a number word (one or two numbers) or text."""
     text = word.text.strip()
+    if _PROMPT.fullmatch(text):
+        return Token(word, ())
     core = text[len("array("):] if text.startswith("array(") else text  # numpy's repr
     opens = bool(core) and core[0] in _OPEN
     core = core.lstrip(_OPEN)
@@ -97,6 +100,8 @@ def _padded(text: str) -> bool:
 
 
 _GLUED = re.compile(r"[-−]?\d[\d.−-]*\d")
+#: IPython's prompt number, ``[3]`` or ``[3]:`` (OCR reads ``Out[3]:`` as ``Out [3]``): no answer.
+_PROMPT = re.compile(r"\[\d+\]:?")
 _PLAIN = re.compile(r"[-−]?(?:0|[1-9]\d*)(?:\.\d+)?")
 
 

@@ -35,7 +35,7 @@ _OPERATORS = {"=", "·", "×", "*", "⋅", "∗", "x"}
 _OCTAVE_COLUMNS = re.compile(r"^columns?\s+(\d+)(?:\s+(?:through|and|to|tot|en)\s+(\d+))?:?$",
                              re.IGNORECASE)
 _CAPTION = re.compile(r"^(?:tabel|table|figuur|figure|fig\.)\s*\d+\s*[:.]", re.IGNORECASE)
-_SKIP_ABOVE = re.compile(r"^(diagonal matrix|ans\s*=|out\[\d+\]:?)$", re.IGNORECASE)
+_SKIP_ABOVE = re.compile(r"^(diagonal matrix|ans\s*=|out\s*\[\s*\d+\s*\]\s*:?)$", re.IGNORECASE)
 #: labels of numbers that are data, not answers (never listed as unplaced)
 _DATA = {"c", "camera", "up", "upvector", "wc", "p1", "p2", "p1wc", "p2wc", "window",
          "oorsprong", "origin", "vector"}
