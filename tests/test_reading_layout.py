@@ -267,3 +267,16 @@ def test_shuffled_numbers_are_read_as_the_same_items(tmp_path):
             {f"{n}.{s}": v for n, p in (("P1", p1), ("P2", p2)) for s, v in p.items()}
     for name, pdf in typeset(tmp_path, bodies).items():
         assert plain(values_of(pdf)) == truth[name]
+
+
+def test_ocr_spacing_of_numpy_and_ipython_is_no_answer():
+    """OCR reads ``Out[3]:`` as ``Out [3]`` and ``array([[`` as ``array( [[``: the prompt's
+    number is text, and ``array(`` alone opens the matrix."""
+    from viewcalc.reading.layout import is_delimiter, token
+    from viewcalc.reading.model import Box, Word
+
+    def word(text):
+        return Word(Box(0, 0, 0, 10, 10), text, 0.99, "ocr")
+    assert token(word("[3]")).numbers == () and token(word("[12]:")).numbers == ()
+    assert token(word("[3.]")).numbers == ("3",)  # numpy's one-entry row stays a number
+    assert is_delimiter("array(") and is_delimiter("array([[") and not is_delimiter("array")
