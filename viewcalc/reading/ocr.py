@@ -29,9 +29,10 @@ as a block of rows (:func:`_pieces_words`), the page's text with the matrices
 whitened out.  The labels are read again in their zones (:func:`label_zones`:
 left of every matrix, ``=`` and tuple), their sub- and superscripts set on the
 line (:mod:`.ocr_labels`), in the same tesseract run as the matrices, and
-replace the page pass's words there.
-After the page pass, the top and bottom bands are read again
-(:func:`margin_words`): the layout pass drops a lone page number.
+replace the page pass's words there.  The matrices are read again at other
+scales (:data:`VOTE_SCALES`) and their entries voted on (:func:`vote_rows`).
+The top and bottom bands are read again (:func:`margin_words`): the layout pass
+drops a lone page number.  All these images go to one tesseract process.
 
 Coordinates: pixels of the straightened, scaled image → PDF points by the
 image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
