@@ -20,6 +20,7 @@ from __future__ import annotations
 import re
 import statistics
 from dataclasses import dataclass
+from functools import cached_property
 
 from .model import Box, Page, Word
 
@@ -173,11 +174,11 @@ class Line:
 
     tokens: tuple[Token, ...]
 
-    @property
+    @cached_property  # asked for thousands of times a page (the dataclass is frozen: it stays)
     def box(self) -> Box:
         return Box.around(t.box for t in self.tokens)
 
-    @property
+    @cached_property
     def centre(self) -> float:
         return (self.box.top + self.box.bottom) / 2
 
@@ -267,7 +268,7 @@ class Structure:
     lines: tuple[int, ...]             # indices of its lines on the page
     glued: bool = False                # a row of glued numbers no split fits borders it
 
-    @property
+    @cached_property  # as Line.box
     def box(self) -> Box:
         return Box.around(t.box for t in self.tokens)
 
