@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from PIL import Image
 
 from viewcalc.latex import filters as f
-from viewcalc.sheets.content import file_stem
+from viewcalc.files import file_stem
 from viewcalc.sheets.png import png_bytes
 
 r34 = sp.sqrt(34)

@@ -13,8 +13,9 @@ from pathlib import Path
 
 import pytest
 
+from viewcalc.files import file_stem
 from viewcalc.latex import runner
-from viewcalc.sheets import build, content
+from viewcalc.sheets import build
 from viewcalc.table import COLUMNS, parse_table
 
 pytestmark = pytest.mark.skipif(
@@ -93,7 +94,7 @@ def test_every_hostile_name_typesets_literally(hostile):
                                     "-H", "595", str(out / "antwoordsleutel.pdf"), "-"],
                                    capture_output=True, text=True, check=True).stdout)
     for st, expected in zip(students, HOSTILE.values()):
-        pdf = out / f"{content.file_stem(st.nr, st.naam)}.pdf"
+        pdf = out / f"{file_stem(st.nr, st.naam)}.pdf"
         text = norm(subprocess.run(["pdftotext", str(pdf), "-"], capture_output=True,
                                    text=True, check=True).stdout)
         want = norm(expected) if expected is not None else None
@@ -114,7 +115,7 @@ def test_no_file_is_read_and_nothing_runs(hostile):
     texmf = ("/usr/share/texlive/", "/usr/share/texmf/", "/var/lib/texmf/", "/etc/texmf/",
              "/usr/share/texmf-dist/", f"{var}/fonts/tfm/")
     for st in students:
-        stem = content.file_stem(st.nr, st.naam)
+        stem = file_stem(st.nr, st.naam)
         result = runner.compile_tex(keep / stem / f"{stem}.tex")
         assert result.ok, result.log_lines
         for path in result.files_read:

@@ -2,16 +2,17 @@
 
 ``5*sqrt(34)/34`` is short enough to show exactly (``5√34/34`` in a terminal,
 ``\\frac{5 \\sqrt{34}}{34}`` in LaTeX); ``200*sqrt(34)/21 + 200`` is not, and
-becomes ``255.5``.  Pure functions of one value; table-driven tests pin them.
+becomes ``255.5``.  Pure functions of one value; table-driven tests pin them.  A table's
+number (a ``fractions.Fraction``, :mod:`viewcalc.table`) is exact like sympy's rational of it.
+sympy is imported by the functions that print exact forms: :func:`decimal` and
+:func:`to_float` serve the grader's JSON without it.
 """
 from __future__ import annotations
 
 import math
 import re
+from fractions import Fraction
 from functools import lru_cache
-
-import sympy as sp
-from sympy.printing.str import sstr
 
 from .pipeline import is_exact
 
@@ -42,8 +43,17 @@ def decimal(value, digits: int = SIGNIFICANT) -> str:
     return "0" if text in ("-0", "") else text
 
 
+def _sympy(value):
+    """A table's ``Fraction`` as sympy's rational; any other value as it is."""
+    if isinstance(value, Fraction):
+        import sympy as sp
+        return sp.Rational(value.numerator, value.denominator)
+    return value
+
+
 def plain(value) -> str:
     """sympy's own text of an exact value (``5*sqrt(34)/34``)."""
+    import sympy as sp
     return str(sp.sympify(value))
 
 
@@ -55,6 +65,9 @@ def is_short(value) -> bool:
     without the cost of sorting them.  Most long forms are known long from their
     digits alone (:func:`length_at_least`), without printing them.
     """
+    from sympy.printing.str import sstr
+
+    value = _sympy(value)
     return (is_exact(value) and length_at_least(value) <= SHORT
             and len(sstr(value, order="none")) <= SHORT)
 
@@ -70,7 +83,7 @@ def length_at_least(value) -> int:
     if value.is_Rational:
         return _digits(value.p) + (_digits(value.q) + 1 if value.q != 1 else 0)
     if value.is_Pow:
-        root = value.exp.is_Rational and abs(value.exp) == sp.S.Half
+        root = value.exp.is_Rational and abs(value.exp.p) == 1 and value.exp.q == 2
         return length_at_least(value.base) + (6 if root else 0)
     if value.is_Mul:
         return sum(length_at_least(a) for a in value.args)
@@ -89,6 +102,8 @@ def text(value) -> str:
 
 def text_with_decimal(value) -> str:
     """``5√34/34 ≈ 0.8575``: the exact form and its value; a rational or decimal stands alone."""
+    import sympy as sp
+
     shown = text(value)
     if is_short(value) and not sp.sympify(value).is_Rational:
         return f"{shown} ≈ {decimal(value)}"
@@ -101,6 +116,7 @@ def text_with_decimal(value) -> str:
 def latex(value) -> str:
     """For LaTeX maths mode: ``\\frac{5 \\sqrt{34}}{34}`` when short, else :func:`decimal`."""
     if is_short(value):
+        import sympy as sp
         return sp.latex(sp.sympify(value))
     return decimal(value)
 

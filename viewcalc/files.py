@@ -5,14 +5,16 @@ place with ``os.replace``: a reader sees the old file or the new one, never half
 one, and a full disk (ENOSPC) or an interrupted run leaves no trace.  Before that,
 :func:`check_target` refuses a target that is a symbolic link (``/dev/stdout`` is
 one, and root would replace it) or anything but a regular file (a device, a FIFO, a
-directory); :func:`out_dir` makes an output directory, refusing a path that is a file.
-Every refusal is an :class:`OutputError` naming the path (exit status 2).
+directory); :func:`out_dir` makes an output directory, refusing a path that is a file;
+:func:`file_stem` names a student's files.  Every refusal is an :class:`OutputError` naming the path (exit status 2).
 """
 from __future__ import annotations
 
 import os
+import re
 import stat
 import tempfile
+import unicodedata
 from pathlib import Path
 
 
@@ -84,3 +86,16 @@ def write_atomic(path, data: bytes) -> None:
             raise OutputError(path, f"kan niet schrijven (cannot write): "
                                     f"{exc.strerror or exc}") from None
         raise
+
+
+def file_stem(nr: int, naam: str) -> str:
+    """``01-Beuselinck``: the number, zero-padded, and the name as a safe file name.
+
+    Accents are dropped (``Çelik`` → ``Celik``), anything but letters, digits,
+    ``.``, ``_`` and ``-`` is removed (and ``..`` becomes ``.``), at most 40 characters; the PDF
+    shows the real name.
+    """
+    ascii_name = unicodedata.normalize("NFKD", naam).encode("ascii", "ignore").decode()
+    safe = re.sub(r"[^A-Za-z0-9._-]+", "", ascii_name.replace(" ", "_"))
+    safe = re.sub(r"\.{2,}", ".", safe).strip("._-")[:40]
+    return f"{nr:02d}-{safe}" if safe else f"{nr:02d}"

@@ -10,7 +10,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import sympy as sp
 
 from .conventions import CONVENTIONS, Note, ViewRotation
 from .pipeline import (dehomogenise, is_exact, normalisation_scaling, normalisation_translation,
@@ -71,8 +70,12 @@ class Solution:
 
 
 def student_parameters(student: Student, exact: bool) -> dict:
-    """The student's numbers as exact rationals or as floats."""
-    conv = sp.sympify if exact else to_float
+    """The student's numbers (the table's ``Fraction``) as sympy rationals or as floats."""
+    if exact:
+        import sympy as sp  # here: the float solves (the grader's) need no sympy
+        conv = sp.Rational
+    else:
+        conv = to_float
     return {
         "camera": tuple(conv(c) for c in student.camera),
         "window": tuple(conv(getattr(student, k)) for k in ("xwmin", "xwmax", "ywmin", "ywmax")),

@@ -2,8 +2,10 @@
 
 Reads the bundled ``students.csv`` or any table in the same shape, also as a
 Belgian spreadsheet exports it (``;`` separator, decimal commas, a UTF-8
-byte-order mark, accented names).  Every value becomes an exact rational
-(``"2.5"`` → ``5/2``), so the pipeline can work exactly.  Every problem is a
+byte-order mark, accented names).  Every value becomes an exact rational, a
+``fractions.Fraction`` (``"2.5"`` → ``5/2``), so the pipeline can work exactly; the
+exact engine makes sympy numbers of them where it needs them (sympy's 0.4 s import
+is spared the grader, whose answers are floats).  Every problem is a
 :class:`TableError` that names the file, the row and the column.
 """
 from __future__ import annotations
@@ -12,10 +14,9 @@ import csv
 import io
 import re
 from dataclasses import dataclass
+from fractions import Fraction
 from importlib import resources
 from pathlib import Path
-
-import sympy as sp
 
 COLUMNS = ("nr", "naam", "b", "h", "x", "y", "z",
            "xwmin", "xwmax", "ywmin", "ywmax", "near", "far")
@@ -37,11 +38,11 @@ MAX_VIEWPORT = 4096
 #: The largest student number: it names the files (``01-Beuselinck.pdf``).
 MAX_NR = 99999
 #: Every number of the table is at most this many characters long, and its magnitude lies
-#: in [MIN_MAGNITUDE, MAX_MAGNITUDE] (or it is 0): checked on the text, before sympy makes
-#: it exact (``1e99999999`` would take sympy minutes) and before floats overflow to inf.
+#: in [MIN_MAGNITUDE, MAX_MAGNITUDE] (or it is 0): checked on the text, before it is made
+#: exact (``1e99999999`` would take minutes) and before floats overflow to inf.
 MAX_NUMBER_CHARS = 32
 MAX_MAGNITUDE = 10 ** 6
-MIN_MAGNITUDE = sp.Rational(1, 10 ** 6)
+MIN_MAGNITUDE = Fraction(1, 10 ** 6)
 #: The longest name (the hostile corpus has one of 286 characters); a bigger field is
 #: refused before the csv module's own limit (128 kB) turns it into a crash.
 MAX_NAME_CHARS = 500
@@ -79,12 +80,12 @@ class Student:
     b: int
     h: int
     camera: tuple
-    xwmin: sp.Rational
-    xwmax: sp.Rational
-    ywmin: sp.Rational
-    ywmax: sp.Rational
-    near: sp.Rational
-    far: sp.Rational
+    xwmin: Fraction
+    xwmax: Fraction
+    ywmin: Fraction
+    ywmax: Fraction
+    near: Fraction
+    far: Fraction
     p1: tuple
     p2: tuple
     plane: str
@@ -123,7 +124,7 @@ def _shown(text: str) -> str:
     return text if len(text) <= 40 else text[:40] + "…"
 
 
-def _number(text: str, source: str, row: int, column: str) -> sp.Rational:
+def _number(text: str, source: str, row: int, column: str) -> Fraction:
     cleaned = text.strip().replace("\u2212", "-")
     if "," in cleaned and "." not in cleaned:
         cleaned = cleaned.replace(",", ".")  # Belgian decimal comma
@@ -133,9 +134,9 @@ def _number(text: str, source: str, row: int, column: str) -> sp.Rational:
     _, slash, denominator = cleaned.partition("/")
     if slash and int(denominator) == 0:
         raise TableError(source, f"'{text}': deling door nul (division by zero)", row, column)
-    # sympy sees no exponent beyond ±40 (1e99999999 would take it minutes)
+    # no exponent beyond ±40 is made exact (1e99999999 would take minutes)
     huge = match["exp"] is not None and abs(int(match["exp"])) > 40
-    value = None if huge else sp.Rational(cleaned)
+    value = None if huge else Fraction(cleaned)
     if huge or value != 0 and not MIN_MAGNITUDE <= abs(value) <= MAX_MAGNITUDE:
         raise TableError(source, f"'{text}' ligt buiten het bereik 1e-6 … 1e6 (outside the "
                                  "range 1e-6 … 1e6)", row, column)
@@ -151,7 +152,7 @@ def _point(text: str, source: str, row: int, column: str) -> tuple:
     if len(values) == 4 and values[3] != 1:
         raise TableError(source, f"'{text}': de homogene coördinaat moet 1 zijn "
                                  "(the homogeneous coordinate must be 1)", row, column)
-    return tuple(values[:3]) + (sp.Integer(1),)
+    return tuple(values[:3]) + (Fraction(1),)
 
 
 _LIMITS = {"nr": ("het grootste nr", "the largest nr"),
@@ -162,7 +163,7 @@ _LIMITS["h"] = _LIMITS["b"]
 
 def _positive_int(text: str, source: str, row: int, column: str, largest: int) -> int:
     value = _number(text, source, row, column)
-    if not value.is_integer or value <= 0:
+    if value.denominator != 1 or value <= 0:
         raise TableError(source, f"'{text}' is geen positief geheel getal "
                                  "(not a positive integer)", row, column)
     if value > largest:
@@ -210,9 +211,9 @@ def parse_student(record: dict, source: str, row: int) -> Student:
             raise TableError(source, f"{lo} = {num[lo]} moet kleiner zijn dan {hi} = {num[hi]} "
                                      f"(must be less than {hi})", row, lo)
     p1 = (_point(record["p1"], source, row, "p1") if (record.get("p1") or "").strip()
-          else tuple(sp.Integer(c) for c in DEFAULT_P1))
+          else tuple(map(Fraction, DEFAULT_P1)))
     p2 = (_point(record["p2"], source, row, "p2") if (record.get("p2") or "").strip()
-          else tuple(sp.Integer(c) for c in DEFAULT_P2[plane]))
+          else tuple(map(Fraction, DEFAULT_P2[plane])))
     return Student(nr=nr, naam=naam, b=b, h=h, camera=camera,
                    xwmin=num["xwmin"], xwmax=num["xwmax"], ywmin=num["ywmin"],
                    ywmax=num["ywmax"], near=num["near"], far=num["far"],

@@ -27,7 +27,7 @@ from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..files import OutputError
+from ..files import OutputError, file_stem
 from ..glcontext import ContextError
 from ..neutralise import visible
 from .. import referee
@@ -97,7 +97,7 @@ def build(students, out_dir, *, lang: str = "nl", convention: str = "opengl",
     result = BuildResult()
     workdirs.sweep()  # what killed runs left behind
     with workdirs.fresh("sheets") as root:
-        stems = {s.nr: content.file_stem(s.nr, s.naam) for s in students}
+        stems = {s.nr: file_stem(s.nr, s.naam) for s in students}
         dirs = {nr: Path(root, stem) for nr, stem in stems.items()}
         for d in dirs.values():
             d.mkdir()

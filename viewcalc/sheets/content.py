@@ -8,8 +8,6 @@ escape them.
 """
 from __future__ import annotations
 
-import re
-import unicodedata
 from dataclasses import dataclass
 
 import sympy as sp
@@ -42,19 +40,6 @@ class PlacedLabel:
     ty: float
     pos: str  # \makebox position: bl, br, tl, tr
     ring: bool
-
-
-def file_stem(nr: int, naam: str) -> str:
-    """``01-Beuselinck``: the number, zero-padded, and the name as a safe file name.
-
-    Accents are dropped (``Çelik`` → ``Celik``), anything but letters, digits,
-    ``.``, ``_`` and ``-`` is removed (and ``..`` becomes ``.``), at most 40 characters; the PDF
-    shows the real name.
-    """
-    ascii_name = unicodedata.normalize("NFKD", naam).encode("ascii", "ignore").decode()
-    safe = re.sub(r"[^A-Za-z0-9._-]+", "", ascii_name.replace(" ", "_"))
-    safe = re.sub(r"\.{2,}", ".", safe).strip("._-")[:40]
-    return f"{nr:02d}-{safe}" if safe else f"{nr:02d}"
 
 
 def _cos_sin(ratio) -> tuple:
