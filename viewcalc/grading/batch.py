@@ -17,9 +17,8 @@ import json
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from .. import files, latex
+from .. import files
 from ..neutralise import csv_cell
-from ..sheets.content import file_stem
 from ..table import TableError, select_students
 from . import report
 from .compare import DEFAULT_TOLERANCE, Tolerance
@@ -221,7 +220,7 @@ def _stems(outcomes) -> list[str | None]:
         if o.grade is None:
             out.append(None)
             continue
-        stem = file_stem(o.grade.student.nr, o.grade.student.naam)
+        stem = files.file_stem(o.grade.student.nr, o.grade.student.naam)
         seen[stem] = seen.get(stem, 0) + 1
         out.append(stem if seen[stem] == 1 else f"{stem}-{seen[stem]}")
     return out
@@ -252,6 +251,8 @@ def write_outputs(outcomes, out_dir: Path, lang: str = "nl", pdf: bool = True) -
     files.write_atomic(out_dir / CLASS_CSV, class_csv(outcomes, lang).encode("utf-8"))
     if not jobs:
         return []
+    from .. import latex  # here: JSON and Markdown need no LaTeX
+
     results = latex.compile_all(jobs)
     return [f"{target.name}: LaTeX: " + " | ".join(result.log_lines[:8])
             for (_, target, *_), result in zip(jobs, results) if not result.ok]

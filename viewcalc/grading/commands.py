@@ -15,16 +15,11 @@ from pathlib import Path
 
 from .. import files
 from ..neutralise import visible
-from .. import gradebook
-from ..gradebook import GradebookError
-from ..sheets.content import file_stem
-from ..latex import LatexMissing
+from ..reading.model import OcrMissing
 from ..table import Table, read_table
 from . import batch, report
 from . import items as it
 from .compare import Tolerance
-from .form import class_sheet_text, form_text
-from .overview_pdf import write_overview
 from .score import Weights, WeightsError, read_weights
 from .submission import SubmissionError
 from .texts import label
@@ -37,6 +32,8 @@ def _fail(message: str) -> int:
 
 def run_form(args, students) -> int:
     """Blank forms (one per student), a class sheet (``--format csv``) or a draft from a PDF."""
+    from .form import class_sheet_text, form_text
+
     if args.format == "csv":
         text = class_sheet_text(students)
         return _emit(text, args.out)
@@ -51,7 +48,7 @@ def run_form(args, students) -> int:
         return _emit(form_text(students[0], args.lang), args.out)
     forms = files.out_dir(args.out)
     for st in students:
-        files.write_atomic(forms / f"{file_stem(st.nr, st.naam)}.yaml",
+        files.write_atomic(forms / f"{files.file_stem(st.nr, st.naam)}.yaml",
                            form_text(st, args.lang).encode("utf-8"))
     return 0
 
@@ -62,7 +59,7 @@ def _draft(path: Path, students, args) -> int:
     The student is the one chosen (``--student``) or, among the chosen, the one
     the report names.
     """
-    from ..reading.ocr import OcrMissing
+    from .form import form_text
 
     table = Table(str(path), tuple(students))
     try:
@@ -100,16 +97,18 @@ def run_grade(args, table) -> int:
         weights = read_weights(Path(args.weights)) if args.weights else Weights()
     except WeightsError as exc:
         return _fail(str(exc))
-    try:
-        book = _open_gradebook(args)
-    except GradebookError as exc:
-        return _fail(str(exc))
+    book = None
+    if args.gradebook or args.column or args.gradebook_out:
+        from ..gradebook import GradebookError  # here: a run without Toledo's export skips it
+
+        try:
+            book = _open_gradebook(args)
+        except GradebookError as exc:
+            return _fail(str(exc))
     tol = Tolerance(relative=args.rel_tol, absolute=args.abs_tol, pixels=args.pixel_tol)
     if not args.submissions and not args.scan:
         return _fail("geef inzendingen of --scan STAPEL.pdf (give submissions or --scan)")
     copies_from = tuple(read_table(p) for p in args.copies_from)
-    from ..reading.ocr import OcrMissing  # here: typed forms never load the OCR's imports
-
     try:
         outcomes = batch.grade_files(args.submissions, table, tol, weights, args.lang,
                                      copies_from, piles=[Path(p) for p in args.scan])
@@ -129,6 +128,9 @@ def run_grade(args, table) -> int:
                   file=sys.stderr)
     status = 2 if any(o.error for o in outcomes) else 0
     if args.out:
+        from ..latex import LatexMissing  # here: a run without --out writes no document
+        from .overview_pdf import write_overview
+
         try:
             errors = batch.write_outputs(outcomes, Path(args.out), args.lang,
                                          pdf=not args.no_pdf)
@@ -157,10 +159,11 @@ def run_grade(args, table) -> int:
 
 
 def _open_gradebook(args):
-    """``(export, column)`` when ``--gradebook`` is given, checked before anything is graded."""
+    """``(export, column)`` of ``--gradebook``, checked before anything is graded."""
+    from .. import gradebook
+    from ..gradebook import GradebookError
+
     given = [args.gradebook, args.column, args.gradebook_out]
-    if not any(given):
-        return None
     if not all(given):
         raise GradebookError("--gradebook, --column en --gradebook-out horen samen "
                              "(go together)")
@@ -175,6 +178,8 @@ def _open_gradebook(args):
 
 def _fill_gradebook(args, export, column, outcomes) -> int:
     """The scores into the upload file; 1 when a graded student could not be placed."""
+    from .. import gradebook
+
     scores = [(o.grade.student, gradebook.score_text(o.grade.score)) for o in outcomes
               if o.grade]
     found = gradebook.match(scores, export)

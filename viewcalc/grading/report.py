@@ -14,7 +14,6 @@ import re
 import numpy as np
 
 from .. import exact
-from .. import latex as tex  # as tex: latex() below is the feedback document
 from ..neutralise import markdown as md
 from . import items as it
 from .compare import shaped_expected
@@ -214,6 +213,8 @@ def markdown(grade, lang: str = "nl") -> str:
 def escape(text: str) -> str:
     """:func:`viewcalc.latex.escape`, imported on first use (pylatexenc): JSON and Markdown
     feedback never load it."""
+    from .. import latex as tex  # as tex: latex() below is the feedback document
+
     return tex.escape(text)
 
 
@@ -233,6 +234,8 @@ def tex_value(value, cells=None) -> str:
 def latex_preamble(lang: str = "nl") -> list[str]:
     """The feedback document's lines up to ``\\begin{document}`` (exclusive): the common
     preamble of every viewcalc document (:func:`viewcalc.latex.preamble`) and the margins."""
+    from .. import latex as tex  # on first use: JSON and Markdown need no LaTeX
+
     return [tex.preamble(lang), r"\geometry{margin=18mm}"]
 
 

@@ -18,6 +18,15 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 
+class OcrMissing(RuntimeError):
+    """tesseract (or pdftoppm) is not installed; ``str(e)`` carries the apt line.  Here, not in
+    :mod:`.ocr`: a command catches it without loading the OCR's imports (PIL, numpy)."""
+
+
+class OcrError(ValueError):
+    """A page that could not be rasterised or OCR'd; ``str(e)`` names the file and page."""
+
+
 @dataclass(frozen=True)
 class Box:
     """A rectangle on one page: ``x0 < x1``, ``top < bottom`` (points, from the top left)."""

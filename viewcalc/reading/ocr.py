@@ -59,7 +59,7 @@ import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
 from .labels import meaning
-from .model import Box, Page, ReportReading, Unplaced, Word
+from .model import Box, OcrError, OcrMissing, Page, ReportReading, Unplaced, Word
 from .ocr_labels import flatten, glyph_runs, label_zone
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
@@ -93,14 +93,6 @@ PAGE_TIMEOUT = 60.0
 A4_WIDTH_INCH = 8.27
 LANGUAGES = "nld+eng"
 INSTALL_HINT = "apt-get install tesseract-ocr tesseract-ocr-nld"
-
-
-class OcrMissing(RuntimeError):
-    """tesseract (or pdftoppm) is not installed; ``str(e)`` carries the apt line."""
-
-
-class OcrError(ValueError):
-    """A page that could not be rasterised or OCR'd; ``str(e)`` names the file and page."""
 
 
 # ---------------------------------------------------------------- subprocesses
