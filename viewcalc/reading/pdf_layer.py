@@ -19,6 +19,7 @@ down (a ``/Rotate`` or a rotated content stream) is turned upright first.
 """
 from __future__ import annotations
 
+import math
 import multiprocessing
 import os
 import resource
@@ -329,6 +330,9 @@ def _runs(chars, spaces) -> list[_Run]:
     """Characters of one size on one baseline, touching, as runs (√ takes its radicand's line)."""
     chars = sorted(chars, key=lambda c: (c["x0"], c["top"]))
     lines: list[list[dict]] = []   # each: chars of one (size, baseline)
+    # lines by the whole point of their last character's baseline: a character looks only at
+    # the lines it could join (baselines within 0.2 × its size), still the first one made
+    ending: dict[int, set[int]] = {}
     for c in chars:
         size = float(c["size"]) or (c["bottom"] - c["top"])
         base = c["baseline"]
@@ -337,7 +341,12 @@ def _runs(chars, spaces) -> list[_Run]:
                         and abs(float(d["size"]) - size) < 0.3
                         and abs(d["top"] - c["top"]) < 1.5 * size), None)
             base = nxt["baseline"] if nxt else base
-        for line in lines:
+        reach = (base - 0.2 * size, base + 0.2 * size)
+        keys = range(math.floor(reach[0]), math.floor(reach[1]) + 1) \
+            if all(map(math.isfinite, reach)) else ending  # a hostile file's inf: every line
+        near = sorted({i for k in (*keys, None) for i in ending.get(k, ())})
+        for i in near:
+            line = lines[i]
             last = line[-1]
             gap = (0.35 if c["text"] == "√" else _GAP) * size  # display maths: 2 √5
             if abs(last["_size"] - size) < 0.3 and abs(last["_base"] - base) < 0.2 * size \
@@ -345,14 +354,22 @@ def _runs(chars, spaces) -> list[_Run]:
                     and not any(last["x1"] - 0.2 <= s["x0"] and s["x1"] <= c["x0"] + 0.2 and
                                 s["top"] < c["bottom"] and s["bottom"] > c["top"]
                                 for s in spaces):
+                ending[_whole(last["_base"])].discard(i)
                 line.append(dict(c, _size=size, _base=base))
                 break
         else:
+            i = len(lines)
             lines.append([dict(c, _size=size, _base=base)])
+        ending.setdefault(_whole(base), set()).add(i)
     return [_Run("".join(c["text"] for c in line), min(c["x0"] for c in line),
                  min(c["top"] for c in line), max(c["x1"] for c in line),
                  max(c["bottom"] for c in line), line[0]["_size"], line[0]["_base"], [])
             for line in lines]
+
+
+def _whole(base: float) -> int | None:
+    """A baseline's whole point, the key of :func:`_runs`'s lines (``None``: not finite)."""
+    return math.floor(base) if math.isfinite(base) else None
 
 
 def _numeric(text: str) -> bool:
@@ -401,17 +418,18 @@ def _attach_scripts(runs: list[_Run]) -> list[_Run]:
     hosts: list[tuple[_Run, float]] = []   # (run, x1 of its own text)
     for r in runs:
         host = None
-        # the host whose baseline is nearest (a table's next row holds a P too)
-        for h, own_x1 in sorted(hosts, key=lambda h: abs(h[0].baseline - r.baseline)):
-            if h.size < _BIG * r.size or "/" in h.text:
-                continue
+        # the host whose baseline is nearest (a table's next row holds a P too), among those
+        # big enough and high enough: the others are passed over before the sort is needed
+        able = [(h, own_x1) for h, own_x1 in hosts
+                if h.size >= _BIG * r.size and "/" not in h.text
+                and h.top - 0.6 * h.size < r.baseline < h.bottom + 0.5 * r.size]
+        for h, own_x1 in sorted(able, key=lambda h: abs(h[0].baseline - r.baseline)):
             starts_here = -0.5 < r.x0 - own_x1 < 0.25 * h.size
             goes_on = any(abs(s.baseline - r.baseline) < 0.2 * r.size
                           and -0.35 * r.size < r.x0 - s.x1 < 0.35 * r.size
                           or s.size >= _BIG * r.size and -0.5 < r.x0 - s.x1 < 0.25 * s.size
                           for s in h.scripts)
-            if (starts_here or goes_on) and h.top - 0.6 * h.size < r.baseline < \
-                    h.bottom + 0.5 * r.size:
+            if starts_here or goes_on:
                 host = h
                 break
         if host is None:
