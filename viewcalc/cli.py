@@ -323,20 +323,26 @@ def _run_table_new(args) -> int:
     return run_new(args)
 
 
-_COMMANDS = [_add_solve, _add_verify, _add_wheel, _add_sheets, _add_sheet, _add_form, _add_grade,
-             _add_table]
+#: Each subcommand's name and what declares it, in the order ``viewcalc --help`` lists them.
+_COMMANDS = {"solve": _add_solve, "verify": _add_verify, "wheel": _add_wheel,
+             "sheets": _add_sheets, "sheet": _add_sheet, "form": _add_form, "grade": _add_grade,
+             "table": _add_table}
 
 
-def build_parser() -> argparse.ArgumentParser:
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The command line; with ``command``, only that subcommand (what a run of it parses:
+    the other commands' help texts cost a report's grading 40 ms of imports)."""
     parser = argparse.ArgumentParser(prog="viewcalc", description=i18n.HELP["prog"])
     sub = parser.add_subparsers(dest="command", required=True)
-    for add in _COMMANDS:
-        add(sub)
+    for name, add in _COMMANDS.items():
+        if command in (None, name):
+            add(sub)
     return parser
 
 
 def main(argv: list[str] | None = None) -> int:
-    args = build_parser().parse_args(argv)
+    argv = sys.argv[1:] if argv is None else argv
+    args = build_parser(argv[0] if argv and argv[0] in _COMMANDS else None).parse_args(argv)
     try:
         return args.run(args)
     except BrokenPipeError:  # `viewcalc solve | head`

@@ -15,7 +15,6 @@ import io
 import re
 from dataclasses import dataclass
 from fractions import Fraction
-from importlib import resources
 from pathlib import Path
 
 COLUMNS = ("nr", "naam", "b", "h", "x", "y", "z",
@@ -271,7 +270,9 @@ def parse_table(text: str, source: str = "<tabel>") -> Table:
 
 def bundled_table_path() -> Path:
     """The class table shipped with viewcalc (the assignment's 24 rows)."""
-    return Path(str(resources.files("viewcalc") / "data" / "students.csv"))
+    # beside this module (the package is installed as files, never zipped; importlib.resources
+    # would cost every command 15 ms of imports)
+    return Path(__file__).parent / "data" / "students.csv"
 
 
 def read_table(path: str | Path | None = None) -> Table:

@@ -14,11 +14,20 @@ from __future__ import annotations
 
 import sys
 
-from ..glcontext import ContextError
-from .verdict import CheckResult, Departure, Difference, Verification
-
 __all__ = ["verify_students", "probes_of", "verdicts", "Verification", "CheckResult",
            "Departure", "Difference", "ContextError"]
+
+
+def __getattr__(name: str):
+    """The types load on first use, not with the package: the command line imports
+    :mod:`.texts` for its help (every command, ``grade`` too, builds the whole parser)."""
+    if name == "ContextError":
+        from ..glcontext import ContextError
+        return ContextError
+    if name in ("CheckResult", "Departure", "Difference", "Verification"):
+        from . import verdict
+        return getattr(verdict, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 
 def probes_of(students) -> list:
