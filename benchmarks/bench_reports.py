@@ -54,18 +54,21 @@ def cpu_seconds() -> float:
     return time.process_time() + children.ru_utime + children.ru_stime
 
 
-def grade_end_to_end(paths, repeats: int) -> list[tuple[str, float, str]]:
-    """(file, wall seconds, outcome) of ``viewcalc grade FILE --no-pdf --format json``, each in
-    a fresh process (imports included, as a teacher runs it)."""
+def grade_end_to_end(paths, repeats: int) -> list[tuple[str, float, float, str]]:
+    """(file, wall seconds, CPU seconds, outcome) of ``viewcalc grade FILE --no-pdf --format
+    json``, each in a fresh process (imports included, as a teacher runs it); the least of
+    ``repeats`` runs each, CPU with the process's PDF worker."""
     out = []
     for path in paths:
-        times, outcome = [], ""
+        times, cpus, outcome = [], [], ""
         for _ in range(repeats):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), resource.getrusage(resource.RUSAGE_CHILDREN)
             done = subprocess.run([sys.executable, "-m", "viewcalc", "grade", str(path),
                                    "--no-pdf", "--format", "json"], capture_output=True,
                                   text=True, timeout=120)
             times.append(time.perf_counter() - t0)
+            c1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+            cpus.append(c1.ru_utime + c1.ru_stime - c0.ru_utime - c0.ru_stime)
             if done.returncode == 0:
                 try:
                     graded = json.loads(done.stdout)
@@ -75,7 +78,7 @@ def grade_end_to_end(paths, repeats: int) -> list[tuple[str, float, str]]:
                     outcome = "ok (no JSON score)"
             else:
                 outcome = f"exit {done.returncode}: {done.stderr.strip().splitlines()[-1:]}"
-        out.append((path.name, min(times), outcome))
+        out.append((path.name, min(times), min(cpus), outcome))
     return out
 
 
@@ -194,10 +197,10 @@ def main(argv=None) -> int:
         sample = [d.path for d in docs if d.kind == "typed"][::8]
         print(f"\nviewcalc grade X.pdf --no-pdf --format json (a fresh process, best of "
               f"{args.grade_repeats}; target < {TYPED_SECONDS:g} s):")
-        for name, seconds, outcome in grade_end_to_end(sample, args.grade_repeats):
+        for name, seconds, cpu, outcome in grade_end_to_end(sample, args.grade_repeats):
             met = seconds < TYPED_SECONDS and not outcome.startswith("exit")
             ok &= met
-            print(f"  {name:32} {seconds:6.2f} s  {outcome}")
+            print(f"  {name:32} {seconds:6.2f} s  {cpu:5.2f} CPU-s  {outcome}")
     if args.only is None or "pile" in args.only:
         ok &= pile(args.corpus)
     if failures:
