@@ -2,9 +2,11 @@
 import io
 import time
 import zipfile
+from pathlib import Path
 
 import pypdf
 import pytest
+from hypothesis import given, settings, strategies as st
 
 from reading_support import bmatrix, typeset
 from viewcalc.cli import main
@@ -111,3 +113,122 @@ def test_a_parse_that_eats_memory_is_stopped(monkeypatch, good):
     monkeypatch.setattr(pdf_layer, "_parse", lambda path: bytearray(4 * 2 ** 30))
     with pytest.raises(PdfError, match="geheugen"):
         read_pdf(good)
+
+
+# ---------------------------------------------------------------- words from characters, indexed
+def _runs_trying_every_line(chars, spaces):
+    """:func:`pdf_layer._runs`'s rule without its index of lines by baseline: every character
+    tried against every line made so far, the first that takes it wins."""
+    chars = sorted(chars, key=lambda c: (c["x0"], c["top"]))
+    lines = []
+    for c in chars:
+        size = float(c["size"]) or (c["bottom"] - c["top"])
+        base = c["baseline"]
+        if c["text"] == "√":
+            nxt = next((d for d in chars if -0.5 <= d["x0"] - c["x1"] < 1.0 and d["text"] != "√"
+                        and abs(float(d["size"]) - size) < 0.3
+                        and abs(d["top"] - c["top"]) < 1.5 * size), None)
+            base = nxt["baseline"] if nxt else base
+        for line in lines:
+            last = line[-1]
+            gap = (0.35 if c["text"] == "√" else pdf_layer._GAP) * size
+            if abs(last["_size"] - size) < 0.3 and abs(last["_base"] - base) < 0.2 * size \
+                    and -0.35 * size < c["x0"] - last["x1"] < gap \
+                    and not any(last["x1"] - 0.2 <= s["x0"] and s["x1"] <= c["x0"] + 0.2 and
+                                s["top"] < c["bottom"] and s["bottom"] > c["top"]
+                                for s in spaces):
+                line.append(dict(c, _size=size, _base=base))
+                break
+        else:
+            lines.append([dict(c, _size=size, _base=base)])
+    return [pdf_layer._Run("".join(c["text"] for c in line), min(c["x0"] for c in line),
+                           min(c["top"] for c in line), max(c["x1"] for c in line),
+                           max(c["bottom"] for c in line), line[0]["_size"], line[0]["_base"], [])
+            for line in lines]
+
+
+def _attach_trying_every_host(runs):
+    """:func:`pdf_layer._attach_scripts`'s rule: every host sorted by baseline, then tested."""
+    big = pdf_layer._BIG
+    runs = sorted(runs, key=lambda r: (r.x0, r.top))
+    hosts = []
+    for r in runs:
+        host = None
+        for h, own_x1 in sorted(hosts, key=lambda h: abs(h[0].baseline - r.baseline)):
+            if h.size < big * r.size or "/" in h.text:
+                continue
+            starts_here = -0.5 < r.x0 - own_x1 < 0.25 * h.size
+            goes_on = any(abs(s.baseline - r.baseline) < 0.2 * r.size
+                          and -0.35 * r.size < r.x0 - s.x1 < 0.35 * r.size
+                          or s.size >= big * r.size and -0.5 < r.x0 - s.x1 < 0.25 * s.size
+                          for s in h.scripts)
+            if (starts_here or goes_on) and h.top - 0.6 * h.size < r.baseline < \
+                    h.bottom + 0.5 * r.size:
+                host = h
+                break
+        if host is None:
+            hosts.append((r, r.x1))
+            continue
+        host.scripts.append(r)
+        host.x1, host.top = max(host.x1, r.x1), min(host.top, r.top)
+        host.bottom = max(host.bottom, r.bottom)
+    out = []
+    for h, _ in hosts:
+        if h.scripts:
+            h.text += "".join(s.text for s in sorted(
+                h.scripts, key=lambda s: (s.baseline <= h.baseline, s.x0)))
+        out.append(h)
+    return out
+
+
+@st.composite
+def _page_chars(draw):
+    """Characters crowded on a few baselines a fraction of a point apart, in mixed sizes
+    (scripts, bigger hosts), some touching, some with a space between them."""
+    chars = []
+    for _ in range(draw(st.integers(1, 60))):
+        size = draw(st.sampled_from([5.0, 7.0, 10.0, 10.1, 10.5, 14.0]))
+        base = draw(st.sampled_from([100.0, 100.9, 101.5, 103.0, 107.0])) + \
+            draw(st.integers(-3, 3)) / 4
+        x0 = draw(st.integers(0, 120)) / 2
+        text = draw(st.sampled_from(["M", "P", "1", "V", "C", ",", "√", "5", " "]))
+        chars.append({"text": text, "x0": x0, "x1": x0 + 0.5 * size, "top": base - 0.75 * size,
+                      "bottom": base + 0.25 * size, "size": size, "baseline": base,
+                      "fontname": "F"})
+    return chars
+
+
+@settings(max_examples=300, deadline=None)
+@given(_page_chars())
+def test_words_are_those_of_trying_every_line_and_host(chars):
+    """The index of lines by baseline and the hosts passed over before sorting (speed, 2.4x)
+    change no word: the same as trying every line and every host, on crowded random pages."""
+    fast = pdf_layer.words_from_chars(chars, 0)
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(pdf_layer, "_runs", _runs_trying_every_line)
+        mp.setattr(pdf_layer, "_attach_scripts", _attach_trying_every_host)
+        slow = pdf_layer.words_from_chars(chars, 0)
+    assert fast == slow
+
+
+def test_grading_a_typed_report_loads_no_sympy_no_ocr_no_latex(loaded_after):
+    """``grade X.pdf --format json`` grades in floats from the table's Fractions: sympy (0.4 s
+    of a fresh process), the OCR's imports and LaTeX stay unloaded; and with sympy loaded
+    (``pipeline.is_exact`` then looks at sympy's types) the JSON is the same."""
+    report = Path(__file__).parent / "corpus" / "reports" / "02-latex-pmatrix.pdf"
+    code = ("import contextlib, io, json, sys\n"
+            "from viewcalc import cli\n"
+            "def graded():\n"
+            "    out = io.StringIO()\n"
+            "    with contextlib.redirect_stdout(out):\n"
+            f"        assert cli.main(['grade', {str(report)!r}, '--no-pdf', '--format', "
+            "'json']) == 0\n"
+            "    return out.getvalue()\n"
+            "first = graded()\n"
+            "assert json.loads(first)[0]['student']['nr'] == 2\n"
+            "loaded = [m for m in ('sympy', 'PIL', 'viewcalc.reading.ocr', 'viewcalc.latex',"
+            " 'jinja2') if m in sys.modules]\n"
+            "import sympy\n"
+            "assert graded() == first\n"
+            "print(*loaded)\n")
+    assert loaded_after(code, ()) == set()
