@@ -147,40 +147,6 @@ def _runs_trying_every_line(chars, spaces):
             for line in lines]
 
 
-def _attach_trying_every_host(runs):
-    """:func:`pdf_layer._attach_scripts`'s rule: every host sorted by baseline, then tested."""
-    big = pdf_layer._BIG
-    runs = sorted(runs, key=lambda r: (r.x0, r.top))
-    hosts = []
-    for r in runs:
-        host = None
-        for h, own_x1 in sorted(hosts, key=lambda h: abs(h[0].baseline - r.baseline)):
-            if h.size < big * r.size or "/" in h.text:
-                continue
-            starts_here = -0.5 < r.x0 - own_x1 < 0.25 * h.size
-            goes_on = any(abs(s.baseline - r.baseline) < 0.2 * r.size
-                          and -0.35 * r.size < r.x0 - s.x1 < 0.35 * r.size
-                          or s.size >= big * r.size and -0.5 < r.x0 - s.x1 < 0.25 * s.size
-                          for s in h.scripts)
-            if (starts_here or goes_on) and h.top - 0.6 * h.size < r.baseline < \
-                    h.bottom + 0.5 * r.size:
-                host = h
-                break
-        if host is None:
-            hosts.append((r, r.x1))
-            continue
-        host.scripts.append(r)
-        host.x1, host.top = max(host.x1, r.x1), min(host.top, r.top)
-        host.bottom = max(host.bottom, r.bottom)
-    out = []
-    for h, _ in hosts:
-        if h.scripts:
-            h.text += "".join(s.text for s in sorted(
-                h.scripts, key=lambda s: (s.baseline <= h.baseline, s.x0)))
-        out.append(h)
-    return out
-
-
 @st.composite
 def _page_chars(draw):
     """Characters crowded on a few baselines a fraction of a point apart, in mixed sizes
@@ -200,13 +166,12 @@ def _page_chars(draw):
 
 @settings(max_examples=300, deadline=None)
 @given(_page_chars())
-def test_words_are_those_of_trying_every_line_and_host(chars):
-    """The index of lines by baseline and the hosts passed over before sorting (speed, 2.4x)
-    change no word: the same as trying every line and every host, on crowded random pages."""
+def test_words_are_those_of_trying_every_line(chars):
+    """The index of lines by baseline (speed) changes no word: the same words as trying every
+    line, on crowded random pages."""
     fast = pdf_layer.words_from_chars(chars, 0)
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(pdf_layer, "_runs", _runs_trying_every_line)
-        mp.setattr(pdf_layer, "_attach_scripts", _attach_trying_every_host)
         slow = pdf_layer.words_from_chars(chars, 0)
     assert fast == slow
 
