@@ -348,8 +348,8 @@ def main(argv: list[str] | None = None) -> int:
     except BrokenPipeError:  # `viewcalc solve | head`
         return 0
     except Exception as exc:
-        # imported here, not at the top: the table needs sympy, and `sheets` starts its
-        # OpenGL worker before sympy is loaded
+        # imported here, not at the top: a command starts its worker before its own modules
+        # load (`sheets` its OpenGL worker, `grade` a report's parse)
         from .files import OutputError
         from .table import TableError
 

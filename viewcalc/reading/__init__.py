@@ -19,7 +19,7 @@ __all__ = ["read_report", "read_pages", "identify_student"]
 
 def __getattr__(name: str):
     """The layers load on first use, not with the package: ``viewcalc grade`` starts a
-    report's parse (:func:`.pdf_layer.read_ahead`) before sympy and numpy are imported."""
+    report's parse (:func:`.pdf_layer.read_ahead`) before numpy and the grader are imported."""
     if name == "read_report":
         from .document import read_report
         return read_report

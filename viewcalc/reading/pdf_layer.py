@@ -87,7 +87,7 @@ _AHEAD: dict = {}
 
 def read_ahead(paths) -> None:
     """Starts the parse of the first PDF among ``paths`` now, for :func:`read_pdf` to take
-    later: a command calls this before its own imports (sympy, the grader), which the parse
+    later: a command calls this before its own imports (numpy, the grader), which the parse
     then overlaps on a second core.  Only a regular file that is no symbolic link and passes
     the checks of :func:`read_pdf`; anything else is left to it (and its messages)."""
     for name in paths:
