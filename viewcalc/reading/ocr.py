@@ -62,7 +62,7 @@ from PIL import Image, ImageFilter, ImageOps
 from .labels import meaning
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
-from .ocr_labels import flatten, glyph_runs, label_zone
+from .ocr_labels import flatten, glyph_runs, label_zone, run_box
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -495,30 +495,30 @@ def _region_words(found: list[Word], slots, regions, factor: float = 1.0
     words, in the page's pixels; a letter O between a matrix's brackets is a 0."""
     out: list[list[Word]] = [[] for _ in regions]
     for w in found:
-        middle = (w.box.top + w.box.bottom) / 2
-        k = next((k for k, (a, b) in enumerate(slots[:len(regions)]) if a <= middle <= b), None)
+        k = next((k for k, (a, b) in enumerate(slots[:len(regions)])
+                  if a <= _middle([w]) <= b), None)
         if k is None:
             continue
-        x0, top = regions[k][0], regions[k][1]
-
-        def back(v, origin, start):
-            return (v - start) / factor + origin
-        out[k].append(Word(Box(w.box.page, back(w.box.x0, x0, STACK_GAP),
-                               back(w.box.top, top, slots[k][0]),
-                               back(w.box.x1, x0, STACK_GAP),
-                               back(w.box.bottom, top, slots[k][0])),
+        dx, dy = regions[k][0], regions[k][1]
+        left, top = STACK_GAP, slots[k][0]  # the crop's corner on the sheet
+        out[k].append(Word(Box(w.box.page, (w.box.x0 - left) / factor + dx,
+                               (w.box.top - top) / factor + dy, (w.box.x1 - left) / factor + dx,
+                               (w.box.bottom - top) / factor + dy),
                            "0" if w.text in ("O", "o") else w.text, w.confidence, w.source))
     return out
+
+
+def _middle(words: list[Word]) -> float:
+    """The mean of the words' vertical middles."""
+    return sum((w.box.top + w.box.bottom) / 2 for w in words) / len(words)
 
 
 def _rows(words: list[Word]) -> list[list[Word]]:
     """A matrix's words in rows, top to bottom (a word joins the row whose middle is within
     half its height of its own), each row left to right."""
     rows: list[list[Word]] = []
-    for w in sorted(words, key=lambda w: (w.box.top + w.box.bottom) / 2):
-        middle, half = (w.box.top + w.box.bottom) / 2, (w.box.bottom - w.box.top) / 2
-        if rows and abs(middle - sum((o.box.top + o.box.bottom) / 2 for o in rows[-1])
-                        / len(rows[-1])) <= half:
+    for w in sorted(words, key=lambda w: _middle([w])):
+        if rows and abs(_middle([w]) - _middle(rows[-1])) <= (w.box.bottom - w.box.top) / 2:
             rows[-1].append(w)
         else:
             rows.append([w])
@@ -578,12 +578,11 @@ def vote_rows(reads: list[list[Word]]) -> list[Word]:
         for j, row in enumerate(read_rows):
             if j in used[i]:
                 continue
-            middle = sum((w.box.top + w.box.bottom) / 2 for w in row) / len(row)
-            half = max(w.box.bottom - w.box.top for w in row) / 2
+            middle, half = _middle(row), max(w.box.bottom - w.box.top for w in row) / 2
             same_place = {i: j}  # the row in every other read that stands at the same height
             for k in range(i + 1, len(reads)):
-                near = [m for m, r in enumerate(rows[k]) if m not in used[k] and abs(
-                    sum((w.box.top + w.box.bottom) / 2 for w in r) / len(r) - middle) <= half]
+                near = [m for m, r in enumerate(rows[k])
+                        if m not in used[k] and abs(_middle(r) - middle) <= half]
                 if near:
                     same_place[k] = near[0]
             for k, m in same_place.items():
@@ -754,9 +753,12 @@ def _unread(free: np.ndarray, height: int) -> int:
     character ``height`` either way — dust; a minus is flat and wider, a digit taller)."""
     if not free.any():
         return 0
-    return sum(sum(e - s for _, s, e in runs) for runs in glyph_runs(free)
-               if max(max(r[0] for r in runs) - min(r[0] for r in runs) + 1,
-                      max(r[2] for r in runs) - min(r[1] for r in runs)) >= height / 5)
+    total = 0
+    for runs in glyph_runs(free):
+        top, bottom, x0, x1 = run_box(runs)
+        if max(bottom - top, x1 - x0) >= height / 5:
+            total += sum(end - start for _, start, end in runs)
+    return total
 
 
 def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
@@ -795,10 +797,7 @@ def _lost_point(ink: np.ndarray) -> bool:
     the box's height either way) whose middle is in the box's lowest third, between the
     number's first and last digit."""
     height = ink.shape[0]
-    pieces = []
-    for runs in glyph_runs(ink):
-        rows = [r[0] for r in runs]
-        pieces.append((min(rows), max(rows) + 1, min(r[1] for r in runs), max(r[2] for r in runs)))
+    pieces = [run_box(runs) for runs in glyph_runs(ink)]
     tall = [p for p in pieces if p[1] - p[0] > height / 2]  # the digits
     if len(tall) < 2:
         return False
@@ -1002,7 +1001,7 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
     withheld = [Unplaced(r.box, r.item, f"{r.item}: OCR onzeker (OCR unsure): " + ", ".join(
         f"'{w.text}' {w.confidence:.0%}" for w in weak[:3])) for r, weak, _ in doubted
         if r not in kept]
-    if not withheld and len(kept) == len(reading.readings):
+    if not withheld:
         return reading
     kept.sort(key=reading.readings.index)
     return replace(reading, readings=tuple(kept), unplaced=reading.unplaced + tuple(withheld))
@@ -1014,11 +1013,10 @@ def _order_confirms(r: Reading, sure: list[Reading]) -> bool:
     k = ITEMS.index(r.item)
     if not 0 < k < len(ITEMS) - 1:
         return False
-    where = (r.box.page, r.box.top, r.box.x0)
-    before = [o for o in sure if (o.box.page, o.box.top, o.box.x0) < where]
-    after = [o for o in sure if (o.box.page, o.box.top, o.box.x0) > where]
-    if not before or not after:
-        return False
-    previous = max(before, key=lambda o: (o.box.page, o.box.top, o.box.x0))
-    following = min(after, key=lambda o: (o.box.page, o.box.top, o.box.x0))
-    return previous.item == ITEMS[k - 1] and following.item == ITEMS[k + 1]
+
+    def at(o: Reading) -> tuple:
+        return o.box.page, o.box.top, o.box.x0
+    before = [o for o in sure if at(o) < at(r)]
+    after = [o for o in sure if at(o) > at(r)]
+    return bool(before and after) and max(before, key=at).item == ITEMS[k - 1] \
+        and min(after, key=at).item == ITEMS[k + 1]

@@ -87,6 +87,12 @@ def glyph_runs(mask: np.ndarray) -> list[list[tuple[int, int, int]]]:
     return list(pieces.values())
 
 
+def run_box(runs) -> tuple[int, int, int, int]:
+    """A piece's (top, bottom, x0, x1) from its runs (:func:`glyph_runs`), ends exclusive."""
+    rows = [r[0] for r in runs]
+    return min(rows), max(rows) + 1, min(r[1] for r in runs), max(r[2] for r in runs)
+
+
 def _glyphs(grey: np.ndarray, band: tuple[int, int] | None, specks: bool = False
             ) -> tuple[list[_Glyph], np.ndarray]:
     """The glyphs touching the rows ``band`` and the image labelled by glyph (0: none), the
@@ -95,8 +101,7 @@ def _glyphs(grey: np.ndarray, band: tuple[int, int] | None, specks: bool = False
     pieces = glyph_runs(grey < DARK)
     boxes = []
     for runs in pieces:
-        ys = [r[0] for r in runs]
-        box = (min(ys), max(ys) + 1, min(r[1] for r in runs), max(r[2] for r in runs))
+        box = run_box(runs)
         if band is None or box[0] < band[1] and box[1] > band[0]:
             boxes.append((box, runs))
     if not boxes:

@@ -20,7 +20,7 @@ __all__ = ["verify_students", "probes_of", "verdicts", "Verification", "CheckRes
 
 def __getattr__(name: str):
     """The types load on first use, not with the package: the command line imports
-    :mod:`.texts` for its help (every command, ``grade`` too, builds the whole parser)."""
+    :mod:`.texts` for its help (``verify``'s parser, and the whole one for ``--help``)."""
     if name == "ContextError":
         from ..glcontext import ContextError
         return ContextError
