@@ -42,6 +42,18 @@ def worker_env() -> dict:
     return env
 
 
+def end_worker(proc, thread, streams) -> None:
+    """A GL worker process ended: killed if still running, reaped, the thread feeding or
+    reading it joined (if it was started), its pipes and files closed."""
+    if proc.poll() is None:
+        proc.kill()
+    proc.wait()
+    if thread is not None and thread.ident is not None:
+        thread.join()
+    for stream in streams:
+        stream.close()
+
+
 def check_glu() -> str:
     """GLU's version (``1.3``), with any context current; raises :class:`ContextError` when
     libGLU.so.1 is missing or broken: PyOpenGL would then call nothing (``gluLookAt`` leaves

@@ -17,7 +17,7 @@ import sys
 import tempfile
 import threading
 
-from ..glcontext import FAST_GL, ContextError, worker_env
+from ..glcontext import FAST_GL, ContextError, end_worker, worker_env
 from .probe import Probe, Reading, Readings
 
 NO_CONTEXT = 3
@@ -69,13 +69,7 @@ class GLWorker:
 
     def close(self) -> None:
         """Stop the worker (if still running) and release its pipes."""
-        if self._proc.poll() is None:
-            self._proc.kill()
-        self._proc.wait()
-        if self._feed is not None:
-            self._feed.join()
-        for stream in (self._proc.stdin, self._proc.stdout, self._stderr):
-            stream.close()
+        end_worker(self._proc, self._feed, (self._proc.stdin, self._proc.stdout, self._stderr))
 
     def __enter__(self) -> "GLWorker":
         return self

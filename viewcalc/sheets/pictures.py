@@ -14,7 +14,7 @@ import sys
 import tempfile
 import threading
 
-from ..glcontext import FAST_GL, ContextError, worker_env
+from ..glcontext import FAST_GL, ContextError, end_worker, worker_env
 from ..referee.probe import Readings
 
 NO_CONTEXT = 3
@@ -97,13 +97,8 @@ class PictureWorker:
         """Stop the worker (if still running) and release its pipes."""
         if self._killed:
             return
-        if self._proc.poll() is None:
-            self._proc.kill()
-        self._proc.wait()
-        if self._reader.ident is not None:  # started by send
-            self._reader.join()
-        for stream in (self._proc.stdin, self._proc.stdout, self._stderr):
-            stream.close()
+        end_worker(self._proc, self._reader,  # the reader: started by send
+                   (self._proc.stdin, self._proc.stdout, self._stderr))
 
     def __enter__(self) -> "PictureWorker":
         return self
