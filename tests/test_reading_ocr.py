@@ -284,6 +284,13 @@ def _voted(reads):
     ([[], ["0", "1"], []], []),
     # a bracket's trace is no entry
     ([["\u00b0", "1"], ["1"], ["~", "1"]], [["1"]]),
+    # nor is a speck read as a decimal mark between two entries, or a separator alone
+    ([["0", ".", "0"], ["0", "0"], ["0", ",", "0", ":"]], [["0", "0"]]),
+    # reads agree whatever the brackets and separators round the number, and the entry is
+    # written as most reads wrote it (a speck read as parentheses is outvoted)
+    ([["(0)", "1.,"], ["0", "1."], ["0", "1.],"]], [["0", "1.,"]]),
+    # but a changed digit inside them is no agreement
+    ([["(6)"], ["0"], ["(6)"]], [["(6)"]]),
 ])
 def test_matrix_rows_are_voted_entry_by_entry(reads, expected):
     assert _voted([_row(r, 100) for r in reads]) == expected
@@ -313,6 +320,42 @@ def test_rows_are_voted_each_at_its_own_height():
              _row(["1", "0"], 101) + _row(["0", "1"], 141),
              _row(["1", "0"], 99) + _row(["0", "1"], 139)]
     assert _voted(reads) == [["1", "0"], ["0", "1"]]
+
+
+@pytest.mark.parametrize("text, read", [
+    ("O", "0"), ("o", "0"), ("o.,", "0.,"), ("[O.", "[0."), ("O.]])", "0.]])"), ("o,", "0,"),
+    ("Oa", "Oa"), ("O1", "O1"), ("OO", "OO"), ("0.", "0."), ("Octave", "Octave"),
+])
+def test_a_letter_o_in_a_matrix_is_a_zero_only_where_it_stands_for_one(text, read):
+    assert ocr._zero_for_o([Word(Box(0, 0, 0, 9, 9), text, 0.9, "ocr")])[0].text == read
+
+
+def test_specks_alone_are_painted_out_and_decimal_points_kept():
+    dpi = 300
+    page = np.full((300, 400), 255, np.uint8)
+    page[100:130, 100:116] = 0      # a digit
+    page[126:130, 121:125] = 0      # its decimal point, 5 px away
+    page[100:130, 130:146] = 0      # the next digit
+    page[40:44, 300:304] = 0        # a speck alone on the paper
+    page[126:130, 200:204] = 0      # a speck between two entries, 54 px from the digits
+    page[250:254, 100:104] = 0      # two dots close together: a colon, kept
+    page[262:266, 100:104] = 0
+    out = np.asarray(ocr.despeckle(Image.fromarray(page), dpi))
+    assert (out[126:130, 121:125] == 0).all() and (out[100:130, 100:116] == 0).all()
+    assert (out[40:44, 300:304] == 255).all() and (out[126:130, 200:204] == 255).all()
+    assert (out[250:266, 100:104] == page[250:266, 100:104]).all()
+    page[40:44, 300:304] = 255      # a page without specks is left as it is
+    page[126:130, 200:204] = 255
+    assert np.array_equal(np.asarray(ocr.despeckle(Image.fromarray(page), dpi)), page)
+
+
+@pytest.mark.parametrize("r", [1, 2, 5])
+def test_box_sums_count_the_square_round_each_pixel(r):
+    mask = np.random.default_rng(r).random((40, 30)) < 0.3
+    padded = np.pad(mask, r)
+    expected = np.array([[padded[y:y + 2 * r + 1, x:x + 2 * r + 1].sum() for x in range(30)]
+                         for y in range(40)])
+    assert np.array_equal(ocr._box_sums(mask, r), expected)
 
 
 @pytest.mark.parametrize("dot, doubted", [

@@ -85,6 +85,10 @@ UPRIGHT_SURE = 0.85
 MARGIN_BAND = 0.16  # as pile.NUMBER_BAND: where page numbers are printed
 #: A stroke of ink taller than this (inches) is a bracket or a bar: taller than any letter.
 BRACKET_MIN_INCH = 0.2
+#: A spot of ink no larger than this (inches: a decimal point's size at 12 pt) with no other ink
+#: within :data:`SPECK_CLEAR_INCH` of it is a speck (:func:`despeckle`).
+SPECK_INCH = 0.02
+SPECK_CLEAR_INCH = 0.06
 #: Pixels between the pieces stacked into one image for one tesseract run.
 STACK_GAP = 36
 #: The matrices are read again at these scales of the page's (see :func:`vote_rows`).
@@ -290,6 +294,45 @@ def prepare(img: Image.Image, dpi: float) -> tuple[Image.Image, float, float]:
     return img.rotate(angle, resample=Image.BICUBIC, expand=False, fillcolor=255), dpi, angle
 
 
+def _box_sums(mask: np.ndarray, r: int) -> np.ndarray:
+    """For every pixel, how many pixels of ``mask`` lie in the square of side 2r+1 round it."""
+    def along_rows(a: np.ndarray) -> np.ndarray:  # numpy sums along a row fastest
+        c = np.pad(a, ((0, 0), (r + 1, r))).cumsum(1, dtype=np.int32)
+        return c[:, 2 * r + 1:] - c[:, :-2 * r - 1]
+    return along_rows(np.ascontiguousarray(along_rows(mask).T)).T
+
+
+def despeckle(img: Image.Image, dpi: float) -> Image.Image:
+    """``img`` without the specks of dust and toner that stand alone on the paper.
+
+    A copier leaves dots of a decimal point's size all over a page; between two entries of a
+    matrix tesseract reads one as a decimal mark (``0.0`` for ``0  0``), beside one as a
+    parenthesis or a colon.  A dot whose square of :data:`SPECK_INCH` holds all the ink of
+    the larger square of :data:`SPECK_CLEAR_INCH` round it is painted white.  A decimal
+    point always has a digit nearer than that (in a typewriter font too), the dot of an
+    ``i`` its stem, a colon's dot the other one.
+    """
+    grey = np.asarray(img)
+    ink = grey < PAPER
+    # on cells of k × k pixels (about 150 dpi): a tenth of the work, the same specks
+    k = max(1, round(dpi / 150))
+    h, w = ink.shape[0] // k * k, ink.shape[1] // k * k
+    cells = np.zeros((h // k, w // k), bool)
+    for dy in range(k):
+        for dx in range(k):
+            cells |= ink[dy:h:k, dx:w:k]
+    r = max(1, round(SPECK_INCH * dpi / k / 2))
+    alone = (_box_sums(cells, r) == _box_sums(cells, round(SPECK_CLEAR_INCH * dpi / k))) & cells
+    if not alone.any():
+        return img
+    # the whole speck, not only the cells whose square it fills
+    grown = np.zeros_like(ink)
+    grown[:h, :w] = np.repeat(np.repeat(_box_sums(alone, r) > 0, k, axis=0), k, axis=1)
+    out = grey.copy()
+    out[grown & ink] = 255
+    return Image.fromarray(out)
+
+
 def _save(img: Image.Image, path: Path) -> None:
     """An image for tesseract, as a plain grey map (``.pgm``: a page's PNG took 0.3–0.7 CPU-s
     to compress, the PGM 0.02)."""
@@ -492,7 +535,7 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
 def _region_words(found: list[Word], slots, regions, factor: float = 1.0
                   ) -> list[list[Word]]:
     """Words read on a stacked sheet of matrix crops (each scaled by ``factor``) → each region's
-    words, in the page's pixels; a letter O between a matrix's brackets is a 0."""
+    words, in the page's pixels."""
     out: list[list[Word]] = [[] for _ in regions]
     for w in found:
         k = next((k for k, (a, b) in enumerate(slots[:len(regions)])
@@ -504,8 +547,19 @@ def _region_words(found: list[Word], slots, regions, factor: float = 1.0
         out[k].append(Word(Box(w.box.page, (w.box.x0 - left) / factor + dx,
                                (w.box.top - top) / factor + dy, (w.box.x1 - left) / factor + dx,
                                (w.box.bottom - top) / factor + dy),
-                           "0" if w.text in ("O", "o") else w.text, w.confidence, w.source))
+                           w.text, w.confidence, w.source))
     return out
+
+
+#: A letter O standing for a zero in a matrix: alone, or as a printout writes the zero (``0.,``).
+_LETTER_ZERO = re.compile(r"([\[(]*)[Oo]((?:\.,?|,)?[\]),;]*)")
+
+
+def _zero_for_o(words: list[Word]) -> list[Word]:
+    """A matrix's or a block's words with a letter O read for a zero made the zero: there
+    is no letter in a grid of numbers."""
+    return [replace(w, text=_LETTER_ZERO.sub(r"\g<1>0\g<2>", w.text))
+            if _LETTER_ZERO.fullmatch(w.text) else w for w in words]
 
 
 def _middle(words: list[Word]) -> float:
@@ -525,13 +579,17 @@ def _rows(words: list[Word]) -> list[list[Word]]:
     return [sorted(r, key=lambda w: w.box.x0) for r in rows]
 
 
-#: Marks that stand for no number: a bracket's or a speck's trace read inside a matrix.
-_JUNK = re.compile(r"[\u00b0~\"'`\u2018\u2019\u201c\u201d\u00ab\u00bb^*\u2022\u00b7]+")
+#: Marks that stand for no number: a bracket's or a speck's trace read inside a matrix (a
+#: decimal mark, a printout's separator or a colon alone, between entries, is a speck or says
+#: nothing).
+_JUNK = re.compile(r"[\u00b0~\"'`\u2018\u2019\u201c\u201d\u00ab\u00bb^*\u2022\u00b7.,:;]+")
 
 
 def _same_text(text: str) -> str:
-    """A word as reads are compared: every dash before a digit and every hyphen a minus."""
-    return _DASH_MINUS.sub("\u2212", text).replace("-", "\u2212")
+    """A word as reads are compared: every dash before a digit and every hyphen a minus, without
+    the brackets and separators round it (one read sees ``1.,`` where another sees ``1.``,
+    a speck beside a digit is read as a parenthesis: ``0)``; a changed digit never is)."""
+    return _DASH_MINUS.sub("\u2212", text).replace("-", "\u2212").strip("()[],;")
 
 
 def _columns(row_reads: dict[int, list[Word]]) -> list[dict[int, list[Word]]]:
@@ -566,7 +624,9 @@ def vote_rows(reads: list[list[Word]]) -> list[Word]:
     at a third), so two reads that agree on an entry stand in for a first read that is
     not sure of it.  Words the reads agree on keep the highest confidence any of them
     gave (a word zeroed by a rule — a plus sign, a lost point, a swallowed minus — is
-    zeroed in each).  Reads never outvote a sure first read: when two sure reads agree on
+    zeroed in each), and are written as most of them wrote them (``0`` for ``(0)``, ``0``,
+    ``0``: reads agree on a number whatever the brackets and separators round it, which a
+    speck can add).  Reads never outvote a sure first read: when two sure reads agree on
     other numbers than it (``6`` for ``0``, twice), the entry is doubtful.  An entry no
     two reads agree on is left to the first read and the checks after it: voting never
     makes a number up.  Marks that stand for no number (:data:`_JUNK`) are dropped first.
@@ -588,15 +648,19 @@ def vote_rows(reads: list[list[Word]]) -> list[Word]:
             for k, m in same_place.items():
                 used[k].add(m)
             for column in _columns({k: rows[k][m] for k, m in same_place.items()}):
-                texts = {k: tuple(_same_text(w.text) for w in ws) for k, ws in column.items()}
-                agreed = [k for k in texts if sum(t == texts[k] for t in texts.values()) >= 2]
+                groups: dict[tuple, list[int]] = {}
+                for k, ws in column.items():
+                    groups.setdefault(tuple(_same_text(w.text) for w in ws), []).append(k)
+                agreed = max(groups.values(), key=len)  # of three reads, one pair at most
                 first = column.get(0, [])
-                if not agreed:
+                if len(agreed) < 2:
                     out += first
                     continue
                 peers = [column[k] for k in agreed]
+                raw = [tuple(w.text for w in column[k]) for k in agreed]
+                model = column[agreed[max(range(len(raw)), key=lambda n: (raw.count(raw[n]), -n))]]
                 voted = [replace(w, confidence=max(p[n].confidence for p in peers))
-                         for n, w in enumerate(column[agreed[0]])]
+                         for n, w in enumerate(model)]
                 if 0 in agreed or not _sure(first):
                     out += voted
                 elif _sure(voted):  # sure reads that differ: neither is believed
@@ -650,7 +714,7 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
         _region_words(words, scaled_slots, regions, factor)
         for words, (scaled_slots, factor) in zip(read[1:], sheets)]
     matrix_words = _points([w for k in range(len(regions))
-                            for w in vote_rows([r[k] for r in reads])], scale)
+                            for w in vote_rows([_zero_for_o(r[k]) for r in reads])], scale)
     owner = list(range(len(regions))) + [k for k, f in enumerate(flats) if f]
     label_words: list[list[Word]] = [[] for _ in zones]
     for w in found:
@@ -833,6 +897,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
     ``what`` names the file and page in errors.
     """
     img, dpi, turned = prepare(img, dpi)
+    img = despeckle(img, dpi)
     scale = 72.0 / dpi
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
         def read(image: Image.Image) -> tuple[list[Word], float]:
