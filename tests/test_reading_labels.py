@@ -15,6 +15,8 @@ MATRIX_LABELS = [
     ("MPC,NC =", "PC_NC"), ("MVC→NC", "VC_NC"), ("MNC,DC =", "NC_DC"), ("M nc, dc", "NC_DC"),
     ("viewmatrix M_WC,VC", "WC_VC"), ("translatie T", "T"), (">>> T", "T"), ("In [2]: R", "R"),
     ("perspectiefmatrix M_VC,PC", "VC_PC"), ("schaling S_n", "S_n"),
+    # OCR: the arrow of M_{VC→NC} read as a 3
+    ("MVC3NC=", "VC_NC"), ("MNC3DC=", "NC_DC"),
 ]
 POINT_LABELS = [
     ("P1VC =", "P1", "VC"), ("P1V C", "P1", "VC"), ("P1P Ch", "P1", "PC_h"),
@@ -39,7 +41,9 @@ def test_point_labels(text, point, stage):
 
 
 @pytest.mark.parametrize("text", ["De camera staat in C", "near", "ans", "x", "C", "Tabel",
-                                  "P1 en P2 in VC en NC", "Mxyz"])
+                                  "P1 en P2 in VC en NC", "Mxyz",
+                                  # a 3 is an arrow only between two stages
+                                  "M3NC", "MVC3", "P3NC", "M3"])
 def test_other_words_name_nothing(text):
     m = meaning(text)
     assert m.item is None and not (m.point and m.stage)

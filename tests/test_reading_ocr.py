@@ -144,6 +144,18 @@ def test_glued_matrix_entries_are_split_at_column_gaps():
 def test_a_digit_that_swallowed_a_minus_is_doubtful():
     words, _ = ocr.words_from_hocr(_hocr([("4", 0, 54, 97)], height=31), page=0, scale=1)
     assert words == [Word(Box(0, 0, 100, 54, 131), "4", 0.0, "ocr")]
+    # after an exponent's e a sign may stand as well: "1e−4" read "1e4"
+    words, _ = ocr.words_from_hocr(_hocr([("1", 0, 18, 99), ("e", 20, 38, 99),
+                                          ("4", 40, 94, 97)], height=31), page=0, scale=1)
+    assert [(w.text, w.confidence) for w in words] == [("1e4", 0.0)]
+
+
+def test_a_wide_digit_after_a_letter_is_a_labels_and_keeps_its_confidence():
+    # a label's "P2" (no sign stands between a letter and its digit), "MVC3NC" (the arrow as 3)
+    for text in ("P2", "MVC3NC"):
+        chars = [(t, 30 * k, 30 * k + (54 if t.isdigit() else 24), 97) for k, t in enumerate(text)]
+        words, _ = ocr.words_from_hocr(_hocr(chars, height=31), page=0, scale=1)
+        assert [(w.text, w.confidence) for w in words] == [(text, 0.97)]
 
 
 def test_no_tesseract_is_an_install_hint(tmp_path, monkeypatch):

@@ -71,13 +71,20 @@ _WORDS = {"origin", "oorsprong"}
 OCR_LETTERS_AGAIN = str.maketrans({"e": "c"})
 
 
+#: Digits OCR reads for a subscript's arrow (``M_{VC→NC}`` read ``MVC3NC``: the arrow's head
+#: is a ``3``'s two curves); only between two stages' letters, where no symbol holds a digit.
+OCR_ARROWS = "3"
+_STAGE_PAIR = "|".join(s for s in STAGE_SYMBOLS if len(s) == 2)
+_OCR_ARROW = re.compile(rf"(?<={_STAGE_PAIR})[{OCR_ARROWS}](?={_STAGE_PAIR})")
+
+
 def symbol_key(text: str) -> str:
     """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only; OCR's
-    misread letters (:data:`OCR_LETTERS`) set right."""
+    misread letters (:data:`OCR_LETTERS`) and arrows (:data:`OCR_ARROWS`) set right."""
     text = _fold(text)
     text = re.sub(r"→|->|⟶|\bto\b|\bnaar\b", ",", text)
     key = re.sub(r"[^0-9a-z]", "", text)
-    return key if key in _WORDS else key.translate(_OCR_FOLD)
+    return key if key in _WORDS else _OCR_ARROW.sub("", key.translate(_OCR_FOLD))
 
 
 def _fold(text: str) -> str:

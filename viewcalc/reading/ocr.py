@@ -169,16 +169,20 @@ class _HocrChars(HTMLParser):
 
 def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
     """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height where a minus
-    could stand before it (not after a digit or a decimal mark).
+    could stand before it (not after a digit, a decimal mark or a letter).
 
     Tesseract now and then takes a thin minus sign into the next digit's box
     and reads ``−4`` as ``4`` at 97 % confidence — a misread, the worst outcome.
     A digit is narrower than it is tall in every font; a box this wide holds
     more than the digit, so the number is doubtful.  Inside a number
     (``−0.600``'s last zeros, boxed over each other) the wide box is only
-    tesseract's estimate: no sign stands there.
+    tesseract's estimate: no sign stands there; nor after a letter, in a label,
+    whose digits tesseract boxes wide as well (``P2``'s ``2`` 47 px wide, 33 high;
+    ``MVC3NC``, the arrow read ``3``) — but after an exponent's ``e`` (``1e−4``
+    read ``1e4``) a sign may stand.
     """
-    inside = before is not None and (before.text[-1:].isdigit() or before.text in (".", ","))
+    last = before.text[-1:] if before is not None else ""
+    inside = last.isdigit() or last.isalpha() and last not in "eE" or last in (".", ",")
     if c.text.isdigit() and len(c.text) == 1 and not inside and \
             c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
         return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
