@@ -25,7 +25,7 @@ POINT_LABELS = [
     ("V C", None, "VC"), ("P1 in view coordinates", "P1", "VC"),
     ("genormaliseerde coördinaten van P2", "P2", "NC"), ("P1 normalised", "P1", "NC"),
     ("Viewcoördinaten: P2VC", "P2", "VC"), ("DC", None, "DC"), ("P2", "P2", None),
-    ("Punt 1", "P1", None),
+    ("Punt 1", "P1", None), ("(P1 in PC)", "P1", "PC"), ("PC (homogeen)", None, "PC_h"),
 ]
 
 
@@ -43,7 +43,9 @@ def test_point_labels(text, point, stage):
 @pytest.mark.parametrize("text", ["De camera staat in C", "near", "ans", "x", "C", "Tabel",
                                   "P1 en P2 in VC en NC", "Mxyz",
                                   # a 3 is an arrow only between two stages
-                                  "M3NC", "MVC3", "P3NC", "M3"])
+                                  "M3NC", "MVC3", "P3NC", "M3",
+                                  # a script's trace: PC_h read "PC),"
+                                  "PC),", "P2 PC)", "P1PC):"])
 def test_other_words_name_nothing(text):
     m = meaning(text)
     assert m.item is None and not (m.point and m.stage)

@@ -155,7 +155,16 @@ def _point_number(text: str | None) -> str | None:
     return "1" if text in OCR_ONE else text
 
 
+#: A stage glued to a bracket that closes what never opened (a results table's header
+#: ``PC_h`` read ``PC),``): the trace of a script OCR did not read, so the stage may be
+#: another (``PC`` or ``PC_h``) — such a label names nothing.
+_LOST_SCRIPT = re.compile(r"(?:wc|vc|pc|nc|dc)\)", re.IGNORECASE)
+
+
 def _point_stage(words) -> Meaning:
+    text = " ".join(words)
+    if _LOST_SCRIPT.search(text) and text.count(")") > text.count("("):
+        return Meaning()
     points, stages = [], []
     keys = [symbol_key(w) for w in words]
     for i, key in enumerate(keys):

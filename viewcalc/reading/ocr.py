@@ -487,6 +487,9 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
         zone = label_zone(grey, right, middle, height)
         if zone is None or zone[2] - zone[0] < 0.5 * height:
             continue
+        inside = [w for w in words if _inside(w, _zone_box(zone, words[0].page, scale))]
+        if inside and all(_is_number(w.text) for w in inside):
+            continue  # numbers read there: a table's cell before the tuple, not its label
         if not any(z[0] < zone[2] and zone[0] < z[2] and z[1] < zone[3] and zone[1] < z[3]
                    for z in zones):
             zones.append(zone + (middle,))
@@ -680,13 +683,17 @@ def _replace_in_zones(words: list[Word], zones, label_words, scale: float) -> li
     """``words`` with the page pass's words inside each label zone replaced by the zone's own
     (when it read any)."""
     out = list(words)
-    for (x0, top, x1, bottom, _middle), found in zip(zones, label_words):
-        if not found:
-            continue
-        box = Box(found[0].page, x0 * scale - 1, top * scale - 1, x1 * scale + 1,
-                  bottom * scale + 1)
-        out = [w for w in out if not _inside(w, box)] + found
+    for zone, found in zip(zones, label_words):
+        if found:
+            box = _zone_box(zone, found[0].page, scale)
+            out = [w for w in out if not _inside(w, box)] + found
     return out
+
+
+def _zone_box(zone, page: int, scale: float) -> Box:
+    """A label zone (px) as a box in points, a point wider each way."""
+    x0, top, x1, bottom = zone[:4]
+    return Box(page, x0 * scale - 1, top * scale - 1, x1 * scale + 1, bottom * scale + 1)
 
 
 def _is_number(text: str) -> bool:

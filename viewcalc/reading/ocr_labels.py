@@ -37,6 +37,9 @@ GAP_BEFORE_EQUALS = 1.6
 GAP_IN_SYMBOL = 0.45
 #: A label symbol is at most this × the cap height wide.
 MAX_WIDTH = 10.0
+#: A piece of ink this × the text height tall or taller is no letter of a label: a table's
+#: rules (one piece with the frame round every cell), a box round the text.
+MAX_HEIGHT = 2.0
 
 
 @dataclass
@@ -248,7 +251,8 @@ def label_zone(grey: np.ndarray, right: int, middle: int, text_height: float
 
     ``text_height``: the page's usual word height (px).  Walking left from ``right``: the
     ``=`` itself, a gap of at most :data:`GAP_BEFORE_EQUALS` caps, the symbol with gaps of
-    at most :data:`GAP_IN_SYMBOL` caps, at most :data:`MAX_WIDTH` caps wide.
+    at most :data:`GAP_IN_SYMBOL` caps, at most :data:`MAX_WIDTH` caps wide; no piece of
+    ink :data:`MAX_HEIGHT` text heights tall (a table's rule before a cell is no label).
     """
     cap = 0.75 * text_height
     top = max(0, int(middle - 1.4 * text_height))
@@ -259,6 +263,7 @@ def label_zone(grey: np.ndarray, right: int, middle: int, text_height: float
         return None
     band = (int(middle - 0.4 * text_height) - top, int(middle + 0.4 * text_height) - top)
     glyphs, _ = _glyphs(window, band, specks=True)  # a subscript's comma bridges its gap
+    glyphs = [g for g in glyphs if g.height < MAX_HEIGHT * text_height]
     if not glyphs:
         return None
     # the label's own letters measure its gaps (the page's words are mostly lower case)
