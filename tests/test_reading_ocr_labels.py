@@ -100,6 +100,52 @@ def test_a_label_zone_stops_at_the_sentence_before_it():
     assert ocr_labels.label_zone(np.asarray(img), 800, 60, text_height=50) is None  # no ink
 
 
+def test_a_subscripts_comma_below_the_band_joins_its_two_stages():
+    """``M_{WC, VC} =`` as Word's equations set it: the comma hangs below the label's band and
+    a wide space follows it; the zone holds the whole symbol, but a dot the size of a comma
+    further down (the line below) bridges nothing."""
+    img = Image.new("L", (900, 160), 255)
+    draw = ImageDraw.Draw(img)
+    draw.rectangle((400, 30, 440, 70), fill=0)     # "M" (text height 50, middle row 60)
+    draw.rectangle((444, 60, 480, 84), fill=0)     # "WC", a subscript
+    draw.rectangle((484, 82, 489, 92), fill=0)     # its comma, below the band (60 ± 20)
+    draw.rectangle((504, 60, 540, 84), fill=0)     # "VC", 24 px after the subscript's "C"
+    draw.rectangle((552, 52, 580, 55), fill=0)     # "="
+    draw.rectangle((552, 61, 580, 64), fill=0)
+    zone = ocr_labels.label_zone(np.asarray(img), 581, 60, text_height=50)
+    assert zone is not None and zone[0] == 400 and zone[2] == 581
+    draw.rectangle((484, 82, 489, 92), fill=255)   # the comma lower: a mark of the line below
+    draw.rectangle((484, 104, 489, 114), fill=0)
+    assert ocr_labels.label_zone(np.asarray(img), 581, 60, text_height=50)[0] == 504
+
+
+def test_a_tables_rule_is_no_labels_ink():
+    """A results table: ``VC`` in its cell, the column's rule, then the tuple of the next cell.
+    The zone left of the tuple's ``(`` finds the rule only — a frame, no label: no zone."""
+    img = Image.new("L", (900, 200), 255)
+    draw = ImageDraw.Draw(img)
+    draw.rectangle((100, 80, 140, 110), fill=0)    # "VC", far left in its cell
+    draw.rectangle((560, 0, 562, 199), fill=0)     # the column's rule, over every row
+    draw.rectangle((0, 60, 899, 61), fill=0)       # the rows' rules, joined to it
+    draw.rectangle((0, 130, 899, 131), fill=0)
+    assert ocr_labels.label_zone(np.asarray(img), 580, 95, text_height=30) is None
+    draw.rectangle((540, 82, 552, 108), fill=0)    # a letter in the cell: a zone, the rule not in it
+    zone = ocr_labels.label_zone(np.asarray(img), 580, 95, text_height=30)
+    assert zone is not None and zone[0] == 540 and zone[1] >= 80 and zone[3] <= 110
+
+
+def test_no_label_zone_where_the_page_pass_read_numbers_only():
+    """A results table's row: the cell ``3,1305)`` just left of the next cell's tuple is no
+    label of it (its zone would replace the numbers); a label word read there keeps it."""
+    img = Image.new("L", (900, 200), 255)
+    ImageDraw.Draw(img).rectangle((500, 80, 590, 110), fill=0)   # the cell's ink
+    tuple_start = Word(Box(0, 600, 80, 680, 110), "(2,2361;", 0.99, "ocr")
+    for text, zones in (("3,1305)", 0), ("P2VC=", 1)):
+        words = [Word(Box(0, 500, 80, 590, 110), text, 0.99, "ocr"), tuple_start,
+                 Word(Box(0, 100, 80, 140, 110), "Tabel", 0.99, "ocr")]  # text 30 px high
+        assert len(ocr.label_zones(np.asarray(img), words, [], [], 1.0)) == zones, text
+
+
 def test_a_speck_beside_a_number_is_not_unread_ink():
     """Dust beside ``0.6363`` leaves it sure; a minus sign left of it, unread, does not."""
     img = Image.new("L", (400, 100), 255)

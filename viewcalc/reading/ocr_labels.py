@@ -37,6 +37,9 @@ GAP_BEFORE_EQUALS = 1.6
 GAP_IN_SYMBOL = 0.45
 #: A label symbol is at most this × the cap height wide.
 MAX_WIDTH = 10.0
+#: A subscript's comma: a piece of ink under this × the text height either way, hanging at
+#: most :data:`COMMA_DROP` × the text height below the label's band.
+COMMA, COMMA_DROP = 0.3, 0.4
 #: A piece of ink this × the text height tall or taller is no letter of a label: a table's
 #: rules (one piece with the frame round every cell), a box round the text.
 MAX_HEIGHT = 2.0
@@ -262,8 +265,11 @@ def label_zone(grey: np.ndarray, right: int, middle: int, text_height: float
     if window.size == 0:
         return None
     band = (int(middle - 0.4 * text_height) - top, int(middle + 0.4 * text_height) - top)
-    glyphs, _ = _glyphs(window, band, specks=True)  # a subscript's comma bridges its gap
-    glyphs = [g for g in glyphs if g.height < MAX_HEIGHT * text_height]
+    # a subscript's comma bridges its gap (M_{PC, NC}), hanging below the band as it may
+    low = (band[0], band[1] + int(COMMA_DROP * text_height))
+    glyphs = [g for g in _glyphs(window, low, specks=True)[0]
+              if g.height < MAX_HEIGHT * text_height and
+              (g.top < band[1] or max(g.height, g.x1 - g.x0) < COMMA * text_height)]
     if not glyphs:
         return None
     # the label's own letters measure its gaps (the page's words are mostly lower case)
