@@ -114,6 +114,8 @@ def test_a_subscripts_comma_below_the_band_joins_its_two_stages():
     draw.rectangle((552, 61, 580, 64), fill=0)
     zone = ocr_labels.label_zone(np.asarray(img), 581, 60, text_height=50)
     assert zone is not None and zone[0] == 400 and zone[2] == 581
+    draw.rectangle((584, 82, 588, 90), fill=0)     # a dot as low after the "=": no label's
+    assert ocr_labels.label_zone(np.asarray(img), 592, 60, text_height=50)[2] == 581
     draw.rectangle((484, 82, 489, 92), fill=255)   # the comma lower: a mark of the line below
     draw.rectangle((484, 104, 489, 114), fill=0)
     assert ocr_labels.label_zone(np.asarray(img), 581, 60, text_height=50)[0] == 504

@@ -38,7 +38,7 @@ GAP_IN_SYMBOL = 0.45
 #: A label symbol is at most this × the cap height wide.
 MAX_WIDTH = 10.0
 #: A subscript's comma: a piece of ink under this × the text height either way, hanging at
-#: most :data:`COMMA_DROP` × the text height below the label's band.
+#: most :data:`COMMA_DROP` × the text height below the label's band, between its letters.
 COMMA, COMMA_DROP = 0.3, 0.4
 #: A piece of ink this × the text height tall or taller is no letter of a label: a table's
 #: rules (one piece with the frame round every cell), a box round the text.
@@ -267,11 +267,12 @@ def label_zone(grey: np.ndarray, right: int, middle: int, text_height: float
     band = (int(middle - 0.4 * text_height) - top, int(middle + 0.4 * text_height) - top)
     # a subscript's comma bridges its gap (M_{PC, NC}), hanging below the band as it may
     low = (band[0], band[1] + int(COMMA_DROP * text_height))
-    glyphs = [g for g in _glyphs(window, low, specks=True)[0]
-              if g.height < MAX_HEIGHT * text_height and
-              (g.top < band[1] or max(g.height, g.x1 - g.x0) < COMMA * text_height)]
+    found = [g for g in _glyphs(window, low, specks=True)[0] if g.height < MAX_HEIGHT * text_height]
+    glyphs = [g for g in found if g.top < band[1]]
     if not glyphs:
         return None
+    glyphs += [g for g in found if g.top >= band[1] and max(g.height, g.x1 - g.x0) <
+               COMMA * text_height and min(o.x0 for o in glyphs) < g.x0 < max(o.x1 for o in glyphs)]
     # the label's own letters measure its gaps (the page's words are mostly lower case)
     cap = min(max(max(g.height for g in glyphs), 0.5 * text_height), 1.5 * text_height)
     columns = np.zeros(window.shape[1], bool)
