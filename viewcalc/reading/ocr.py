@@ -173,16 +173,20 @@ class _HocrChars(HTMLParser):
 
 def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
     """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height where a minus
-    could stand before it (not after a digit or a decimal mark).
+    could stand before it (not after a digit, a decimal mark or a letter).
 
     Tesseract now and then takes a thin minus sign into the next digit's box
     and reads ``−4`` as ``4`` at 97 % confidence — a misread, the worst outcome.
     A digit is narrower than it is tall in every font; a box this wide holds
     more than the digit, so the number is doubtful.  Inside a number
     (``−0.600``'s last zeros, boxed over each other) the wide box is only
-    tesseract's estimate: no sign stands there.
+    tesseract's estimate: no sign stands there; nor after a letter, in a label,
+    whose digits tesseract boxes wide as well (``P2``'s ``2`` 47 px wide, 33 high;
+    ``MVC3NC``, the arrow read ``3``) — but after an exponent's ``e`` (``1e−4``
+    read ``1e4``) a sign may stand.
     """
-    inside = before is not None and (before.text[-1:].isdigit() or before.text in (".", ","))
+    last = before.text[-1:] if before is not None else ""
+    inside = last.isdigit() or last.isalpha() and last not in "eE" or last in (".", ",")
     if c.text.isdigit() and len(c.text) == 1 and not inside and \
             c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
         return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
@@ -526,6 +530,9 @@ def label_zones(grey: np.ndarray, words: list[Word], brackets, regions, scale: f
         zone = label_zone(grey, right, middle, height)
         if zone is None or zone[2] - zone[0] < 0.5 * height:
             continue
+        inside = [w for w in words if _inside(w, _zone_box(zone, words[0].page, scale))]
+        if inside and all(_is_number(w.text) for w in inside):
+            continue  # numbers read there: a table's cell before the tuple, not its label
         if not any(z[0] < zone[2] and zone[0] < z[2] and z[1] < zone[3] and zone[1] < z[3]
                    for z in zones):
             zones.append(zone + (middle,))
@@ -740,13 +747,17 @@ def _replace_in_zones(words: list[Word], zones, label_words, scale: float) -> li
     """``words`` with the page pass's words inside each label zone replaced by the zone's own
     (when it read any)."""
     out = list(words)
-    for (x0, top, x1, bottom, _middle), found in zip(zones, label_words):
-        if not found:
-            continue
-        box = Box(found[0].page, x0 * scale - 1, top * scale - 1, x1 * scale + 1,
-                  bottom * scale + 1)
-        out = [w for w in out if not _inside(w, box)] + found
+    for zone, found in zip(zones, label_words):
+        if found:
+            box = _zone_box(zone, found[0].page, scale)
+            out = [w for w in out if not _inside(w, box)] + found
     return out
+
+
+def _zone_box(zone, page: int, scale: float) -> Box:
+    """A label zone (px) as a box in points, a point wider each way."""
+    x0, top, x1, bottom = zone[:4]
+    return Box(page, x0 * scale - 1, top * scale - 1, x1 * scale + 1, bottom * scale + 1)
 
 
 def _is_number(text: str) -> bool:
