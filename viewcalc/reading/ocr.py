@@ -569,6 +569,35 @@ def _zero_for_o(words: list[Word]) -> list[Word]:
             if _LETTER_ZERO.fullmatch(w.text) else w for w in words]
 
 
+def _between_numbers(words: list[Word], mark, both: bool) -> list[tuple[Word, bool]]:
+    """Each word with whether it matches ``mark`` and stands beside a number on its line
+    (between two, when ``both``)."""
+    out = []
+    for line in _rows(words):
+        for i, w in enumerate(line):
+            beside = [_is_number(n.text) for n in (line[i - 1] if i else None,
+                                                   line[i + 1] if i + 1 < len(line) else None)
+                      if n is not None]
+            out.append((w, bool(mark.fullmatch(w.text)) and
+                        (len(beside) == 2 and all(beside) if both else any(beside))))
+    return out
+
+
+def zeros_in_grids(words: list[Word]) -> list[Word]:
+    """A page's words with a letter O beside a number made the zero (:func:`_zero_for_o`):
+    Octave's and numpy's printouts have no brackets to find them by."""
+    return [_zero_for_o([w])[0] if hit else w for w, hit in _between_numbers(words, _LETTER_ZERO,
+                                                                             both=False)]
+
+
+def marks_between_numbers(words: list[Word]) -> list[Word]:
+    """A page's words without the marks that stand alone between two numbers on a line
+    (:data:`_JUNK`: numpy's ``0. ,`` read with its comma apart, a speck): the layout would
+    end a matrix's row at them.  Done last, when the rules that look for ink no word
+    accounts for have seen them."""
+    return [w for w, hit in _between_numbers(words, _JUNK, both=True) if not hit]
+
+
 def _middle(words: list[Word]) -> float:
     """The mean of the words' vertical middles."""
     return sum((w.box.top + w.box.bottom) / 2 for w in words) / len(words)
@@ -589,7 +618,7 @@ def _rows(words: list[Word]) -> list[list[Word]]:
 #: Marks that stand for no number: a bracket's or a speck's trace read inside a matrix (a
 #: decimal mark, a printout's separator or a colon alone, between entries, is a speck or says
 #: nothing).
-_JUNK = re.compile(r"[\u00b0~\"'`\u2018\u2019\u201c\u201d\u00ab\u00bb^*\u2022\u00b7.,:;]+")
+_JUNK = re.compile(r"[\u00b0~\"'`\u2018-\u201e\u00ab\u00bb^*\u2022\u00b7.,:;]+")
 
 
 def _same_text(text: str) -> str:
@@ -936,8 +965,8 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words_180, sure_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
-        words = doubt_lost_point(doubt_unread_ink(words, img, scale), img, scale)
-        words = second_opinion(img, words, Path(work), scale, what)
+        words = doubt_lost_point(doubt_unread_ink(zeros_in_grids(words), img, scale), img, scale)
+        words = marks_between_numbers(second_opinion(img, words, Path(work), scale, what))
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
 
