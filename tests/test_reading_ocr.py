@@ -342,6 +342,41 @@ def test_a_letter_o_in_a_matrix_is_a_zero_only_where_it_stands_for_one(text, rea
     assert ocr._zero_for_o([Word(Box(0, 0, 0, 9, 9), text, 0.9, "ocr")])[0].text == read
 
 
+def _line(texts, y=100):
+    """OCR words of one printed line, left to right; a mark (``,``) is small and low."""
+    words, x = [], 0
+    for t in texts:
+        low = ocr._JUNK.fullmatch(t) is not None
+        words.append(Word(Box(0, x, y + (6 if low else 0), x + (4 if low else 20), y + 10),
+                          t, 0.95, "ocr"))
+        x += 30
+    return words
+
+
+@pytest.mark.parametrize("texts, read", [
+    # numpy's printout as OCR reads it: brackets as letters, a zero as O, commas apart
+    (["L", "O.", ",", "1.", "J"], ["[", "0.", ",", "1.", "]"]),
+    (["[L", "0.", "O", "-5.]"], ["[[", "0.", "0", "-5.]"]),
+    # no number beside them: words, not a matrix's marks
+    (["Octave", "O", "Lars", "J"], ["Octave", "O", "Lars", "J"]),
+    # a bracket only at the row's ends, never inside it
+    (["1.", "L", "2."], ["1.", "L", "2."]),
+])
+def test_a_row_of_numbers_gets_its_zeros_and_brackets(texts, read):
+    assert [w.text for w in sorted(ocr.grid_marks(_line(texts)), key=lambda w: w.box.x0)] == read
+
+
+@pytest.mark.parametrize("texts, kept", [
+    (["0.", ",", "1.", "\u201a", "0."], ["0.", "1.", "0."]),   # numpy's commas, read apart
+    (["0", ".", "0"], ["0", "0"]),                             # a speck between two entries
+    (["P1", ":", "(1,"], ["P1", ":", "(1,"]),                  # beside a word: kept
+    (["1.5", ","], ["1.5", ","]),                              # at the line's end: kept
+])
+def test_marks_alone_between_two_numbers_are_dropped(texts, kept):
+    out = ocr.marks_between_numbers(_line(texts))
+    assert [w.text for w in sorted(out, key=lambda w: w.box.x0)] == kept
+
+
 def test_specks_alone_are_painted_out_and_decimal_points_kept():
     dpi = 300
     page = np.full((300, 400), 255, np.uint8)

@@ -569,25 +569,48 @@ def _zero_for_o(words: list[Word]) -> list[Word]:
             if _LETTER_ZERO.fullmatch(w.text) else w for w in words]
 
 
-def _between_numbers(words: list[Word], mark, both: bool) -> list[tuple[Word, bool]]:
-    """Each word with whether it matches ``mark`` and stands beside a number on its line
-    (between two, when ``both``)."""
+def _number_neighbours(words: list[Word]) -> list[tuple[Word, bool, bool]]:
+    """Each word with whether a number stands next to it on its line, left and right, past
+    the marks alone (:data:`_JUNK`; a mark, a comma lower than the digits, counts on the
+    line its middle is in)."""
+    marks = [w for w in words if _JUNK.fullmatch(w.text)]
+    out, placed = [], set()
+    for line in _rows([w for w in words if not _JUNK.fullmatch(w.text)]):
+        top, bottom = min(w.box.top for w in line), max(w.box.bottom for w in line)
+        mine = [k for k, m in enumerate(marks) if k not in placed and top <= _middle([m]) <= bottom]
+        placed.update(mine)
+        for w in line + [marks[k] for k in mine]:
+            left = [n for n in line if _middle_x(n) < _middle_x(w)]
+            right = [n for n in line if _middle_x(n) > _middle_x(w)]
+            out.append((w, bool(left) and _is_number(max(left, key=_middle_x).text),
+                        bool(right) and _is_number(min(right, key=_middle_x).text)))
+    return out + [(m, False, False) for k, m in enumerate(marks) if k not in placed]
+
+
+def _middle_x(w: Word) -> float:
+    return (w.box.x0 + w.box.x1) / 2
+
+
+#: What OCR reads for a printout's square brackets at the ends of a row of numbers.
+_OPENING_LIKE = re.compile(r"[\[L]+")
+_CLOSING_LIKE = re.compile(r"[\]J}]+")
+
+
+def grid_marks(words: list[Word]) -> list[Word]:
+    """A page's words as a row of numbers means them: a letter O beside a number is the zero
+    (:func:`_zero_for_o`), ``L`` or ``[L`` before a row's first number its bracket ``[``,
+    ``J`` or ``}`` after its last ``]`` (Octave's and numpy's printouts have no tall
+    brackets to find them by); no digit is made up but the zero."""
+    words = [_zero_for_o([w])[0] if (left or right) and _LETTER_ZERO.fullmatch(w.text) else w
+             for w, left, right in _number_neighbours(words)]
     out = []
-    for line in _rows(words):
-        for i, w in enumerate(line):
-            beside = [_is_number(n.text) for n in (line[i - 1] if i else None,
-                                                   line[i + 1] if i + 1 < len(line) else None)
-                      if n is not None]
-            out.append((w, bool(mark.fullmatch(w.text)) and
-                        (len(beside) == 2 and all(beside) if both else any(beside))))
+    for w, left, right in _number_neighbours(words):  # the zeros are numbers now
+        if right and not left and _OPENING_LIKE.fullmatch(w.text):
+            w = replace(w, text="[" * len(w.text))
+        elif left and not right and _CLOSING_LIKE.fullmatch(w.text):
+            w = replace(w, text="]" * len(w.text))
+        out.append(w)
     return out
-
-
-def zeros_in_grids(words: list[Word]) -> list[Word]:
-    """A page's words with a letter O beside a number made the zero (:func:`_zero_for_o`):
-    Octave's and numpy's printouts have no brackets to find them by."""
-    return [_zero_for_o([w])[0] if hit else w for w, hit in _between_numbers(words, _LETTER_ZERO,
-                                                                             both=False)]
 
 
 def marks_between_numbers(words: list[Word]) -> list[Word]:
@@ -595,7 +618,8 @@ def marks_between_numbers(words: list[Word]) -> list[Word]:
     (:data:`_JUNK`: numpy's ``0. ,`` read with its comma apart, a speck): the layout would
     end a matrix's row at them.  Done last, when the rules that look for ink no word
     accounts for have seen them."""
-    return [w for w, hit in _between_numbers(words, _JUNK, both=True) if not hit]
+    return [w for w, left, right in _number_neighbours(words)
+            if not (left and right and _JUNK.fullmatch(w.text))]
 
 
 def _middle(words: list[Word]) -> float:
@@ -965,7 +989,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words_180, sure_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
-        words = doubt_lost_point(doubt_unread_ink(zeros_in_grids(words), img, scale), img, scale)
+        words = doubt_lost_point(doubt_unread_ink(grid_marks(words), img, scale), img, scale)
         words = marks_between_numbers(second_opinion(img, words, Path(work), scale, what))
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
