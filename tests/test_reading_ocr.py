@@ -405,19 +405,22 @@ def test_box_sums_count_the_square_round_each_pixel(r):
     assert np.array_equal(ocr._box_sums(mask, r), expected)
 
 
-@pytest.mark.parametrize("dot, doubted", [
-    ((34, 36, 20, 24), True),    # on the baseline between the digits: the point OCR lost
-    (None, False),               # no dot: 15 is fifteen
-    ((18, 20, 20, 24), False),   # at mid height: no decimal point
-    ((34, 36, 2, 6), False),     # left of the first digit: a speck, not inside the number
+@pytest.mark.parametrize("text, dot, read, confidence", [
+    ("\u221215", (34, 36, 20, 24), "\u22121.5", 0.97),   # on the baseline between the digits
+    ("15", None, "15", 0.97),                             # no dot: 15 is fifteen
+    ("15", (18, 20, 20, 24), "15", 0.97),                 # at mid height: no decimal point
+    ("15", (34, 36, 2, 6), "15", 0.97),                   # left of the first digit: a speck
+    ("05,", (34, 36, 20, 24), "0.5,", 0.97),              # 05 for 0.5, its comma after it
+    ("05", None, "05", 0.0),                              # no one prints 05: doubtful still
+    ("155", (34, 36, 20, 24), "155", 0.0),                # digits and glyphs differ: doubtful
 ])
-def test_a_point_in_the_ink_of_a_number_read_without_one_makes_it_doubtful(dot, doubted):
+def test_a_point_tesseract_lost_is_put_back_where_the_ink_has_it(text, dot, read, confidence):
     ink = np.full((40, 60), 255, np.uint8)
     ink[4:36, 8:14] = 0          # the two digits, as tall as the box
     ink[4:36, 30:36] = 0
     if dot:
         top, bottom, x0, x1 = dot
         ink[top:bottom, x0:x1] = 0
-    word = Word(Box(0, 0, 4, 50, 36), "\u221215", 0.97, "ocr")
-    checked = ocr.doubt_lost_point([word], Image.fromarray(ink), 1.0)[0]
-    assert checked.confidence == (0.0 if doubted else 0.97)
+    word = Word(Box(0, 0, 4, 50, 36), text, 0.97, "ocr")
+    checked = ocr.lost_points([word], Image.fromarray(ink), 1.0)[0]
+    assert (checked.text, checked.confidence) == (read, confidence)

@@ -249,9 +249,9 @@ def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = flo
                       max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
             named = [c for c in chars if c.text.isalnum()] \
                 if min(c.top for c in chars) >= labels_from else []
-            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread;
-            # nor 1435 for 1.435 or 05 for 0.5 (four digits, or a leading 0: a lost point)
-            conf = 0.0 if _PLUS_SIGN.search(text) or _LOST_POINT.fullmatch(text) else \
+            # nobody prints "+3" in a matrix: a plus before a digit is a minus misread
+            # (1435 for 1.435 or 05 for 0.5 is never sure either: see lost_points)
+            conf = 0.0 if _PLUS_SIGN.search(text) else \
                 min(c.conf for c in (named or chars)) / 100.0
             words.append(Word(box, text, conf, "ocr"))
     return words, (sum(w.confidence >= 0.9 for w in words) / len(words) if words else 0.0)
@@ -670,9 +670,9 @@ def _columns(row_reads: dict[int, list[Word]]) -> list[dict[int, list[Word]]]:
 
 
 def _sure(words: list[Word]) -> bool:
-    """Numbers all, each read sure."""
+    """Numbers all, each read sure (a number that lost its point, :data:`_LOST_POINT`, is not)."""
     return bool(words) and all(w.confidence >= MIN_CONFIDENCE and _is_number(w.text)
-                               for w in words)
+                               and not _LOST_POINT.fullmatch(w.text) for w in words)
 
 
 def vote_rows(reads: list[list[Word]]) -> list[Word]:
@@ -920,37 +920,65 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     return out
 
 
-def _lost_point(ink: np.ndarray) -> bool:
-    """A decimal point in the ink of a number read without one: a dot (at most a quarter of
-    the box's height either way) whose middle is in the box's lowest third, between the
-    number's first and last digit."""
+def _lost_point(ink: np.ndarray, text: str) -> tuple[bool, int | None]:
+    """Whether the ink of a number read without a decimal mark holds one, and where.
+
+    A decimal point is a dot (at most a quarter of the box's height either way) whose
+    middle is in the box's lowest third, between the number's first and last digit (its
+    pieces taller than half the box; a bracket or parenthesis the text has is one too).
+    Where there is one such dot and as many digits as the text has, the second value is
+    how many of them stand left of it; else None.
+    """
     height = ink.shape[0]
     pieces = [run_box(runs) for runs in glyph_runs(ink)]
-    tall = [p for p in pieces if p[1] - p[0] > height / 2]  # the digits
-    if len(tall) < 2:
-        return False
-    left, right = min(p[2] for p in tall), max(p[3] for p in tall)
-    return any(b - t <= height / 4 and x1 - x0 <= height / 4 and (t + b) / 2 > 2 * height / 3
-               and left < x0 and x1 < right for t, b, x0, x1 in pieces)
+    tall = sorted((p for p in pieces if p[1] - p[0] > height / 2), key=lambda p: p[2])
+    core = text.lstrip("([").rstrip(",;)]")
+    opened, closed = len(text) - len(text.lstrip("([")), len(text.rstrip(",;")) - len(
+        text.rstrip(",;").rstrip(")]"))
+    digits = tall[opened:len(tall) - closed]
+    if len(digits) < 2:
+        return False, None
+    left, right = digits[0][3], digits[-1][2]
+    dots = [(x0 + x1) / 2 for t, b, x0, x1 in pieces if b - t <= height / 4 and
+            x1 - x0 <= height / 4 and (t + b) / 2 > 2 * height / 3 and left < x0 and x1 < right]
+    if len(dots) != 1 or len(digits) != sum(c.isdigit() for c in core):
+        return bool(dots), None
+    return True, sum((p[2] + p[3]) / 2 < dots[0] for p in digits)
 
 
-def doubt_lost_point(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
-    """Confidence 0 for a number read without a decimal mark whose ink holds one.
+def _with_point(text: str, k: int) -> str:
+    """``text`` with a decimal point after its ``k``-th digit."""
+    seen = 0
+    for i, c in enumerate(text):
+        seen += c.isdigit()
+        if seen == k:
+            return text[:i + 1] + "." + text[i + 1:]
+    return text
+
+
+def lost_points(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
+    """Numbers read without a decimal mark, as their ink writes them.
 
     A faint decimal point is what a soft scan loses first: tesseract reads
-    ``−1.5`` as ``−15``, in each of its reads and at every scale, and sure of it.
-    The ink inside the number's box (darker than the paper's :data:`PAPER`) is cut
-    into pieces; a dot on the baseline between its digits (:func:`_lost_point`) is
-    a point the reading lacks.
+    ``−1.5`` as ``−15`` or ``0.5`` as ``05``, in each of its reads and at every
+    scale, and sure of it.  The ink inside the number's box (darker than the
+    paper's :data:`PAPER`) is cut into pieces: where one dot stands on the baseline
+    between the digits (:func:`_lost_point`), the point is put back there (the digits
+    are tesseract's, the point the ink's); a number whose ink holds a dot that cannot
+    be placed so, or that no one prints without a point (:data:`_LOST_POINT`: four
+    digits or more, a leading 0), gets confidence 0.
     """
     grey = np.asarray(img)
     out = []
     for w in words:
-        if w.confidence > 0 and _is_number(w.text) and not {".", ","} & set(w.text):
+        if w.confidence > 0 and _is_number(w.text) and not {".", ","} & set(w.text.rstrip(",;")):
             box = grey[max(0, int(w.box.top / scale)):int(w.box.bottom / scale) + 2,
                        max(0, int(w.box.x0 / scale)):int(w.box.x1 / scale) + 1]
-            if box.size and _lost_point(box < PAPER):
-                w = Word(w.box, w.text, 0.0, w.source)
+            seen, k = _lost_point(box < PAPER, w.text) if box.size else (False, None)
+            if k:
+                w = replace(w, text=_with_point(w.text, k))
+            elif seen or _LOST_POINT.fullmatch(w.text):
+                w = replace(w, confidence=0.0)
         out.append(w)
     return out
 
@@ -989,7 +1017,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words_180, sure_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
-        words = doubt_lost_point(doubt_unread_ink(grid_marks(words), img, scale), img, scale)
+        words = lost_points(doubt_unread_ink(grid_marks(words), img, scale), img, scale)
         words = marks_between_numbers(second_opinion(img, words, Path(work), scale, what))
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
