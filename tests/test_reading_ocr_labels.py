@@ -157,6 +157,15 @@ def test_a_speck_beside_a_number_is_not_unread_ink():
     assert ocr.doubt_unread_ink([word], img, 1.0)[0].confidence == 0.99
     draw.rectangle((86, 44, 97, 46), fill=0)       # a minus 12 px wide left of it
     assert ocr.doubt_unread_ink([word], img, 1.0)[0].confidence == 0.0
+    # a number read with its sign or bracket first has nothing of it on its left: the ink
+    # there (an equals sign, a minus whose box tesseract drew too small) is another's
+    for text in ("\u22120.6363", "(0.6363,"):
+        read = Word(word.box, text, 0.99, "ocr")
+        assert ocr.doubt_unread_ink([read], img, 1.0)[0].confidence == 0.99, text
+    # nor is the left end of the next number's minus, whose box tesseract drew short
+    before = Word(Box(0, 40, 30, 80, 60), "(1,", 0.99, "ocr")
+    after = Word(Box(0, 92, 30, 200, 60), "\u22120.6363", 0.99, "ocr")
+    assert [w.confidence for w in ocr.doubt_unread_ink([before, after], img, 1.0)] == [0.99] * 2
 
 
 def test_a_tables_rule_beside_a_number_is_not_unread_ink():

@@ -894,14 +894,18 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
 
     Tesseract now and then reads ``246.3571`` as ``246`` and drops the rest:
     a sure, wrong number.  Ink within a character height right of a number (half
-    one left of it), from its middle down to its baseline, outside every word's
-    box, makes it doubtful.
+    one left of it, when it begins with a digit: a sign or a bracket is its first
+    character), from its middle down to its baseline, outside every word's box,
+    makes it doubtful.
     """
     ink = np.asarray(img) < 128
     covered = np.zeros_like(ink)
     for w in words:
-        covered[max(0, int(w.box.top / scale) - 2):int(w.box.bottom / scale) + 3,
-                max(0, int(w.box.x0 / scale) - 2):int(w.box.x1 / scale) + 3] = True
+        top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
+        # tesseract draws a long minus's box short at its left end
+        lead = (bottom - top) // 4 if w.text[:1] in ("-", "\u2212") else 0
+        covered[max(0, top - 2):bottom + 3,
+                max(0, int(w.box.x0 / scale) - 2 - lead):int(w.box.x1 / scale) + 3] = True
     height = _text_height(words, scale)
     if height:  # a table's rules: strokes longer than three lines of text, no digit's part
         covered |= _rules(ink, int(3 * height)) | _rules(ink.T, int(3 * height)).T
@@ -912,8 +916,9 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
             top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
             x0, x1, h = int(w.box.x0 / scale), int(w.box.x1 / scale), bottom - top
             rows = slice(top + h // 5, bottom + 1)  # down to the baseline: a decimal point
-            beside = _unread(free[rows, x1:x1 + h], h) + \
-                _unread(free[rows, max(0, x0 - h // 2):x0], h)
+            beside = _unread(free[rows, x1:x1 + h], h)
+            if w.text[:1].isdigit():  # a sign or a bracket first: nothing of it is left of it
+                beside += _unread(free[rows, max(0, x0 - h // 2):x0], h)
             if beside >= max(4, h // 3):
                 w = Word(w.box, w.text, 0.0, w.source)
         out.append(w)
