@@ -141,6 +141,25 @@ def test_glued_matrix_entries_are_split_at_column_gaps():
     assert sure == 1.0  # every word sure (≥ 90 %)
 
 
+def test_a_word_is_split_after_its_equals_sign():
+    # Word's equations: P1^{VC}=(0.2,1) set without a space, read as one word
+    text = "P1=(0.2,1,3)"
+    chars = [(c, 10 * i, 10 * i + 8, 95) for i, c in enumerate(text)]
+    assert [w.text for w in ocr.words_from_hocr(_hocr(chars), 0, 1)[0]] == ["P1=", "(0.2,1,3)"]
+
+
+@pytest.mark.parametrize("text, read", [
+    ("(0.200,1,3.600,1|", "(0.200,1,3.600,1)"),       # Word's tall parenthesis read as a bar
+    ("|-6.600,\u22126,0.440,\u22124.600|", "(-6.600,\u22126,0.440,\u22124.600)"),
+    ("|1.435,1.304,\u22120.096,", "(1.435,1.304,\u22120.096,"),
+    ("|0,8575|", "|0,8575|"),     # two numbers could be one with a decimal comma: a table's cell
+    ("0,8575|", "0,8575|"),       # no tuple opens here
+    ("|x,1,2|", "|x,1,2|"),
+])
+def test_a_tuples_parentheses_read_as_bars(text, read):
+    assert ocr._tuple_bars(text) == read
+
+
 def test_a_digit_that_swallowed_a_minus_is_doubtful():
     words, _ = ocr.words_from_hocr(_hocr([("4", 0, 54, 97)], height=31), page=0, scale=1)
     assert words == [Word(Box(0, 0, 100, 54, 131), "4", 0.0, "ocr")]

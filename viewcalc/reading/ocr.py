@@ -194,7 +194,9 @@ def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
 
 
 def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
-    """Tesseract's words of one line split again at gaps wider than :data:`SPLIT_GAP` × height."""
+    """Tesseract's words of one line split again at gaps wider than :data:`SPLIT_GAP` × height,
+    and after an ``=`` (Word's equations set ``P1^{VC}=(0.200,1,…)`` without a space: the
+    label is read in its zone, the tuple as numbers)."""
     chars = [c for w in words for c in w]
     if not chars:
         return []
@@ -205,7 +207,8 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
         part = [w[0]] if w else []
         for prev, c in zip(w, w[1:]):
             # a decimal mark binds both sides: a typewriter font's 246.3571 has wide gaps
-            if c.x0 - prev.x1 > SPLIT_GAP * height and not {prev.text, c.text} & {".", ","}:
+            if c.x0 - prev.x1 > SPLIT_GAP * height and not {prev.text, c.text} & {".", ","} \
+                    or prev.text == "=":
                 out.append(part)
                 part = []
             part.append(c)
@@ -229,6 +232,20 @@ _LOST_POINT = re.compile(r"[(\[]?[-\u2212]?(?:\d{4,}|0\d+)[,;)\]]*")
 _PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
 
 
+def _tuple_bars(text: str) -> str:
+    """A tuple's parentheses read as bars, ``|0.200,1,3.600,1|`` (Word's tall ones), made
+    parentheses: a word of numbers and commas, a bar at an end beside a digit or sign."""
+    if not _TUPLE_BODY.fullmatch(text):
+        return text
+    return re.sub(r"(?<=\d)\|$", ")", re.sub(r"^\|", "(", text))
+
+
+#: A tuple's start to its end as one word: an opening mark, three numbers or more and their
+#: commas (two numbers could be one with a decimal comma), maybe a bar.
+_TUPLE_BODY = re.compile(
+    r"[(|][-\u2212]?\d[\d.\-\u2212]*(?:,[-\u2212]?\d[\d.\-\u2212]*){2,},?\|?")
+
+
 def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = float("inf")
                     ) -> tuple[list[Word], float]:
     """The words of an hOCR text (``scale``: points per pixel) and the share of sure words.
@@ -244,7 +261,7 @@ def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = flo
     words = []
     for line in parser.lines:
         for chars in _words_of_line(line):
-            text = _DASH_MINUS.sub("\u2212", "".join(c.text for c in chars))
+            text = _tuple_bars(_DASH_MINUS.sub("\u2212", "".join(c.text for c in chars)))
             box = Box(page, min(c.x0 for c in chars) * scale, min(c.top for c in chars) * scale,
                       max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
             named = [c for c in chars if c.text.isalnum()] \
