@@ -17,6 +17,8 @@ MATRIX_LABELS = [
     ("perspectiefmatrix M_VC,PC", "VC_PC"), ("schaling S_n", "S_n"),
     # OCR: the arrow of M_{VC→NC} read as a 3
     ("MVC3NC=", "VC_NC"), ("MNC3DC=", "NC_DC"),
+    # OCR: the arrow read as + or > (labels.without_ocr_marks keeps no doubt on it)
+    ("MNC+DC=", "NC_DC"), ("MPC-+NC=", "PC_NC"), ("MVC>NC", "VC_NC"),
 ]
 POINT_LABELS = [
     ("P1VC =", "P1", "VC"), ("P1V C", "P1", "VC"), ("P1P Ch", "P1", "PC_h"),

@@ -10,7 +10,7 @@ from reading_support import bmatrix, typeset
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf
 from viewcalc.grading.numbers_text import parse_number
 from viewcalc.reading import ocr, ocr_labels, read_pages
-from viewcalc.reading.labels import meaning
+from viewcalc.reading.labels import meaning, without_ocr_marks
 from viewcalc.reading.model import Box, Word
 
 LABELS = {"p1nc": r"$P_1^{NC} =$", "mvcpc": r"$M_{VC,PC} =$", "tn": r"$T_n =$",
@@ -206,6 +206,16 @@ def _numbers(values):
 
 def test_a_stray_mark_makes_a_label_word_doubtful():
     assert ocr._STRAY_MARK.search("P2PC*") and not ocr._STRAY_MARK.search("MVC,PC=")
+
+
+@pytest.mark.parametrize("text,doubtful", [
+    # the arrow read + or > between two stages, a mark between P and its number: no doubt
+    ("MNC+DC=", False), ("MPC-+NC=", False), ("MVC>NC=", False), ("P?2nc", False),
+    # a mark anywhere else still is: a script's trace, a letter lost, no stage on one side
+    ("P2PC*", True), ("M\\V-C+PC=", True), ("MP+NC=", True), ("MVC+=", True), ("P?3nc", True),
+    ("Pc>", True), ("P2?c", True)])
+def test_the_marks_ocr_reads_for_an_arrow_or_beside_a_point_number_are_no_doubt(text, doubtful):
+    assert bool(ocr._STRAY_MARK.search(without_ocr_marks(text))) == doubtful
 
 
 def test_a_point_named_below_the_numbers_is_withheld():

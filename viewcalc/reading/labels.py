@@ -78,6 +78,21 @@ _STAGE_PAIR = "|".join(s for s in STAGE_SYMBOLS if len(s) == 2)
 _OCR_ARROW = re.compile(rf"(?<={_STAGE_PAIR})[{OCR_ARROWS}](?={_STAGE_PAIR})")
 
 
+#: Marks OCR reads for a subscript's arrow (``M_{NC→DC}`` read ``MNC+DC``, ``MPC-+NC``,
+#: ``MVC>NC``: the head alone, or the shaft and head), and a mark between a point's ``P`` and
+#: its number (``P?2nc`` for ``P_2^{nc}``: the script's ink beside the ``2``).  They stand
+#: where no symbol holds a letter or digit — between two stages' letters, or between ``P`` and
+#: a ``1``/``2`` — so they hide none, and the label names what its letters name.
+_OCR_MARKS = re.compile(rf"(?<={_STAGE_PAIR})-?[+>](?={_STAGE_PAIR})|(?<=\bp)[^\w\s](?=[12])",
+                        re.IGNORECASE)
+
+
+def without_ocr_marks(text: str) -> str:
+    """``text`` without the marks OCR reads for an arrow or beside a point's number
+    (:data:`_OCR_MARKS`); any other mark in a label stays a doubt."""
+    return _OCR_MARKS.sub("", text)
+
+
 def symbol_key(text: str) -> str:
     """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only; OCR's
     misread letters (:data:`OCR_LETTERS`) and arrows (:data:`OCR_ARROWS`) set right."""

@@ -59,7 +59,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
-from .labels import meaning
+from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
@@ -494,7 +494,8 @@ def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
 
 _POINT_NAME = re.compile(r"P[^\w\s]?\w?[^\w\s]?")
 _TUPLE_START = re.compile(r"^\((?:[-\u2212\u2010-\u2015]|\d)")
-#: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``).
+#: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``),
+#: save the marks OCR reads for an arrow or beside a point's number (labels.without_ocr_marks).
 _STRAY_MARK = re.compile(r"[^\w,.=:;()\-\u2212 ]")
 
 
@@ -791,7 +792,7 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
                                        (middle_row - height / 2) * scale,
                                        (x0 + max(p[3] for p in covered)) * scale,
                                        (middle_row + height / 2) * scale),
-                                   w.text, 0.0 if _STRAY_MARK.search(w.text) else w.confidence,
+                                   w.text, 0.0 if _STRAY_MARK.search(without_ocr_marks(w.text)) else w.confidence,
                                    w.source))
     return matrix_words, label_words, read[len(read) - len(extra):]
 
