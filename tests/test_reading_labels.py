@@ -28,6 +28,8 @@ POINT_LABELS = [
     ("genormaliseerde coördinaten van P2", "P2", "NC"), ("P1 normalised", "P1", "NC"),
     ("Viewcoördinaten: P2VC", "P2", "VC"), ("DC", None, "DC"), ("P2", "P2", None),
     ("Punt 1", "P1", None), ("(P1 in PC)", "P1", "PC"), ("PC (homogeen)", None, "PC_h"),
+    # OCR: a mark between a point's P and its number (P_2^{nc} read "P?2nc")
+    ("P?2nc =", "P2", "NC"),
 ]
 
 
