@@ -67,6 +67,17 @@ def test_closest_claims(text, claim):
     assert closest_claim(text) == claim
 
 
+@pytest.mark.parametrize("text,typed,scanned", [
+    # OCR's P1: Pl, PI, P1i (as in a label); never a 2, never inside a word
+    ("Besluit: Pl ligt het dichtst bij de camera.", None, "P1"),
+    ("Besluit: PI ligt het dichtst bij de", None, "P1"), ("Het punt P1i ligt dichtst", None, "P1"),
+    ("Besluit: P2 ligt het dichtst bij de camera.", "P2", "P2"),
+    ("P2 ligt dichter dan Pl", "P2", None), ("Pl en P2 liggen even dichtbij", "P2", "equal"),
+    ("de pipeline ligt het dichtst bij", None, None), ("Pll ligt het dichtst", None, None)])
+def test_closest_claims_as_ocr_spells_the_point(text, typed, scanned):
+    assert closest_claim(text) == typed and closest_claim(text, ocr=True) == scanned
+
+
 def page_of(*lines):
     words = [Word(Box(0, 10.0 * i, 20.0 * n, 10.0 * i + 8, 20.0 * n + 10), w)
              for n, line in enumerate(lines) for i, w in enumerate(line.split())]

@@ -223,11 +223,19 @@ _CLOSEST = re.compile(r"dichtst|dichtbij|closest|nearest|closer|dichter", re.IGN
 _EQUAL = re.compile(r"even\s*ver|even\s*dicht|gelijk|equal|same distance|both", re.IGNORECASE)
 
 
-def closest_claim(text: str) -> str | None:
-    """``"P1"``/``"P2"``/``"equal"`` when a sentence says which point is closest, else None."""
+_NAMED = re.compile(r"(?<![a-z0-9])p_?\{?([12])\b")
+#: on an OCR'd page a point's 1 as OCR spells it (:data:`OCR_ONE`: ``Pl ligt het dichtst``)
+_NAMED_OCR = re.compile(rf"(?<![a-z0-9])p_?\{{?({_ONE}|[12])\b")
+
+
+def closest_claim(text: str, ocr: bool = False) -> str | None:
+    """``"P1"``/``"P2"``/``"equal"`` when a sentence says which point is closest, else None.
+
+    ``ocr``: the sentence is OCR's, whose ``Pl``/``PI`` is ``P1`` (as in a label, never a 2);
+    a typed sentence names a point by its digit only (``pi`` may be π there)."""
     if not _CLOSEST.search(text):
         return None
-    named = set(re.findall(r"(?<![a-z0-9])p_?\{?([12])\b", _fold(text)))
+    named = {_point_number(n) for n in (_NAMED_OCR if ocr else _NAMED).findall(_fold(text))}
     if _EQUAL.search(text) and len(named) != 1:
         return "equal"
     return f"P{named.pop()}" if len(named) == 1 else None

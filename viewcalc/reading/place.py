@@ -118,7 +118,7 @@ def _read_page(page: Page, out: list, unplaced: list, carried, heading: str | No
         text = _line_text(line)
         if i not in in_rows and _glued_row(line):
             unplaced.append(Unplaced(line.box, text, f"{_GLUED_NL} ({_GLUED_EN})"))
-        claim = closest_claim(text)
+        claim = closest_claim(text, page.ocr)
         if claim:
             out.append(_Candidate("closest", (claim,), line.box, line.box,
                                   f"zin (sentence): {text[:60]}",
