@@ -421,3 +421,33 @@ def test_a_point_in_the_ink_of_a_number_read_without_one_makes_it_doubtful(dot, 
     word = Word(Box(0, 0, 4, 50, 36), "\u221215", 0.97, "ocr")
     checked = ocr.doubt_lost_point([word], Image.fromarray(ink), 1.0)[0]
     assert checked.confidence == (0.0 if doubted else 0.97)
+
+
+
+def _closing(line, ocr_page=True):
+    from viewcalc.reading import read_pages
+    from viewcalc.reading.model import Page
+    words = tuple(Word(Box(0, 60 + 40 * i, 700, 95 + 40 * i, 710), text, conf, "ocr")
+                  for i, (text, conf) in enumerate(line))
+    out = read_pages("s.pdf", [Page(0, 595, 842, words, ocr=ocr_page)])
+    return ocr.withhold_doubtful(out).values().get("closest")
+
+
+_SAYS = [("ligt", 0.96), ("het", 0.96), ("dichtst", 0.96), ("bij", 0.96), ("de", 0.96)]
+
+
+@pytest.mark.parametrize("line,claim", [
+    # a speck or a rule read "|" at 0 % doubts no claim; OCR's P1 ("Pl") names P1
+    ([("Besluit:", 0.96), ("P2", 0.96), ("|", 0.0)] + _SAYS, "P2"),
+    ([("Besluit:", 0.96), ("Pl", 0.93)] + _SAYS, "P1"),
+    # a doubtful word with a letter or digit does: the point, a word, a digit
+    ([("Besluit:", 0.96), ("P2", 0.5)] + _SAYS, None),
+    ([("Besluit:", 0.96), ("P2", 0.96), ("rict", 0.0)] + _SAYS, None),
+    ([("Besluit:", 0.96), ("P2", 0.96), ("1", 0.0)] + _SAYS, None)])
+def test_the_closing_sentence_on_an_ocr_page(line, claim):
+    assert _closing(line) == claim
+
+
+def test_a_typed_sentence_names_a_point_by_its_digit_only():
+    assert _closing([("Pl", 1.0)] + _SAYS, ocr_page=False) is None
+    assert _closing([("P1", 1.0)] + _SAYS, ocr_page=False) == "P1"

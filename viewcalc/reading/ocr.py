@@ -1101,7 +1101,9 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
     words in ``label_box``, or in the boxes of ``label_words`` when it has them — a
     results table's row label and column header, not the cells between), or its label
     names a point on a line below its numbers on their page (a results table's next row,
-    taken when OCR could not read the row's own ``P_1``): a missed item
+    taken when OCR could not read the row's own ``P_1``) — save, in the closing sentence that
+    says which point is closest, a doubtful mark without a letter or digit (``P2 | ligt``: a
+    speck or a rule; the claim is its point's name and its words): a missed item
     costs the teacher a look, a misread one a wrong grade.  Readings from a text layer
     (confidence 1) are untouched.
 
@@ -1120,6 +1122,8 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
             w for w in label if w.page == r.box.page and w.box.top > r.box.bottom
             and meaning(w.text).point]  # a label continued from the page before is above
+        if r.item == "closest":  # a sentence's claim rests on its words, not on a mark
+            weak = [w for w in weak if any(c.isalnum() for c in w.text)]
         unsure = [w for w in label
                   if w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)]
         if weak or unsure:
