@@ -30,6 +30,8 @@ POINT_LABELS = [
     ("Punt 1", "P1", None), ("(P1 in PC)", "P1", "PC"), ("PC (homogeen)", None, "PC_h"),
     # OCR: a mark between a point's P and its number (P_2^{nc} read "P?2nc")
     ("P?2nc =", "P2", "NC"),
+    # OCR: a sans serif 1's flag read as a 4 (P1 read "P41"); no point is numbered 4
+    ("P41 in VC:", "P1", "VC"),
 ]
 
 
@@ -73,7 +75,9 @@ def test_closest_claims(text, claim):
     ("Besluit: PI ligt het dichtst bij de", None, "P1"), ("Het punt P1i ligt dichtst", None, "P1"),
     ("Besluit: P2 ligt het dichtst bij de camera.", "P2", "P2"),
     ("P2 ligt dichter dan Pl", "P2", None), ("Pl en P2 liggen even dichtbij", "P2", "equal"),
-    ("de pipeline ligt het dichtst bij", None, None), ("Pll ligt het dichtst", None, None)])
+    ("de pipeline ligt het dichtst bij", None, None), ("Pll ligt het dichtst", None, None),
+    ("Besluit: P41 ligt het dichtst bij de camera.", None, "P1"),
+    ("P4 ligt het dichtst", None, None), ("P42 ligt het dichtst", None, None)])
 def test_closest_claims_as_ocr_spells_the_point(text, typed, scanned):
     assert closest_claim(text) == typed and closest_claim(text, ocr=True) == scanned
 

@@ -50,8 +50,9 @@ STAGE_WORDS = (
     (("screen", "coordinat"), "DC"), (("pixelcoordinat",), "DC"),
 )
 
-#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``): never 2.
-OCR_ONE = ("1i", "i1", "1l", "l1", "i", "l")
+#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``; a sans
+#: serif 1's flag read as a 4 before it: ``P41``): never 2, and no point is numbered 4.
+OCR_ONE = ("1i", "i1", "1l", "l1", "41", "i", "l")
 _ONE = "|".join(OCR_ONE)
 _STAGE = "|".join(sorted(STAGE_SYMBOLS, key=len, reverse=True))
 _POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?({_STAGE})(?:p([12]|{_ONE}))?$")
