@@ -17,6 +17,8 @@ MATRIX_LABELS = [
     ("perspectiefmatrix M_VC,PC", "VC_PC"), ("schaling S_n", "S_n"),
     # OCR: the arrow of M_{VC→NC} read as a 3
     ("MVC3NC=", "VC_NC"), ("MNC3DC=", "NC_DC"),
+    # OCR: the arrow read as + or > (labels.without_ocr_marks keeps no doubt on it)
+    ("MNC+DC=", "NC_DC"), ("MPC-+NC=", "PC_NC"), ("MVC>NC", "VC_NC"),
 ]
 POINT_LABELS = [
     ("P1VC =", "P1", "VC"), ("P1V C", "P1", "VC"), ("P1P Ch", "P1", "PC_h"),
@@ -26,6 +28,10 @@ POINT_LABELS = [
     ("genormaliseerde coördinaten van P2", "P2", "NC"), ("P1 normalised", "P1", "NC"),
     ("Viewcoördinaten: P2VC", "P2", "VC"), ("DC", None, "DC"), ("P2", "P2", None),
     ("Punt 1", "P1", None), ("(P1 in PC)", "P1", "PC"), ("PC (homogeen)", None, "PC_h"),
+    # OCR: a mark between a point's P and its number (P_2^{nc} read "P?2nc")
+    ("P?2nc =", "P2", "NC"),
+    # OCR: a sans serif 1's flag read as a 4 (P1 read "P41"); no point is numbered 4
+    ("P41 in VC:", "P1", "VC"),
 ]
 
 
@@ -61,6 +67,19 @@ def test_symbol_key_folds_once():
     ("De dichtste van P1 en P2", None)])
 def test_closest_claims(text, claim):
     assert closest_claim(text) == claim
+
+
+@pytest.mark.parametrize("text,typed,scanned", [
+    # OCR's P1: Pl, PI, P1i (as in a label); never a 2, never inside a word
+    ("Besluit: Pl ligt het dichtst bij de camera.", None, "P1"),
+    ("Besluit: PI ligt het dichtst bij de", None, "P1"), ("Het punt P1i ligt dichtst", None, "P1"),
+    ("Besluit: P2 ligt het dichtst bij de camera.", "P2", "P2"),
+    ("P2 ligt dichter dan Pl", "P2", None), ("Pl en P2 liggen even dichtbij", "P2", "equal"),
+    ("de pipeline ligt het dichtst bij", None, None), ("Pll ligt het dichtst", None, None),
+    ("Besluit: P41 ligt het dichtst bij de camera.", None, "P1"),
+    ("P4 ligt het dichtst", None, None), ("P42 ligt het dichtst", None, None)])
+def test_closest_claims_as_ocr_spells_the_point(text, typed, scanned):
+    assert closest_claim(text) == typed and closest_claim(text, ocr=True) == scanned
 
 
 def page_of(*lines):

@@ -50,8 +50,9 @@ STAGE_WORDS = (
     (("screen", "coordinat"), "DC"), (("pixelcoordinat",), "DC"),
 )
 
-#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``): never 2.
-OCR_ONE = ("1i", "i1", "1l", "l1", "i", "l")
+#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``; a sans
+#: serif 1's flag read as a 4 before it: ``P41``): never 2, and no point is numbered 4.
+OCR_ONE = ("1i", "i1", "1l", "l1", "41", "i", "l")
 _ONE = "|".join(OCR_ONE)
 _STAGE = "|".join(sorted(STAGE_SYMBOLS, key=len, reverse=True))
 _POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?({_STAGE})(?:p([12]|{_ONE}))?$")
@@ -76,6 +77,21 @@ OCR_LETTERS_AGAIN = str.maketrans({"e": "c"})
 OCR_ARROWS = "3"
 _STAGE_PAIR = "|".join(s for s in STAGE_SYMBOLS if len(s) == 2)
 _OCR_ARROW = re.compile(rf"(?<={_STAGE_PAIR})[{OCR_ARROWS}](?={_STAGE_PAIR})")
+
+
+#: Marks OCR reads for a subscript's arrow (``M_{NC→DC}`` read ``MNC+DC``, ``MPC-+NC``,
+#: ``MVC>NC``: the head alone, or the shaft and head), and a mark between a point's ``P`` and
+#: its number (``P?2nc`` for ``P_2^{nc}``: the script's ink beside the ``2``).  They stand
+#: where no symbol holds a letter or digit — between two stages' letters, or between ``P`` and
+#: a ``1``/``2`` — so they hide none, and the label names what its letters name.
+_OCR_MARKS = re.compile(rf"(?<={_STAGE_PAIR})-?[+>](?={_STAGE_PAIR})|(?<=\bp)[^\w\s](?=[12])",
+                        re.IGNORECASE)
+
+
+def without_ocr_marks(text: str) -> str:
+    """``text`` without the marks OCR reads for an arrow or beside a point's number
+    (:data:`_OCR_MARKS`); any other mark in a label stays a doubt."""
+    return _OCR_MARKS.sub("", text)
 
 
 def symbol_key(text: str) -> str:
@@ -208,11 +224,19 @@ _CLOSEST = re.compile(r"dichtst|dichtbij|closest|nearest|closer|dichter", re.IGN
 _EQUAL = re.compile(r"even\s*ver|even\s*dicht|gelijk|equal|same distance|both", re.IGNORECASE)
 
 
-def closest_claim(text: str) -> str | None:
-    """``"P1"``/``"P2"``/``"equal"`` when a sentence says which point is closest, else None."""
+_NAMED = re.compile(r"(?<![a-z0-9])p_?\{?([12])\b")
+#: on an OCR'd page a point's 1 as OCR spells it (:data:`OCR_ONE`: ``Pl ligt het dichtst``)
+_NAMED_OCR = re.compile(rf"(?<![a-z0-9])p_?\{{?({_ONE}|[12])\b")
+
+
+def closest_claim(text: str, ocr: bool = False) -> str | None:
+    """``"P1"``/``"P2"``/``"equal"`` when a sentence says which point is closest, else None.
+
+    ``ocr``: the sentence is OCR's, whose ``Pl``/``PI`` is ``P1`` (as in a label, never a 2);
+    a typed sentence names a point by its digit only (``pi`` may be π there)."""
     if not _CLOSEST.search(text):
         return None
-    named = set(re.findall(r"(?<![a-z0-9])p_?\{?([12])\b", _fold(text)))
+    named = {_point_number(n) for n in (_NAMED_OCR if ocr else _NAMED).findall(_fold(text))}
     if _EQUAL.search(text) and len(named) != 1:
         return "equal"
     return f"P{named.pop()}" if len(named) == 1 else None

@@ -59,7 +59,7 @@ from pathlib import Path
 import numpy as np
 from PIL import Image, ImageFilter, ImageOps
 
-from .labels import meaning
+from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
@@ -511,7 +511,8 @@ def matrix_regions(brackets: list[tuple]) -> list[tuple[int, int, int, int]]:
 
 _POINT_NAME = re.compile(r"P[^\w\s]?\w?[^\w\s]?")
 _TUPLE_START = re.compile(r"^\((?:[-\u2212\u2010-\u2015]|\d)")
-#: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``).
+#: A mark no label holds: the trace of a script OCR did not read (``P2PC*`` for ``P_2^{PC_h}``),
+#: save the marks OCR reads for an arrow or beside a point's number (labels.without_ocr_marks).
 _STRAY_MARK = re.compile(r"[^\w,.=:;()\-\u2212 ]")
 
 
@@ -587,21 +588,25 @@ def _zero_for_o(words: list[Word]) -> list[Word]:
 
 
 def _number_neighbours(words: list[Word]) -> list[tuple[Word, bool, bool]]:
-    """Each word with whether a number stands next to it on its line, left and right, past
-    the marks alone (:data:`_JUNK`; a mark, a comma lower than the digits, counts on the
-    line its middle is in)."""
-    marks = [w for w in words if _JUNK.fullmatch(w.text)]
-    out, placed = [], set()
-    for line in _rows([w for w in words if not _JUNK.fullmatch(w.text)]):
+    """Each word, in the order given, with whether a number stands next to it on its line,
+    left and right, past the marks alone (:data:`_JUNK`; a mark, a comma lower than the
+    digits, counts on the line its middle is in)."""
+    marks = [k for k, w in enumerate(words) if _JUNK.fullmatch(words[k].text)]
+    beside = {k: (False, False) for k in marks}
+    rest = [k for k in range(len(words)) if k not in beside]
+    placed: set[int] = set()
+    for line in _rows([words[k] for k in rest]):
         top, bottom = min(w.box.top for w in line), max(w.box.bottom for w in line)
-        mine = [k for k, m in enumerate(marks) if k not in placed and top <= _middle([m]) <= bottom]
+        ids = {id(w) for w in line}
+        mine = [k for k in marks if k not in placed and top <= _middle([words[k]]) <= bottom]
         placed.update(mine)
-        for w in line + [marks[k] for k in mine]:
-            left = [n for n in line if _middle_x(n) < _middle_x(w)]
-            right = [n for n in line if _middle_x(n) > _middle_x(w)]
-            out.append((w, bool(left) and _is_number(max(left, key=_middle_x).text),
-                        bool(right) and _is_number(min(right, key=_middle_x).text)))
-    return out + [(m, False, False) for k, m in enumerate(marks) if k not in placed]
+        for k in [k for k in rest if id(words[k]) in ids] + mine:
+            x = _middle_x(words[k])
+            left = [n for n in line if _middle_x(n) < x]
+            right = [n for n in line if _middle_x(n) > x]
+            beside[k] = (bool(left) and _is_number(max(left, key=_middle_x).text),
+                         bool(right) and _is_number(min(right, key=_middle_x).text))
+    return [(w, *beside[k]) for k, w in enumerate(words)]
 
 
 def _middle_x(w: Word) -> float:
@@ -808,7 +813,7 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
                                        (middle_row - height / 2) * scale,
                                        (x0 + max(p[3] for p in covered)) * scale,
                                        (middle_row + height / 2) * scale),
-                                   w.text, 0.0 if _STRAY_MARK.search(w.text) else w.confidence,
+                                   w.text, 0.0 if _STRAY_MARK.search(without_ocr_marks(w.text)) else w.confidence,
                                    w.source))
     return matrix_words, label_words, read[len(read) - len(extra):]
 
@@ -1150,7 +1155,9 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
     words in ``label_box``, or in the boxes of ``label_words`` when it has them — a
     results table's row label and column header, not the cells between), or its label
     names a point on a line below its numbers on their page (a results table's next row,
-    taken when OCR could not read the row's own ``P_1``): a missed item
+    taken when OCR could not read the row's own ``P_1``) — save, in the closing sentence that
+    says which point is closest, a doubtful mark without a letter or digit (``P2 | ligt``: a
+    speck or a rule; the claim is its point's name and its words): a missed item
     costs the teacher a look, a misread one a wrong grade.  Readings from a text layer
     (confidence 1) are untouched.
 
@@ -1169,6 +1176,8 @@ def withhold_doubtful(reading: ReportReading, threshold: float = MIN_CONFIDENCE)
             w for w in ocr_words if w.confidence < threshold and _inside(w, r.box)] + [
             w for w in label if w.page == r.box.page and w.box.top > r.box.bottom
             and meaning(w.text).point]  # a label continued from the page before is above
+        if r.item == "closest":  # a sentence's claim rests on its words, not on a mark
+            weak = [w for w in weak if any(c.isalnum() for c in w.text)]
         unsure = [w for w in label
                   if w.confidence < LABEL_CONFIDENCE and any(c.isalpha() for c in w.text)]
         if weak or unsure:
