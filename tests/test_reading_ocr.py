@@ -376,6 +376,7 @@ def _line(texts, y=100):
     # numpy's printout as OCR reads it: brackets as letters, a zero as O, commas apart
     (["L", "O.", ",", "1.", "J"], ["[", "0.", ",", "1.", "]"]),
     (["[L", "0.", "O", "-5.]"], ["[[", "0.", "0", "-5.]"]),
+    (["[", "0.", "1.", "ID)"], ["[", "0.", "1.", "]])"]),
     # no number beside them: words, not a matrix's marks
     (["Octave", "O", "Lars", "J"], ["Octave", "O", "Lars", "J"]),
     # a bracket only at the row's ends, never inside it

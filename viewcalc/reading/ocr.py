@@ -615,14 +615,15 @@ def _middle_x(w: Word) -> float:
 
 #: What OCR reads for a printout's square brackets at the ends of a row of numbers.
 _OPENING_LIKE = re.compile(r"[\[L]+")
-_CLOSING_LIKE = re.compile(r"[\]J}]+")
+_CLOSING_LIKE = re.compile(r"[\]J}]+|[IJ]N?D\)")  # numpy's ]]) read ID), JD), IND)
 
 
 def grid_marks(words: list[Word]) -> list[Word]:
     """A page's words as a row of numbers means them: a letter O beside a number is the zero
     (:func:`_zero_for_o`), ``L`` or ``[L`` before a row's first number its bracket ``[``,
-    ``J`` or ``}`` after its last ``]`` (Octave's and numpy's printouts have no tall
-    brackets to find them by); no digit is made up but the zero."""
+    ``J`` or ``}`` after its last ``]`` and ``ID)`` numpy's closing ``]])`` (Octave's and
+    numpy's printouts have no tall brackets to find them by); no digit is made up but the
+    zero."""
     words = [_zero_for_o([w])[0] if (left or right) and _LETTER_ZERO.fullmatch(w.text) else w
              for w, left, right in _number_neighbours(words)]
     out = []
@@ -630,7 +631,7 @@ def grid_marks(words: list[Word]) -> list[Word]:
         if right and not left and _OPENING_LIKE.fullmatch(w.text):
             w = replace(w, text="[" * len(w.text))
         elif left and not right and _CLOSING_LIKE.fullmatch(w.text):
-            w = replace(w, text="]" * len(w.text))
+            w = replace(w, text="]])" if w.text.endswith(")") else "]" * len(w.text))
         out.append(w)
     return out
 
