@@ -238,6 +238,17 @@ def test_a_second_read_catches_a_confident_wrong_digit(typed, scanned, tmp_path)
     assert [w.text for w in checked] == [w.text for w in words]  # texts never changed
 
 
+def test_a_number_the_second_read_disputes_is_kept_when_a_third_agrees(monkeypatch, tmp_path):
+    """The decision, on reads given: two reads of three agree, or the number is not believed."""
+    words = [Word(Box(0, 10 * k, 10, 10 * k + 8, 20), t, 0.95, "ocr")
+             for k, t in enumerate(["0.5000", "14", "3"])]
+    reads = iter([["0.6000", "11", "3"],      # the second read: the first two disputed
+                  ["0.5000", "11"]])          # the third, of the disputed two at 4/3
+    monkeypatch.setattr(ocr, "_digit_reads", lambda crops, work, what: next(reads))
+    checked = ocr.second_opinion(Image.new("L", (60, 40), 255), words, tmp_path, 1.0, "test")
+    assert [w.confidence for w in checked] == [0.95, 0.0, 0.95]
+
+
 @needs_latex
 def test_matrix_brackets_are_lifted_and_paired(typed):
     """T and R's tall brackets: taken out of the page, paired, the entries between them."""

@@ -581,7 +581,7 @@ _LETTER_ZERO = re.compile(r"([\[(]*)[Oo]((?:\.,?|,)?[\]),;]*)")
 
 
 def _zero_for_o(words: list[Word]) -> list[Word]:
-    """A matrix's or a block's words with a letter O read for a zero made the zero: there
+    """A matrix's or a row's words with a letter O read for a zero made the zero: there
     is no letter in a grid of numbers."""
     return [replace(w, text=_LETTER_ZERO.sub(r"\g<1>0\g<2>", w.text))
             if _LETTER_ZERO.fullmatch(w.text) else w for w in words]
@@ -814,8 +814,8 @@ def _pieces_words(cleaned: np.ndarray, text_only: np.ndarray, regions, zones, he
                                        (middle_row - height / 2) * scale,
                                        (x0 + max(p[3] for p in covered)) * scale,
                                        (middle_row + height / 2) * scale),
-                                   w.text, 0.0 if _STRAY_MARK.search(without_ocr_marks(w.text)) else w.confidence,
-                                   w.source))
+                                   w.text, 0.0 if _STRAY_MARK.search(without_ocr_marks(w.text))
+                                   else w.confidence, w.source))
     return matrix_words, label_words, read[len(read) - len(extra):]
 
 
@@ -848,46 +848,60 @@ def _digits(text: str) -> str:
     return re.sub(r"[^0-9]", "", text)
 
 
-def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float,
-                   what: str) -> list[Word]:
-    """``words`` with every number that a second, digits-only read disagrees with made doubtful.
-
-    Tesseract's confidence does not see its worst slips: ``1`` read as ``4`` at
-    99 % beside a big parenthesis.  The numbers it is sure of are cut out,
-    stacked one per line into one image and read again as a block
-    (``--psm 6``) with only digits, signs and decimal marks allowed; a number
-    whose digits differ between the two reads, or that the second read does
-    not find, gets confidence 0 ("not read").
-    """
-    sure = [i for i, w in enumerate(words) if w.confidence >= MIN_CONFIDENCE and _is_number(w.text)]
-    if not sure:
-        return words
-    pad, gap = 6, STACK_GAP
-    crops = []
-    for i in sure:
-        b = words[i].box
-        crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
-                               int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
+def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
+    """The text of each crop, stacked one per line into one image and read as a block
+    (``--psm 6``) with only digits, signs, decimal marks and parentheses allowed."""
     sheet, slots = _stack(crops)
     path = work / "numbers.pgm"
     _save(sheet, path)
     done = _run(["tesseract", str(path), "-", "--psm", "6", "-c",
                  "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
-    read = [""] * len(sure)
+    read = [""] * len(crops)
     for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
         cells = row.split("\t")
         if len(cells) < 12 or not cells[11].strip():
             continue
         middle = int(cells[7]) + int(cells[9]) / 2
-        slot = next((k for k, (a, b) in enumerate(slots) if a - gap / 2 <= middle <= b + gap / 2),
-                    None)
+        slot = next((k for k, (a, b) in enumerate(slots)
+                     if a - STACK_GAP / 2 <= middle <= b + STACK_GAP / 2), None)
         if slot is not None:
             read[slot] += cells[11].strip()
+    return read
+
+
+def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float,
+                   what: str) -> list[Word]:
+    """``words`` with every number that a second, digits-only read disagrees with made doubtful.
+
+    Tesseract's confidence does not see its worst slips: ``1`` read as ``4`` at
+    99 % beside a big parenthesis.  The numbers it is sure of are cut out and read
+    again, digits only (:func:`_digit_reads`); a number whose digits differ between the
+    two reads, or that the second read does not find, is read a third time, at
+    :data:`VOTE_SCALES`' larger scale: where that read disagrees too, it gets confidence
+    0 ("not read") — two reads of three agree or the number is not believed.
+    """
+    sure = [i for i, w in enumerate(words) if w.confidence >= MIN_CONFIDENCE and _is_number(w.text)]
+    if not sure:
+        return words
+    pad = 6
+    crops = []
+    for i in sure:
+        b = words[i].box
+        crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
+                               int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
+    read = _digit_reads(crops, work, what)
+    differ = [k for k, i in enumerate(sure) if _digits(read[k]) != _digits(words[i].text)]
+    if differ:
+        factor = max(VOTE_SCALES)
+        again = _digit_reads([crops[k].resize((round(crops[k].width * factor),
+                                               round(crops[k].height * factor)), Image.LANCZOS)
+                              for k in differ], work, what)
+        differ = [k for k, text in zip(differ, again)
+                  if _digits(text) != _digits(words[sure[k]].text)]
     out = list(words)
-    for k, i in enumerate(sure):
-        if _digits(read[k]) != _digits(words[i].text):
-            w = words[i]
-            out[i] = Word(w.box, w.text, 0.0, w.source)
+    for k in differ:
+        w = words[sure[k]]
+        out[sure[k]] = Word(w.box, w.text, 0.0, w.source)
     return out
 
 
