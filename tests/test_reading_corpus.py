@@ -175,12 +175,13 @@ def test_typed_reports_read_99_percent_none_misread_none_spurious():
 
 
 def test_scans_at_200_dpi_none_misread():
-    """Scans: nothing misread, and no fewer items read than today (24 of this subset's 40,
-    60 %, with the labels read again in their zones; the issue's bar of 85 % is not met yet:
+    """Scans: nothing misread, and about as many items read as today (29 of this subset's 40,
+    72 %, after the specks, a printout's marks and the lost points; tesseract's reads vary by
+    an item or two with the image: 65 % is the floor; the issue's bar of 85 % is not met yet:
     benchmarks/bench_reports.py prints it and fails)."""
     s = _round_trip(_by_id(SCANS, SCAN_SUBSET))
     assert s.misread == 0, s.details["misread"]
-    assert s.read_rate >= 0.50, s.details["missed"]
+    assert s.read_rate >= 0.65, s.details["missed"]
 
 
 @pytest.mark.parametrize("shuffled", [d for d in DOCS if d.kind == "shuffled"],
