@@ -146,6 +146,9 @@ def test_a_word_is_split_after_its_equals_sign():
     text = "P1=(0.2,1,3)"
     chars = [(c, 10 * i, 10 * i + 8, 95) for i, c in enumerate(text)]
     assert [w.text for w in ocr.words_from_hocr(_hocr(chars), 0, 1)[0]] == ["P1=", "(0.2,1,3)"]
+    # but not a minus read as "=": −1.0000 read "=1.0000" must not lose its sign
+    chars = [(c, 10 * i, 10 * i + 8, 95) for i, c in enumerate("=1.0000")]
+    assert [w.text for w in ocr.words_from_hocr(_hocr(chars), 0, 1)[0]] == ["=1.0000"]
 
 
 @pytest.mark.parametrize("text, read", [
@@ -455,6 +458,18 @@ def test_a_point_tesseract_lost_is_put_back_where_the_ink_has_it(text, dot, read
     word = Word(Box(0, 0, 4, 50, 36), text, 0.97, "ocr")
     checked = ocr.lost_points([word], Image.fromarray(ink), 1.0)[0]
     assert (checked.text, checked.confidence) == (read, confidence)
+
+
+def test_a_piece_under_a_digit_is_no_point_put_back():
+    """150 at 150 dpi: the blur cut the 5's tail off; a dot, but under the 5, not between."""
+    ink = np.full((40, 70), 255, np.uint8)
+    ink[4:36, 8:14] = 0          # 1
+    ink[4:30, 30:36] = 0         # 5, its tail apart below it
+    ink[33:36, 30:34] = 0
+    ink[4:36, 50:56] = 0         # 0
+    word = Word(Box(0, 0, 4, 60, 36), "150", 0.97, "ocr")
+    checked = ocr.lost_points([word], Image.fromarray(ink), 1.0)[0]
+    assert (checked.text, checked.confidence) == ("150", 0.0)
 
 
 def _closing(line, ocr_page=True):

@@ -195,8 +195,9 @@ def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
 
 def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
     """Tesseract's words of one line split again at gaps wider than :data:`SPLIT_GAP` × height,
-    and after an ``=`` (Word's equations set ``P1^{VC}=(0.200,1,…)`` without a space: the
-    label is read in its zone, the tuple as numbers)."""
+    and after an ``=`` that ends a label (Word's equations set ``P1^{VC}=(0.200,1,…)``
+    without a space: the label is read in its zone, the tuple as numbers; a minus read
+    ``=``, ``=1.0000``, stays one word: no number)."""
     chars = [c for w in words for c in w]
     if not chars:
         return []
@@ -208,7 +209,7 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
         for prev, c in zip(w, w[1:]):
             # a decimal mark binds both sides: a typewriter font's 246.3571 has wide gaps
             if c.x0 - prev.x1 > SPLIT_GAP * height and not {prev.text, c.text} & {".", ","} \
-                    or prev.text == "=":
+                    or prev.text == "=" and any(p.text.isalpha() for p in part):
                 out.append(part)
                 part = []
             part.append(c)
@@ -968,8 +969,9 @@ def _lost_point(ink: np.ndarray, text: str) -> tuple[bool, int | None]:
     A decimal point is a dot (at most a quarter of the box's height either way) whose
     middle is in the box's lowest third, between the number's first and last digit (its
     pieces taller than half the box; a bracket or parenthesis the text has is one too).
-    Where there is one such dot and as many digits as the text has, the second value is
-    how many of them stand left of it; else None.
+    Where there is one such dot, in a gap between two digits (not under one), and as
+    many digits as the text has, the second value is how many of them stand left of it;
+    else None.
     """
     height = ink.shape[0]
     pieces = [run_box(runs) for runs in glyph_runs(ink)]
@@ -981,11 +983,15 @@ def _lost_point(ink: np.ndarray, text: str) -> tuple[bool, int | None]:
     if len(digits) < 2:
         return False, None
     left, right = digits[0][3], digits[-1][2]
-    dots = [(x0 + x1) / 2 for t, b, x0, x1 in pieces if b - t <= height / 4 and
+    dots = [(x0, x1) for t, b, x0, x1 in pieces if b - t <= height / 4 and
             x1 - x0 <= height / 4 and (t + b) / 2 > 2 * height / 3 and left < x0 and x1 < right]
-    if len(dots) != 1 or len(digits) != sum(c.isdigit() for c in core):
+    # a point stands in a gap between two digits; a piece under a digit is its own (a 5's
+    # tail the blur cut off)
+    apart = [d for d in dots if all(d[1] <= p[2] or d[0] >= p[3] for p in digits)]
+    if len(dots) != 1 or len(apart) != 1 or len(digits) != sum(c.isdigit() for c in core):
         return bool(dots), None
-    return True, sum((p[2] + p[3]) / 2 < dots[0] for p in digits)
+    middle = sum(apart[0]) / 2
+    return True, sum((p[2] + p[3]) / 2 < middle for p in digits)
 
 
 def _with_point(text: str, k: int) -> str:
