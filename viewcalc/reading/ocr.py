@@ -336,8 +336,8 @@ def despeckle(img: Image.Image, dpi: float) -> Image.Image:
     """
     grey = np.asarray(img)
     ink = grey < PAPER
-    # on cells of k × k pixels (about 150 dpi): a tenth of the work, the same specks
-    k = max(1, round(dpi / 150))
+    # on cells of k × k pixels (about 100 dpi): a tenth of the work, the same specks
+    k = max(1, round(dpi / 100))
     h, w = ink.shape[0] // k * k, ink.shape[1] // k * k
     cells = np.zeros((h // k, w // k), bool)
     for dy in range(k):
