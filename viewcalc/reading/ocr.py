@@ -625,7 +625,7 @@ def grid_marks(words: list[Word]) -> list[Word]:
     ``J`` or ``}`` after its last ``]`` and ``ID)`` numpy's closing ``]])`` (Octave's and
     numpy's printouts have no tall brackets to find them by); no digit is made up but the
     zero."""
-    words = [_zero_for_o([w])[0] if (left or right) and _LETTER_ZERO.fullmatch(w.text) else w
+    words = [_zero_for_o([w])[0] if left or right else w
              for w, left, right in _number_neighbours(words)]
     out = []
     for w, left, right in _number_neighbours(words):  # the zeros are numbers now
@@ -976,9 +976,10 @@ def _lost_point(ink: np.ndarray, text: str) -> tuple[bool, int | None]:
     height = ink.shape[0]
     pieces = [run_box(runs) for runs in glyph_runs(ink)]
     tall = sorted((p for p in pieces if p[1] - p[0] > height / 2), key=lambda p: p[2])
-    core = text.lstrip("([").rstrip(",;)]")
-    opened, closed = len(text) - len(text.lstrip("([")), len(text.rstrip(",;")) - len(
-        text.rstrip(",;").rstrip(")]"))
+    inner = text.lstrip("([")
+    unled = inner.rstrip(",;")
+    core = unled.rstrip(")]")
+    opened, closed = len(text) - len(inner), len(unled) - len(core)
     digits = tall[opened:len(tall) - closed]
     if len(digits) < 2:
         return False, None
