@@ -369,18 +369,23 @@ def test_rows_are_voted_each_at_its_own_height():
 
 @pytest.mark.parametrize("text, read", [
     ("O", "0"), ("o", "0"), ("o.,", "0.,"), ("[O.", "[0."), ("O.]])", "0.]])"), ("o,", "0,"),
-    ("Oa", "Oa"), ("O1", "O1"), ("OO", "OO"), ("0.", "0."), ("Octave", "Octave"),
+    ("Oa", "Oa"), ("O1", "O1"), ("0.", "0."), ("Octave", "Octave"),
+    # a zero read as two round marks or as Q; two zeros (00) and three marks are not one
+    ("OO", "0"), ("oO", "0"), ("O0.", "0."), ("(O0,", "(0,"), ("Q", "0"), ("00", "00"),
+    ("OOO", "OOO"),
 ])
 def test_a_letter_o_in_a_matrix_is_a_zero_only_where_it_stands_for_one(text, read):
     assert ocr._zero_for_o([Word(Box(0, 0, 0, 9, 9), text, 0.9, "ocr")])[0].text == read
 
 
 def _line(texts, y=100):
-    """OCR words of one printed line, left to right; a mark (``,``) is small and low."""
+    """OCR words of one printed line, left to right, about as wide as their characters; a mark
+    (``,``) is small and low."""
     words, x = [], 0
     for t in texts:
         low = ocr._JUNK.fullmatch(t) is not None
-        words.append(Word(Box(0, x, y + (6 if low else 0), x + (4 if low else 20), y + 10),
+        words.append(Word(Box(0, x, y + (6 if low else 0), x + (4 if low else min(20, 8 * len(t))),
+                              y + 10),
                           t, 0.95, "ocr"))
         x += 30
     return words
@@ -395,9 +400,44 @@ def _line(texts, y=100):
     (["Octave", "O", "Lars", "J"], ["Octave", "O", "Lars", "J"]),
     # a bracket only at the row's ends, never inside it
     (["1.", "L", "2."], ["1.", "L", "2."]),
+    (["0.", "1.", "J,"], ["0.", "1.", "],"]),
+    # a parenthesis no one opened, inside a row: a speck
+    (["0)", "1", "0", "-3"], ["0", "1", "0", "-3"]),
+    (["0", "0,5000", "0)", "0"], ["0", "0,5000", "0", "0"]),
+    # a tuple's end: after a separator, before the next tuple, or at the line's end
+    (["(1,", "2,", "3)", "4"], ["(1,", "2,", "3)", "4"]),
+    (["(1,2,3)", "(4,5,6)"], ["(1,2,3)", "(4,5,6)"]),
+    (["2", "3)"], ["2", "3)"]),
+    # a minus and a one read as a letter beside a number; alone, a letter
+    (["0", "—l", "0"], ["0", "−1", "0"]),
+    (["is", "-l", "en"], ["is", "-l", "en"]),
+    # a speck over a decimal point
+    (["0", "-0.:600", "0"], ["0", "-0.600", "0"]),
 ])
 def test_a_row_of_numbers_gets_its_zeros_and_brackets(texts, read):
     assert [w.text for w in sorted(ocr.grid_marks(_line(texts)), key=lambda w: w.box.x0)] == read
+
+
+def test_a_rule_read_as_a_number_is_dropped_and_a_doubtful_one_kept():
+    row = _line(["0", "1", "0"])
+    rule = Word(Box(0, 0, 99, 200, 111), "0", 0.97, "ocr")      # a table's rule under the row
+    doubtful = Word(Box(0, 0, 120, 200, 130), "1", 0.0, "ocr")  # kept: its doubt counts
+    out = ocr.grid_marks(row + [rule, doubtful])
+    assert rule not in out and doubtful in out and len(out) == 4
+
+
+def test_the_margins_add_only_words_the_page_pass_has_not_read():
+    img = Image.new("L", (1000, 2000), 255)
+    scale = 0.5
+    page = [Word(Box(0, 100, 900, 104, 910), "1", 0.99, "ocr")]   # a matrix's 1 at the foot
+    band = int(img.height * ocr.MARGIN_BAND)
+    shift = (img.height - 2 * band - 40) * scale
+    found = [Word(Box(0, 100, 900 - shift, 120, 910 - shift), "1.", 0.97, "ocr"),  # the 1 again
+             Word(Box(0, 250, 950 - shift, 254, 960 - shift), "2", 0.95, "ocr"),  # the footer
+             Word(Box(0, 40, 20, 140, 30), "Naam", 0.95, "ocr")]                 # the header
+    added = ocr.margin_words(found, img, page, 0, scale)
+    assert [w.text for w in added] == ["2", "Naam"]
+    assert added[0].box.top == 950
 
 
 @pytest.mark.parametrize("texts, kept", [

@@ -48,6 +48,7 @@ file and page (exit 2).
 """
 from __future__ import annotations
 
+import collections
 import os
 import re
 import subprocess
@@ -398,7 +399,8 @@ def margin_words(found: list[Word], img: Image.Image, words: list[Word], number:
 
     Tesseract's page layout drops a lone footer number (``2``) as noise; the two
     bands are read again with ``--psm 6`` (sparse text, 11, drops it too), and a word
-    found there that no word of the first pass covers is added.
+    found there that touches no word of the first pass is added (a matrix at the page's
+    foot is read in the band too, its ``1`` there ``1.`` with the bracket's trace).
     """
     band = int(img.height * MARGIN_BAND)
     shift = (img.height - 2 * band - 40) * scale  # the bottom band back to its place
@@ -407,9 +409,8 @@ def margin_words(found: list[Word], img: Image.Image, words: list[Word], number:
         if w.box.top >= (band + 20) * scale:
             w = Word(Box(number, w.box.x0, w.box.top + shift, w.box.x1, w.box.bottom + shift),
                      w.text, w.confidence, w.source)
-        cx, cy = (w.box.x0 + w.box.x1) / 2, (w.box.top + w.box.bottom) / 2
-        if not any(o.box.x0 <= cx <= o.box.x1 and o.box.top <= cy <= o.box.bottom
-                   for o in words):
+        if not any(o.box.x0 < w.box.x1 and w.box.x0 < o.box.x1 and
+                   o.box.top < w.box.bottom and w.box.top < o.box.bottom for o in words):
             added.append(w)
     return added
 
@@ -577,8 +578,10 @@ def _region_words(found: list[Word], slots, regions, factor: float = 1.0
     return out
 
 
-#: A letter O standing for a zero in a matrix: alone, or as a printout writes the zero (``0.,``).
-_LETTER_ZERO = re.compile(r"([\[(]*)[Oo]((?:\.,?|,)?[\]),;]*)")
+#: A letter O standing for a zero in a matrix: alone, or as a printout writes the zero (``0.,``);
+#: or a zero read as two round marks (``oO``, ``O0``) or as ``Q``.  The digits-only second read
+#: (:func:`second_opinion`) checks each: two zeros glued read ``00`` there, and are doubted.
+_LETTER_ZERO = re.compile(r"([\[(]*)(?:[Oo0]{2}(?<!00)|[Oo]|Q)((?:\.,?|,)?[\]),;]*)")
 
 
 def _zero_for_o(words: list[Word]) -> list[Word]:
@@ -588,12 +591,13 @@ def _zero_for_o(words: list[Word]) -> list[Word]:
             if _LETTER_ZERO.fullmatch(w.text) else w for w in words]
 
 
-def _number_neighbours(words: list[Word]) -> list[tuple[Word, bool, bool]]:
-    """Each word, in the order given, with whether a number stands next to it on its line,
-    left and right, past the marks alone (:data:`_JUNK`; a mark, a comma lower than the
-    digits, counts on the line its middle is in)."""
+def _number_neighbours(words: list[Word]) -> list[tuple[Word, Word | None, Word | None]]:
+    """Each word, in the order given, with the numbers next to it on its line, left and right
+    (None where the neighbour is no number, or there is none), past the marks alone
+    (:data:`_JUNK`; a mark, a comma lower than the digits, counts on the line its middle is
+    in)."""
     marks = [k for k, w in enumerate(words) if _JUNK.fullmatch(words[k].text)]
-    beside = {k: (False, False) for k in marks}
+    beside: dict[int, tuple] = {k: (None, None) for k in marks}
     rest = [k for k in range(len(words)) if k not in beside]
     placed: set[int] = set()
     for line in _rows([words[k] for k in rest]):
@@ -605,8 +609,9 @@ def _number_neighbours(words: list[Word]) -> list[tuple[Word, bool, bool]]:
             x = _middle_x(words[k])
             left = [n for n in line if _middle_x(n) < x]
             right = [n for n in line if _middle_x(n) > x]
-            beside[k] = (bool(left) and _is_number(max(left, key=_middle_x).text),
-                         bool(right) and _is_number(min(right, key=_middle_x).text))
+            near = (max(left, key=_middle_x) if left else None,
+                    min(right, key=_middle_x) if right else None)
+            beside[k] = tuple(n if n is not None and _is_number(n.text) else None for n in near)
     return [(w, *beside[k]) for k, w in enumerate(words)]
 
 
@@ -616,15 +621,39 @@ def _middle_x(w: Word) -> float:
 
 #: What OCR reads for a printout's square brackets at the ends of a row of numbers.
 _OPENING_LIKE = re.compile(r"[\[L]+")
-_CLOSING_LIKE = re.compile(r"[\]J}]+|[IJ]N?D\)")  # numpy's ]]) read ID), JD), IND)
+_CLOSING_LIKE = re.compile(r"[\]J}]+,?|[IJ]N?D\)")  # numpy's ]]) read ID), JD), IND)
+#: A number with a parenthesis it never opened: a speck beside the digits, read ``0)``.
+_STRAY_CLOSE = re.compile(r"[-\u2212]?\d[\d.,]*\)")
+#: A minus and a one read as a letter: ``—l``.
+_MINUS_ONE = re.compile(r"[-\u2212\u2010-\u2015]+[lI]")
+#: A speck over a decimal point read as a colon beside it: ``-0.:600000``.
+_SPECK_COLON = re.compile(r"[-\u2212]?\d+(?:\.:|:\.)\d+")
+
+
+#: A character is at most this many times as wide as the word is high (a minus, a zero: about
+#: 0.6); a number read far wider is a table's rule read as ``0`` or ``OO``, with a digit or not.
+RULE_WIDTH = 1.5
+
+
+def _rule_read(w: Word) -> bool:
+    """A sure number, or round marks for a zero, in a box too wide for its characters (a
+    doubtful word is kept: it is the doubt of whatever it stands in)."""
+    return w.confidence >= MIN_CONFIDENCE and \
+        bool(_is_number(w.text) or _LETTER_ZERO.fullmatch(w.text)) and \
+        w.box.x1 - w.box.x0 > RULE_WIDTH * (w.box.bottom - w.box.top) * len(w.text)
 
 
 def grid_marks(words: list[Word]) -> list[Word]:
     """A page's words as a row of numbers means them: a letter O beside a number is the zero
     (:func:`_zero_for_o`), ``L`` or ``[L`` before a row's first number its bracket ``[``,
     ``J`` or ``}`` after its last ``]`` and ``ID)`` numpy's closing ``]])`` (Octave's and
-    numpy's printouts have no tall brackets to find them by); no digit is made up but the
-    zero."""
+    numpy's printouts have no tall brackets to find them by), and a ``)`` no ``(`` opened
+    inside a row (``0) 1 0 -3``: a tuple's last number has a separator before it, and the
+    next tuple opens) a speck, ``—l`` beside a number the minus one and a colon beside a
+    number's decimal point a speck; a table's rule read as a number (:func:`_rule_read`) is
+    dropped.  No digit is made up but the zero and the one."""
+    boxes = collections.Counter(w.box for w in words)  # a word split in pieces keeps its box
+    words = [w for w in words if boxes[w.box] > 1 or not _rule_read(w)]
     words = [_zero_for_o([w])[0] if left or right else w
              for w, left, right in _number_neighbours(words)]
     out = []
@@ -632,7 +661,14 @@ def grid_marks(words: list[Word]) -> list[Word]:
         if right and not left and _OPENING_LIKE.fullmatch(w.text):
             w = replace(w, text="[" * len(w.text))
         elif left and not right and _CLOSING_LIKE.fullmatch(w.text):
-            w = replace(w, text="]])" if w.text.endswith(")") else "]" * len(w.text))
+            w = replace(w, text="]])" if w.text.endswith(")") else re.sub("[J}]", "]", w.text))
+        elif right and _STRAY_CLOSE.fullmatch(w.text) and right.text[:1] not in "([" and \
+                not (left and left.text.endswith((",", ";"))):
+            w = replace(w, text=w.text[:-1])
+        elif (left or right) and _MINUS_ONE.fullmatch(w.text):
+            w = replace(w, text="\u22121")
+        elif _SPECK_COLON.fullmatch(w.text):
+            w = replace(w, text=w.text.replace(":", ""))
         out.append(w)
     return out
 

@@ -240,7 +240,8 @@ def _vertical_overlap(a: Box, b: Box) -> float:
 
 
 def _left_of(s: Structure, found, lines, in_structure):
-    """(structure just left of ``s`` on its band or None, the words between, left to right).
+    """(structure just left of ``s`` on its band or None, the words between, left to right,
+    from the last number between on).
 
     A tuple wrapped onto the next line is labelled where it begins.
     """
@@ -255,7 +256,9 @@ def _left_of(s: Structure, found, lines, in_structure):
               for t in line.tokens if id(t.word) not in in_structure
               and limit - 0.5 <= t.box.x0 and t.box.x1 <= box.x0 + 0.5]
     tokens.sort(key=lambda t: t.box.x0)
-    return near, tokens
+    # numbers between (a tuple OCR broke): a label before them is theirs
+    cut = max((k + 1 for k, t in enumerate(tokens) if t.numbers or t.glued), default=0)
+    return near, tokens[cut:]
 
 
 def _chains(found, left):
