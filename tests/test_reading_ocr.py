@@ -3,6 +3,7 @@ upside-down and skewed pages, bounded images, a clear error without tesseract.""
 from __future__ import annotations
 
 import re
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -250,6 +251,38 @@ def test_a_number_the_second_read_disputes_is_kept_when_a_third_agrees(monkeypat
     monkeypatch.setattr(ocr, "_digit_reads", lambda crops, work, what: next(reads))
     checked = ocr.second_opinion(Image.new("L", (60, 40), 255), words, tmp_path, 1.0, "test")
     assert [w.confidence for w in checked] == [0.95, 0.0, 0.95]
+
+
+@needs_tesseract
+@needs_latex
+def test_doubtful_lone_digits_are_confirmed_only_by_what_is_printed(typed, scanned, tmp_path):
+    """Lone digits of the page made doubtful: three reads confirm the true ones, never a
+    digit changed."""
+    img, dpi, _ = ocr.prepare(scan_image(typed, 200, angle=1.2), 200)
+    words = list(scanned.words)
+    lone = [i for i, (w, left, right) in enumerate(ocr._number_neighbours(words))
+            if w.confidence >= ocr.MIN_CONFIDENCE and (left or right) and w.text in "0123456789"]
+    assert len(lone) >= 4
+    changed = lone[0]
+    for i in lone:
+        words[i] = replace(words[i], confidence=0.5)
+    words[changed] = replace(words[changed], text=str((int(words[changed].text) + 3) % 10))
+    checked = ocr.confirm_digits(img, words, tmp_path, 72 / dpi, "test")
+    assert checked[changed].confidence == 0.5
+    assert sum(checked[i].confidence >= ocr.MIN_CONFIDENCE for i in lone[1:]) >= 0.7 * (len(lone) - 1)
+    assert [w.text for w in checked] == [w.text for w in words]  # texts never changed
+
+
+def test_a_lone_digit_is_confirmed_when_every_read_says_it(monkeypatch, tmp_path):
+    """The decision, on reads given: all three reads, or the doubt stays."""
+    def word(x, text, conf, y=10):
+        return Word(Box(0, x, y, x + 8, y + 10), text, conf, "ocr")
+    words = [word(0, "0", 0.6), word(20, "1", 0.6), word(40, "0.5", 0.6), word(60, "3", 0.95),
+             word(0, "0", 0.6, y=100)]  # the last alone on its line: no row's entry
+    reads = iter([["0", "1"], ["0", "7"], ["0", "1"]])
+    monkeypatch.setattr(ocr, "_digit_reads", lambda crops, work, what: next(reads))
+    checked = ocr.confirm_digits(Image.new("L", (300, 40), 255), words, tmp_path, 1.0, "test")
+    assert [w.confidence for w in checked] == [ocr.MIN_CONFIDENCE, 0.6, 0.6, 0.95, 0.6]
 
 
 @needs_latex

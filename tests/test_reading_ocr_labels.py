@@ -320,6 +320,18 @@ def test_a_wrapped_cell_with_words_between_is_not_joined():
     assert _read(header + first + second).values()["P1.DC"] == ["661,87", "2,32", "3,13"]
 
 
+def test_a_label_before_a_broken_tuple_is_not_the_next_tuples():
+    """``P1NC= (−0.3889, −0.2963, en P,NC= (−0.4423, …)``, P1's tuple broken and P2's label
+    garbled: the second tuple is no P1's, with or without the garbled label between."""
+    p1 = ((60, 100, "P1NC="), (100, 100, "(−0.3889,"), (160, 100, "−0.2963,"))
+    p2 = ((300, 100, "(−0.4423,"), (360, 100, "−0.1538,"), (420, 100, "1.5833,"),
+          (470, 100, "1)."))
+    assert "P1.NC" not in _read(_words(0, *p1, (230, 100, "en"), (250, 100, "P,NC="), *p2)).values()
+    assert "P1.NC" not in _read(_words(0, *p1, *p2)).values()
+    assert _read(_words(0, *p1[:1], *p2)).values()["P1.NC"] == [
+        "−0.4423", "−0.1538", "1.5833", "1"]  # no numbers between: its label
+
+
 def test_a_heading_heads_the_top_of_the_next_page():
     """``Punt P2`` ends page 1; page 2 begins with ``DC = (…)``, its ``P2,`` unread."""
     end = _words(0, (60, 700, "Punt"), (90, 700, "P2"), (60, 730, "P2VC="), (100, 730, "(2,"),

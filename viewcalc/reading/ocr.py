@@ -887,12 +887,13 @@ def _digits(text: str) -> str:
 
 def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     """The text of each crop, stacked one per line into one image and read as a block
-    (``--psm 6``) with only digits, signs, decimal marks and parentheses allowed."""
+    (``--psm 6``) with only digits, signs, decimal marks and brackets allowed (a bracket's
+    trace allowed is read as one, not as a ``1``)."""
     sheet, slots = _stack(crops)
     path = work / "numbers.pgm"
     _save(sheet, path)
     done = _run(["tesseract", str(path), "-", "--psm", "6", "-c",
-                 "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
+                 "tessedit_char_whitelist=0123456789.,-\u2212()[]", "tsv"], what)
     read = [""] * len(crops)
     for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
         cells = row.split("\t")
@@ -904,6 +905,45 @@ def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
         if slot is not None:
             read[slot] += cells[11].strip()
     return read
+
+
+#: The scales a doubtful lone digit is read again at (:func:`confirm_digits`).
+CONFIRM_SCALES = (1.0, 1.5, 2.0)
+
+
+def confirm_digits(img: Image.Image, words: list[Word], work: Path, scale: float,
+                   what: str) -> list[Word]:
+    """``words`` with each doubtful lone digit of a row of numbers made sure where three more
+    reads, digits only, at :data:`CONFIRM_SCALES`, all read what it says.
+
+    Tesseract is unsure of a matrix's ``0`` beside a bracket's trace or a speck at 60 %,
+    and a matrix with one such entry is withheld whole.  A lone digit (``0``, ``1.``) has
+    no decimal point to lose and no sign to swallow; its crop takes in half a character
+    height round it, so ink beside it that a digit or sign could be is read with it and
+    the reads disagree.  Confirmation only: a read that says anything else leaves the
+    doubt, and the digit then goes to :func:`second_opinion` with the rest.
+    """
+    doubtful = [i for i, (w, left, right) in enumerate(_number_neighbours(words))
+                if w.confidence < MIN_CONFIDENCE and (left or right) and
+                re.fullmatch(r"\d\.?", w.text)]
+    if not doubtful:
+        return words
+    crops = []
+    for i in doubtful:
+        b = words[i].box
+        pad = int((b.bottom - b.top) / scale / 2)
+        crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
+                               int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
+    agree = [True] * len(doubtful)
+    for factor in CONFIRM_SCALES:
+        read = _digit_reads([c.resize((round(c.width * factor), round(c.height * factor)),
+                                      Image.LANCZOS) for c in crops], work, what)
+        agree = [a and text == words[i].text for a, text, i in zip(agree, read, doubtful)]
+    out = list(words)
+    for ok, i in zip(agree, doubtful):
+        if ok:
+            out[i] = replace(words[i], confidence=MIN_CONFIDENCE)
+    return out
 
 
 def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float,
@@ -1103,6 +1143,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
         words = lost_points(doubt_unread_ink(grid_marks(words), img, scale), img, scale)
+        words = confirm_digits(img, words, Path(work), scale, what)
         words = marks_between_numbers(second_opinion(img, words, Path(work), scale, what))
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)

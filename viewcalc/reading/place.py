@@ -240,8 +240,8 @@ def _vertical_overlap(a: Box, b: Box) -> float:
 
 
 def _left_of(s: Structure, found, lines, in_structure):
-    """(structure just left of ``s`` on its band or None, the words between, left to right,
-    from the last number between on).
+    """(structure just left of ``s`` on its band or None, the words between, left to right:
+    after the last number between, when a word follows it).
 
     A tuple wrapped onto the next line is labelled where it begins.
     """
@@ -256,8 +256,12 @@ def _left_of(s: Structure, found, lines, in_structure):
               for t in line.tokens if id(t.word) not in in_structure
               and limit - 0.5 <= t.box.x0 and t.box.x1 <= box.x0 + 0.5]
     tokens.sort(key=lambda t: t.box.x0)
-    # numbers between (a tuple OCR broke): a label before them is theirs
+    # numbers between (a tuple OCR broke): a label before them that names an item is theirs;
+    # a table's row label (a stage, its point in the column's header) is the whole row's
     cut = max((k + 1 for k, t in enumerate(tokens) if t.numbers or t.glued), default=0)
+    if cut and not any(c.isalpha() for t in tokens[cut:] for c in t.text):
+        m = meaning(_label_text(tokens))
+        return near, [] if m.item or m.point and m.stage else tokens
     return near, tokens[cut:]
 
 
