@@ -7,7 +7,7 @@ from dataclasses import replace
 
 import numpy as np
 import pytest
-from PIL import Image
+from PIL import Image, ImageDraw
 
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf, typeset
 from viewcalc.grading.numbers_text import NumberError, parse_number
@@ -253,36 +253,32 @@ def test_a_number_the_second_read_disputes_is_kept_when_a_third_agrees(monkeypat
     assert [w.confidence for w in checked] == [0.95, 0.0, 0.95]
 
 
-@needs_tesseract
-@needs_latex
-def test_doubtful_lone_digits_are_confirmed_only_by_what_is_printed(typed, scanned, tmp_path):
-    """Lone digits of the page made doubtful: three reads confirm the true ones, never a
-    digit changed."""
-    img, dpi, _ = ocr.prepare(scan_image(typed, 200, angle=1.2), 200)
-    words = list(scanned.words)
-    lone = [i for i, (w, left, right) in enumerate(ocr._number_neighbours(words))
-            if w.confidence >= ocr.MIN_CONFIDENCE and (left or right) and w.text in "0123456789"]
-    assert len(lone) >= 4
-    changed = lone[0]
-    for i in lone:
-        words[i] = replace(words[i], confidence=0.5)
-    words[changed] = replace(words[changed], text=str((int(words[changed].text) + 3) % 10))
-    checked = ocr.confirm_digits(img, words, tmp_path, 72 / dpi, "test")
-    assert checked[changed].confidence == 0.5
-    assert sum(checked[i].confidence >= ocr.MIN_CONFIDENCE for i in lone[1:]) >= 0.7 * (len(lone) - 1)
-    assert [w.text for w in checked] == [w.text for w in words]  # texts never changed
+def _marks_then_digit(draw_mark):
+    """A word's pixels: a mark drawn by ``draw_mark`` at x 10–34, then a digit (a ring, the
+    height of the line: 40 px from y 20)."""
+    img = Image.new("L", (120, 80), 255)
+    draw = ImageDraw.Draw(img)
+    draw_mark(draw)
+    draw.rectangle((44, 20, 66, 60), outline=0, width=4)
+    return img
 
 
-def test_a_lone_digit_is_confirmed_when_every_read_says_it(monkeypatch, tmp_path):
-    """The decision, on reads given: all three reads, or the doubt stays."""
-    def word(x, text, conf, y=10):
-        return Word(Box(0, x, y, x + 8, y + 10), text, conf, "ocr")
-    words = [word(0, "0", 0.6), word(20, "1", 0.6), word(40, "0.5", 0.6), word(60, "3", 0.95),
-             word(0, "0", 0.6, y=100)]  # the last alone on its line: no row's entry
-    reads = iter([["0", "1"], ["0", "7"], ["0", "1"]])
-    monkeypatch.setattr(ocr, "_digit_reads", lambda crops, work, what: next(reads))
-    checked = ocr.confirm_digits(Image.new("L", (300, 40), 255), words, tmp_path, 1.0, "test")
-    assert [w.confidence for w in checked] == [ocr.MIN_CONFIDENCE, 0.6, 0.6, 0.95, 0.6]
+@pytest.mark.parametrize("mark, text, read", [
+    (lambda d: d.rectangle((10, 38, 34, 42), fill=0), "73", "\u22123"),         # a minus
+    (lambda d: d.rectangle((10, 38, 34, 42), fill=0), "=3", "\u22123"),
+    (lambda d: d.rectangle((10, 38, 34, 42), fill=0), "[\u201c3", "[\u201c3"),  # no bracket drawn
+    (lambda d: (d.rectangle((10, 20, 34, 24), fill=0),
+                d.line((34, 22, 18, 60), fill=0, width=4)), "73", "73"),        # a seven
+    (lambda d: (d.rectangle((10, 32, 34, 35), fill=0),
+                d.rectangle((10, 45, 34, 48), fill=0)), "=3", "=3"),            # an equals sign
+    (lambda d: d.rectangle((10, 22, 34, 26), fill=0), "73", "73"),              # a bar at the top
+])
+def test_a_minus_read_as_seven_or_equals_is_seen_in_the_ink(mark, text, read):
+    img = _marks_then_digit(mark)
+    word = Word(Box(0, 8, 18, 70, 62), text, 0.0, "ocr")  # scale 1: the box in pixels
+    out = ocr.minus_by_ink([word], img, 1.0)[0]
+    assert out.text == read
+    assert out.confidence == (ocr.MIN_CONFIDENCE if read != text else 0.0)
 
 
 @needs_latex

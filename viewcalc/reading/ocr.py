@@ -887,13 +887,12 @@ def _digits(text: str) -> str:
 
 def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     """The text of each crop, stacked one per line into one image and read as a block
-    (``--psm 6``) with only digits, signs, decimal marks and brackets allowed (a bracket's
-    trace allowed is read as one, not as a ``1``)."""
+    (``--psm 6``) with only digits, signs, decimal marks and parentheses allowed."""
     sheet, slots = _stack(crops)
     path = work / "numbers.pgm"
     _save(sheet, path)
     done = _run(["tesseract", str(path), "-", "--psm", "6", "-c",
-                 "tessedit_char_whitelist=0123456789.,-\u2212()[]", "tsv"], what)
+                 "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
     read = [""] * len(crops)
     for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
         cells = row.split("\t")
@@ -905,45 +904,6 @@ def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
         if slot is not None:
             read[slot] += cells[11].strip()
     return read
-
-
-#: The scales a doubtful lone digit is read again at (:func:`confirm_digits`).
-CONFIRM_SCALES = (1.0, 1.5, 2.0)
-
-
-def confirm_digits(img: Image.Image, words: list[Word], work: Path, scale: float,
-                   what: str) -> list[Word]:
-    """``words`` with each doubtful lone digit of a row of numbers made sure where three more
-    reads, digits only, at :data:`CONFIRM_SCALES`, all read what it says.
-
-    Tesseract is unsure of a matrix's ``0`` beside a bracket's trace or a speck at 60 %,
-    and a matrix with one such entry is withheld whole.  A lone digit (``0``, ``1.``) has
-    no decimal point to lose and no sign to swallow; its crop takes in half a character
-    height round it, so ink beside it that a digit or sign could be is read with it and
-    the reads disagree.  Confirmation only: a read that says anything else leaves the
-    doubt, and the digit then goes to :func:`second_opinion` with the rest.
-    """
-    doubtful = [i for i, (w, left, right) in enumerate(_number_neighbours(words))
-                if w.confidence < MIN_CONFIDENCE and (left or right) and
-                re.fullmatch(r"\d\.?", w.text)]
-    if not doubtful:
-        return words
-    crops = []
-    for i in doubtful:
-        b = words[i].box
-        pad = int((b.bottom - b.top) / scale / 2)
-        crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
-                               int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
-    agree = [True] * len(doubtful)
-    for factor in CONFIRM_SCALES:
-        read = _digit_reads([c.resize((round(c.width * factor), round(c.height * factor)),
-                                      Image.LANCZOS) for c in crops], work, what)
-        agree = [a and text == words[i].text for a, text, i in zip(agree, read, doubtful)]
-    out = list(words)
-    for ok, i in zip(agree, doubtful):
-        if ok:
-            out[i] = replace(words[i], confidence=MIN_CONFIDENCE)
-    return out
 
 
 def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float,
@@ -1035,6 +995,49 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
                 beside += _unread(free[rows, max(0, x0 - h // 2):x0], h)
             if beside >= max(4, h // 3):
                 w = Word(w.box, w.text, 0.0, w.source)
+        out.append(w)
+    return out
+
+
+#: What OCR reads for a printout's minus sign before a number: a ``7``, an ``=``, a quote.
+_MINUS_LIKE = re.compile(r"([(\[]*)[7=\u201c\u201d\"~](\d.*)")
+
+
+def _flat_bar(ink: np.ndarray, leading: int) -> bool:
+    """Whether the first glyph of ``ink`` (a word's pixels) after ``leading`` brackets is one
+    flat bar at the middle of the digit after it: a minus, not a ``7`` (its bar at the top
+    and a stroke down to the baseline) nor an ``=`` (two bars)."""
+    pieces = sorted((run_box(runs) for runs in glyph_runs(ink)), key=lambda b: b[2])
+    pieces = [b for b in pieces if max(b[1] - b[0], b[3] - b[2]) > ink.shape[0] / 6]  # specks
+    if len(pieces) < leading + 2:
+        return False
+    (top, bottom, x0, x1), digit = pieces[leading], pieces[leading + 1]
+    h = digit[1] - digit[0]
+    middle = (top + bottom) / 2 - digit[0]
+    return x1 <= digit[2] and bottom - top <= 0.2 * h and x1 - x0 >= max(2 * (bottom - top),
+                                                                        0.25 * h) \
+        and 0.3 * h <= middle <= 0.75 * h
+
+
+def minus_by_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
+    """Numbers whose first mark OCR read as ``7``, ``=`` or a quote (:data:`_MINUS_LIKE`)
+    with the minus its ink shows (:func:`_flat_bar`), at :data:`MIN_CONFIDENCE`: the checks
+    after (a lost point, unread ink, the second read) see it as any number.
+
+    In a printout's mono font tesseract reads ``-3.5`` as ``73.5``, ``-1.47619`` as
+    ``=1.47619`` or ``“1.47619`` — sure of the ``=``, unsure of the ``7``; a wrong sign is
+    a misread, so such a number was only ever doubtful.  The pixels decide: one flat bar at
+    the digits' middle height is a minus.
+    """
+    ink = np.asarray(img) < 128
+    out = []
+    for w in words:
+        m = _MINUS_LIKE.fullmatch(w.text)
+        if m:
+            box = ink[int(w.box.top / scale):int(w.box.bottom / scale) + 1,
+                      int(w.box.x0 / scale):int(w.box.x1 / scale) + 1]
+            if box.size and _flat_bar(box, len(m.group(1))):
+                w = Word(w.box, f"{m.group(1)}\u2212{m.group(2)}", MIN_CONFIDENCE, w.source)
         out.append(w)
     return out
 
@@ -1142,8 +1145,8 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words_180, sure_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
-        words = lost_points(doubt_unread_ink(grid_marks(words), img, scale), img, scale)
-        words = confirm_digits(img, words, Path(work), scale, what)
+        words = minus_by_ink(grid_marks(words), img, scale)
+        words = lost_points(doubt_unread_ink(words, img, scale), img, scale)
         words = marks_between_numbers(second_opinion(img, words, Path(work), scale, what))
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
