@@ -10,7 +10,7 @@ from reading_support import bmatrix, typeset
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf
 from viewcalc.grading.numbers_text import parse_number
 from viewcalc.reading import ocr, ocr_labels, read_pages
-from viewcalc.reading.labels import meaning, without_ocr_marks
+from viewcalc.reading.labels import meaning, symbol_key, without_ocr_marks
 from viewcalc.reading.model import Box, Word
 
 LABELS = {"p1nc": r"$P_1^{NC} =$", "mvcpc": r"$M_{VC,PC} =$", "tn": r"$T_n =$",
@@ -187,6 +187,9 @@ def test_ocr_spellings_of_a_points_one():
     assert meaning("PZVC").point is None and meaning("PPCh").point is None  # never a guess
     assert meaning("P2PCh").point == "P2"
     assert (meaning("Pl in VC.").point, meaning("Pl in VC.").stage) == ("P1", "VC")
+    # the 1's flag and stem read as two strokes; three strokes, or a 2's curve, name nothing
+    assert (meaning("PiIVC=").point, meaning("PiIVC=").stage) == ("P1", "VC")
+    assert meaning("PiIiVC=").empty and meaning("PzIVC=").point is None
 
 
 #: what PAGE prints, per item (the inline M_{VC,PC} tuple is no item: a 4-tuple matrix)
@@ -257,9 +260,17 @@ def test_ocr_spellings_of_a_points_label(text, point, stage):
 
 @pytest.mark.parametrize("text,item", [
     ("viewmatrix WC VC", "WC_VC"), ("Tn n =", "T_n"), ("Mvene NC =", "VC_NC"),
-    ("Mpene =", "PC_NC"), ("nede =", "NC_DC"), ("mview", "WC_VC"), ("Mper", "VC_PC")])
+    ("Mpene =", "PC_NC"), ("nede =", "NC_DC"), ("mview", "WC_VC"), ("Mper", "VC_PC"),
+    ("MWU CV C=", "WC_VC")])
 def test_ocr_spellings_of_a_matrix_label(text, item):
     assert meaning(text).item == item
+
+
+def test_a_letter_ocr_adds_to_a_w_is_dropped_there_only():
+    """The italic ``W``'s arm read as a ``U`` after it: dropped after a ``w`` only (no symbol
+    holds a ``u``); another letter there, or a ``u`` elsewhere, still names nothing."""
+    assert symbol_key("MWU CV C=") == "mwcvc" and symbol_key("up-vector") == "upvector"
+    assert meaning("MWUrC VC=").item is None and meaning("MuVC NC=").item is None
 
 
 @pytest.mark.parametrize("text", [
@@ -384,3 +395,28 @@ def test_a_label_on_the_page_before_is_above_its_numbers():
                 words=numbers)
     pages = (Page(0, 595, 842, (label,), ocr=True), Page(1, 595, 842, numbers, ocr=True))
     assert ocr.withhold_doubtful(ReportReading("s.pdf", pages, (r,))).readings == (r,)
+
+
+def _grid(page, x, top, first):
+    """A 4×4 grid of OCR words at (x, top), its entries ``first`` + the identity's."""
+    return [w for r in range(4) for w in _words(page, *[(x + 30 * c, top + 14 * r,
+                                                         str(int(r == c) + first))
+                                                        for c in range(4)])]
+
+
+def test_marks_alone_are_no_label():
+    """A speck or a table's rule read ``|`` or ``,`` names nothing: the label is looked for
+    past it — above the grid (``PC NC =``, then ``|``, then the grid) and, between two
+    tuples of a table's row, the row's label — but marks alone are never a label."""
+    label = _words(0, (100, 100, "PC"), (115, 100, "NC"), (130, 100, "="))
+    speck = _words(0, (140, 114, "|"))
+    assert _read(label + speck + _grid(0, 120, 130, 2)).values()["PC_NC"][0] == \
+        ["3", "2", "2", "2"]
+    assert _read(speck + _grid(0, 120, 130, 2)).values() == {}
+    header = _words(0, (150, 100, "P1"), (300, 100, "P2"))
+    row = _words(0, (60, 120, "PC"), (150, 120, "(0,44;"), (190, 120, "1;"), (205, 120, "1,51;"),
+                 (240, 120, "1)"), (280, 120, "|"), (300, 120, "(2,2;"), (340, 120, "2;"),
+                 (360, 120, "3,1;"), (400, 120, "1)"))
+    assert _read(header + row).values() == {"P1.PC": ["0,44", "1", "1,51", "1"],
+                                            "P2.PC": ["2,2", "2", "3,1", "1"]}
+    assert _read(header + row[1:]).values() == {}  # no row label: the rule names no stage

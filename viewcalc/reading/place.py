@@ -136,6 +136,12 @@ def _glued_row(line: Line) -> bool:
     return any(t.glued for t in line.tokens) and all(t.numbers or t.glued for t in line.tokens)
 
 
+def _marks_only(tokens) -> bool:
+    """Words without a letter, a digit or an ``=``: a table's rule OCR read ``|``, a speck read
+    ``,`` — no label (an ``=`` alone is the trace of one)."""
+    return bool(tokens) and not any(c.isalnum() or c == "=" for t in tokens for c in t.text)
+
+
 def _dangling_label(lines, found, in_structure):
     """``(None, meaning, tokens, …)`` when the page ends with an item's label and no numbers."""
     body = [ln for ln in lines if not (len(ln.tokens) == 1 and ln.tokens[0].text.isdigit())]
@@ -320,7 +326,7 @@ def _above(s: Structure, lines, in_structure, captions):
         if _glued_row(line):
             continue  # the grid's first row, glued, no one split: the label is above it
         tokens = [t for t in line.tokens if t.box.x0 < box.x1 and t.box.x1 > box.x0 - 120]
-        if not tokens:
+        if not tokens or _marks_only(tokens):
             continue
         text = _label_text(tokens)
         if _SKIP_ABOVE.match(text) or _OCTAVE_COLUMNS.match(text):
@@ -375,6 +381,7 @@ def _point_of_heading(s: Structure, headings) -> str | None:
 def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, unplaced,
            last=False):
     near, tokens = left[id(s)]
+    tokens = [] if _marks_only(tokens) else tokens
     where, apart = "links (left)", False
     if id(s) in chain_labels:
         tokens, where = chain_labels[id(s)]
