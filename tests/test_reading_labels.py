@@ -75,7 +75,7 @@ def test_closest_claims(text, claim):
     ("Besluit: PI ligt het dichtst bij de", None, "P1"), ("Het punt P1i ligt dichtst", None, "P1"),
     ("Besluit: P2 ligt het dichtst bij de camera.", "P2", "P2"),
     ("P2 ligt dichter dan Pl", "P2", None), ("Pl en P2 liggen even dichtbij", "P2", "equal"),
-    ("de pipeline ligt het dichtst bij", None, None), ("Pll ligt het dichtst", None, None),
+    ("de pipeline ligt het dichtst bij", None, None), ("Pll ligt het dichtst", None, None), ("PiI ligt het dichtst", None, "P1"),
     ("Besluit: P41 ligt het dichtst bij de camera.", None, "P1"),
     ("P4 ligt het dichtst", None, None), ("P42 ligt het dichtst", None, None)])
 def test_closest_claims_as_ocr_spells_the_point(text, typed, scanned):

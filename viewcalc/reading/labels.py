@@ -50,9 +50,10 @@ STAGE_WORDS = (
     (("screen", "coordinat"), "DC"), (("pixelcoordinat",), "DC"),
 )
 
-#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``; a sans
-#: serif 1's flag read as a 4 before it: ``P41``): never 2, and no point is numbered 4.
-OCR_ONE = ("1i", "i1", "1l", "l1", "41", "i", "l")
+#: How OCR spells a point's number 1 in a label (``P1VC`` read ``PIVC``, ``P1iDC``; its flag
+#: and stem read as two strokes: ``PiIVC``; a sans serif 1's flag read as a 4 before it:
+#: ``P41``): strokes only, never a 2's curve, and no point is numbered 4 or 11.
+OCR_ONE = ("1i", "i1", "1l", "l1", "ii", "41", "i", "l")
 _ONE = "|".join(OCR_ONE)
 _STAGE = "|".join(sorted(STAGE_SYMBOLS, key=len, reverse=True))
 _POINT_STAGE = re.compile(rf"^(?:p([12]|{_ONE}))?({_STAGE})(?:p([12]|{_ONE}))?$")
@@ -66,6 +67,10 @@ OCR_LETTERS = {"g": "c"}
 _OCR_FOLD = str.maketrans(OCR_LETTERS)
 #: words with such a letter that are data, not symbols (place._DATA)
 _WORDS = {"origin", "oorsprong"}
+#: Letters OCR adds to a scanned script (``M_{WC,VC}`` read ``MWU CV C``: the italic ``W``'s
+#: right arm read again as a ``U``), after the letter they come from; no symbol holds a
+#: ``u``, so dropping it hides no letter of a symbol.
+_OCR_EXTRA = re.compile(r"(?<=w)u")
 #: A letter OCR reads for another that some symbols hold (``M_{PC,NC}`` read ``Mpene``,
 #: ``nede`` for ``ncdc``; but ``mview``): tried only on a label that as read names nothing,
 #: and for a point's stage only beside the point (``Pive`` for ``P1vc``; a lone ``de`` is Dutch).
@@ -96,11 +101,14 @@ def without_ocr_marks(text: str) -> str:
 
 def symbol_key(text: str) -> str:
     """``M_{WC→VC}`` → ``mwcvc``: folded, arrows out, letters and digits only; OCR's
-    misread letters (:data:`OCR_LETTERS`) and arrows (:data:`OCR_ARROWS`) set right."""
+    misread letters (:data:`OCR_LETTERS`), added ones (:data:`_OCR_EXTRA`) and arrows
+    (:data:`OCR_ARROWS`) set right."""
     text = _fold(text)
     text = re.sub(r"→|->|⟶|\bto\b|\bnaar\b", ",", text)
     key = re.sub(r"[^0-9a-z]", "", text)
-    return key if key in _WORDS else _OCR_ARROW.sub("", key.translate(_OCR_FOLD))
+    if key in _WORDS:
+        return key
+    return _OCR_ARROW.sub("", _OCR_EXTRA.sub("", key.translate(_OCR_FOLD)))
 
 
 def _fold(text: str) -> str:
