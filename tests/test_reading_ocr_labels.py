@@ -420,3 +420,46 @@ def test_marks_alone_are_no_label():
     assert _read(header + row).values() == {"P1.PC": ["0,44", "1", "1,51", "1"],
                                             "P2.PC": ["2,2", "2", "3,1", "1"]}
     assert _read(header + row[1:]).values() == {}  # no row label: the rule names no stage
+
+
+def _table(header, rows, top=100):
+    """A results table as OCR reads it: ``header`` words over five columns of tuples, each
+    row (label, its five tuples' first numbers)."""
+    words = _words(0, *[(110 + 80 * k, top, h) for k, h in enumerate(header) if h])
+    for n, (label, firsts) in enumerate(rows):
+        y = top + 20 * (n + 1)
+        words += _words(0, (60, y, label), *[(100 + 80 * k, y, f"({v},2.5,3.5)")
+                                             for k, v in enumerate(firsts)])
+    return words
+
+
+def test_a_garbled_column_header_is_the_stage_the_pipelines_order_leaves_it():
+    """``VC PC), Inc NC DC`` (PC_h read ``PC),``, PC read ``Inc``): between VC and NC two
+    words and two stages, so they are PC_h and PC; a count that does not fit, stages out of
+    order, or a garbled word with no stage named after it: not read."""
+    row = [("P2", [1, 4, 5, 6, 7])]
+    got = _read(_table(["VC", "PC),", "Inc", "NC", "DC"], row)).values()
+    assert got == {f"P2.{s}": [str(v), "2.5", "3.5"] for s, v in
+                   (("VC", 1), ("PC_h", 4), ("PC", 5), ("NC", 6), ("DC", 7))}
+    got = _read(_table(["VC", "Inc", "PC", "NC", "Rx"], row)).values()
+    assert got["P2.PC_h"] == ["4", "2.5", "3.5"] and "P2.DC" not in got  # at the end: no
+    for header in (["NC", "PC),", "VC", "PC", "DC"], ["VC", "Inc", "NC", "PC", "DC"]):
+        assert "P2.PC_h" not in _read(_table(header, row)).values(), header
+    # four columns, one garbled between VC and NC: PC_h or PC, the order cannot say
+    four = _words(0, (110, 100, "VC"), (190, 100, "Inc"), (270, 100, "NC"), (350, 100, "DC"))
+    four += _words(0, (60, 120, "P2"), *[(100 + 80 * k, 120, f"({k},2.5,3.5)")
+                                         for k in range(4)])
+    assert set(_read(four).values()) == {"P2.VC", "P2.NC", "P2.DC"}
+
+
+def test_a_garbled_row_label_is_the_point_the_other_row_leaves_it():
+    """Two rows, ``ra`` (P1 garbled) above ``P2``: the first row is P1's; below P2, beside a
+    third row, or beside a row that names a stage, it names nothing."""
+    header = ["VC", "PC", "PCh", "NC", "DC"]
+    got = _read(_table(header, [("ra", [1, 2, 3, 4, 5]), ("P2", [6, 7, 8, 9, 0])])).values()
+    assert got["P1.VC"] == ["1", "2.5", "3.5"] and got["P1.DC"] == ["5", "2.5", "3.5"]
+    assert got["P2.VC"] == ["6", "2.5", "3.5"]
+    for rows in ([("P2", [6, 7, 8, 9, 0]), ("ra", [1, 2, 3, 4, 5])],
+                 [("ra", [1, 2, 3, 4, 5]), ("P2", [6, 7, 8, 9, 0]), ("xy", [1, 1, 1, 1, 1])],
+                 [("ra", [1, 2, 3, 4, 5]), ("VC", [6, 7, 8, 9, 0])]):
+        assert not any(k.startswith("P1") for k in _read(_table(header, rows)).values()), rows

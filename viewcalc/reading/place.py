@@ -111,8 +111,8 @@ def _read_page(page: Page, out: list, unplaced: list, carried, heading: str | No
     for s in found:
         if id(s) in factors:
             continue
-        cut = _place(s, lines, left, labels, captions, headings, in_structure, out, unplaced,
-                     last=s is _last_grid(found, lines)) or cut
+        cut = _place(s, found, lines, left, labels, captions, headings, in_structure, out,
+                     unplaced, last=s is _last_grid(found, lines)) or cut
     in_rows = {i for s in found for i in s.lines}
     for i, line in enumerate(lines):
         text = _line_text(line)
@@ -335,10 +335,11 @@ def _above(s: Structure, lines, in_structure, captions):
     return []
 
 
-def _column_header(s: Structure, label, lines, in_structure):
-    """The words heading ``s``'s column: on the nearest line above with words over its
-    x-range that is no other row of the table; else over the label's and its own range
-    (``P1`` above ``VC: (…)`` in side-by-side columns).
+def _column_header(s: Structure, label, lines, in_structure, found) -> tuple[list, Meaning]:
+    """The words heading ``s``'s column and what they name: on the nearest line above with
+    words over its x-range that is no other row of the table (words that name nothing there
+    may still head a stage by the pipeline's order: :func:`_stage_by_order`); else over the
+    label's and its own range (``P1`` above ``VC: (…)`` in side-by-side columns).
 
     Another row: numbers of a structure over the range, or a stage named where ``label``
     stands (``VC`` above ``PC (homogeen)``: the row before, whose numbers OCR garbled)."""
@@ -358,9 +359,77 @@ def _column_header(s: Structure, label, lines, in_structure):
                 continue  # another row of the same table
             m = meaning(_label_text(over))
             if m.point or m.stage:
-                return over
+                return over, m
+            stage = _stage_by_order(s, line, found) if box is s.box else None
+            if stage:
+                return over, Meaning(stage=stage)
             break  # text above that heads nothing: try the wider range
-    return []
+    return [], Meaning()
+
+
+def _row(s: Structure, found) -> list[Structure]:
+    """The tuples on ``s``'s first line, left to right."""
+    return sorted((o for o in found if o.kind == "tuple" and o.lines[0] == s.lines[0]),
+                  key=lambda o: o.box.x0)
+
+
+def _point_by_order(s: Structure, found, left) -> str | None:
+    """The point of ``s``'s row in a results table when OCR garbled the row's label (``ra``
+    for P1): the table has two rows of tuples, column under column, the other row's label
+    names one point alone, and the assignment's order puts this row there (P1 above P2,
+    P2 below P1); ``s`` takes the row's label (no words of its own between it and the
+    row's first tuple).  The columns must still name the stage (:func:`_column_header`)."""
+    row = _row(s, found)
+    first = s
+    while left[id(first)][0] is not None and not left[id(first)][1]:
+        first = left[id(first)][0]
+    if first is not row[0] or not meaning(_label_text(left[id(first)][1])).empty:
+        return None
+    others = {id(o): _row(o, found) for o in found if o.kind == "tuple" and o not in row}
+    rows = [r for r in others.values() if len(r) == len(row) and all(
+        min(a.box.x1, b.box.x1) > max(a.box.x0, b.box.x0) for a, b in zip(r, row))]
+    if len({id(r[0]) for r in rows}) != 1:
+        return None
+    other = rows[0]
+    m = meaning(_label_text(left[id(other[0])][1]))
+    if m.item or m.stage or len(m.points) != 1:
+        return None
+    above = s.box.top < other[0].box.top
+    return {("P2", True): "P1", ("P1", False): "P2"}.get((m.point, above))
+
+
+#: The stages in the pipeline's order (a point in WC is the exercise's data, before them).
+_PIPELINE = ("WC",) + it.STAGES
+
+
+def _stage_by_order(s: Structure, header: Line, found) -> str | None:
+    """The stage heading ``s``'s column when OCR garbled its header word (``PC),`` for PC_h,
+    ``Inc`` for PC in ``VC PC), Inc NC DC``), from the header's other words alone: every
+    tuple of ``s``'s row under a header word of its own, the stages the other words name in
+    the pipeline's order, and between the two named nearest either side of ``s`` as many
+    words as stages lie between those two in the pipeline — each word then is the next
+    stage.  A word naming a point or a matrix, stages out of order, a count that does not
+    fit, or no named stage on one side: None (never a guess at a table's end)."""
+    row = _row(s, found)
+    words = sorted(header.tokens, key=lambda t: t.box.x0)
+    if len(row) < 3 or len(words) != len(row) or not all(
+            o.box.x0 <= (t.box.x0 + t.box.x1) / 2 <= o.box.x1 for t, o in zip(words, row)):
+        return None
+    named = []
+    for k, t in enumerate(words):
+        m = meaning(t.text)
+        if m.item or m.point:
+            return None
+        if m.stage:
+            named.append((k, _PIPELINE.index(m.stage)))
+    if any(b[1] <= a[1] for a, b in zip(named, named[1:])):
+        return None
+    k = row.index(s)
+    before = [n for n in named if n[0] < k]
+    after = [n for n in named if n[0] > k]
+    if not before or not after or after[0][0] - before[-1][0] != after[0][1] - before[-1][1]:
+        return None
+    return _PIPELINE[before[-1][1] + k - before[-1][0]]
 
 
 def _row_label(line: Line, label) -> bool:
@@ -378,7 +447,7 @@ def _point_of_heading(s: Structure, headings) -> str | None:
     return before[-1] if before else None
 
 
-def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, unplaced,
+def _place(s, found, lines, left, chain_labels, captions, headings, in_structure, out, unplaced,
            last=False):
     near, tokens = left[id(s)]
     tokens = [] if _marks_only(tokens) else tokens
@@ -397,14 +466,15 @@ def _place(s, lines, left, chain_labels, captions, headings, in_structure, out, 
         tokens = _before_first_equals(tokens) if tokens and tokens[-1].text == "=" and \
             sum(t.text == "=" for t in tokens) > 1 else tokens
     m = meaning(_label_text(tokens)) if tokens else Meaning()
+    if m.empty and s.kind == "tuple" and _point_by_order(s, found, left):
+        m, where = Meaning(point=_point_by_order(s, found, left)), "tabelrij (table row)"
     if m.empty and id(s) not in captions:
         above = _above(s, lines, in_structure, captions)
         if above:
             tokens, where = above, "erboven (above)"
             m = meaning(_label_text(above))
     if not m.item and (m.point is None) != (m.stage is None) and len(m.points) < 2:
-        header = _column_header(s, tokens, lines, in_structure)
-        h = meaning(_label_text(header)) if header else Meaning()
+        header, h = _column_header(s, tokens, lines, in_structure, found)
         if (h.point is None) != (h.stage is None) and not h.item and \
                 (h.point is None) != (m.point is None):
             m = Meaning(point=m.point or h.point, stage=m.stage or h.stage)
