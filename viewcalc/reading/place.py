@@ -466,8 +466,8 @@ def _place(s, found, lines, left, chain_labels, captions, headings, in_structure
         tokens = _before_first_equals(tokens) if tokens and tokens[-1].text == "=" and \
             sum(t.text == "=" for t in tokens) > 1 else tokens
     m = meaning(_label_text(tokens)) if tokens else Meaning()
-    if m.empty and s.kind == "tuple" and _point_by_order(s, found, left):
-        m, where = Meaning(point=_point_by_order(s, found, left)), "tabelrij (table row)"
+    if m.empty and s.kind == "tuple" and (point := _point_by_order(s, found, left)):
+        m, where = Meaning(point=point), "tabelrij (table row)"
     if m.empty and id(s) not in captions:
         above = _above(s, lines, in_structure, captions)
         if above:
