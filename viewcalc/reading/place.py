@@ -111,8 +111,8 @@ def _read_page(page: Page, out: list, unplaced: list, carried, heading: str | No
     for s in found:
         if id(s) in factors:
             continue
-        cut = _place(s, found, lines, left, labels, captions, headings, in_structure, out,
-                     unplaced, last=s is _last_grid(found, lines)) or cut
+        cut = _place(s, found if page.ocr else (), lines, left, labels, captions, headings,
+                     in_structure, out, unplaced, last=s is _last_grid(found, lines)) or cut
     in_rows = {i for s in found for i in s.lines}
     for i, line in enumerate(lines):
         text = _line_text(line)
@@ -335,11 +335,12 @@ def _above(s: Structure, lines, in_structure, captions):
     return []
 
 
-def _column_header(s: Structure, label, lines, in_structure, found) -> tuple[list, Meaning]:
+def _column_header(s: Structure, label, lines, in_structure, garbled) -> tuple[list, Meaning]:
     """The words heading ``s``'s column and what they name: on the nearest line above with
     words over its x-range that is no other row of the table (words that name nothing there
-    may still head a stage by the pipeline's order: :func:`_stage_by_order`); else over the
-    label's and its own range (``P1`` above ``VC: (…)`` in side-by-side columns).
+    may still head a stage by the pipeline's order on an OCR'd page, ``garbled`` its
+    structures: :func:`_stage_by_order`); else over the label's and its own range (``P1``
+    above ``VC: (…)`` in side-by-side columns).
 
     Another row: numbers of a structure over the range, or a stage named where ``label``
     stands (``VC`` above ``PC (homogeen)``: the row before, whose numbers OCR garbled)."""
@@ -360,7 +361,7 @@ def _column_header(s: Structure, label, lines, in_structure, found) -> tuple[lis
             m = meaning(_label_text(over))
             if m.point or m.stage:
                 return over, m
-            stage = _stage_by_order(s, line, found) if box is s.box else None
+            stage = _stage_by_order(s, line, garbled) if garbled and box is s.box else None
             if stage:
                 return over, Meaning(stage=stage)
             break  # text above that heads nothing: try the wider range
@@ -447,8 +448,11 @@ def _point_of_heading(s: Structure, headings) -> str | None:
     return before[-1] if before else None
 
 
-def _place(s, found, lines, left, chain_labels, captions, headings, in_structure, out, unplaced,
-           last=False):
+def _place(s, garbled, lines, left, chain_labels, captions, headings, in_structure, out,
+           unplaced, last=False):
+    """Place ``s`` (an item into ``out``, else into ``unplaced``); ``garbled``: the page's
+    structures when OCR may have garbled its labels (an OCR'd page, whose results tables are
+    read by order: :func:`_point_by_order`, :func:`_stage_by_order`), else empty."""
     near, tokens = left[id(s)]
     tokens = [] if _marks_only(tokens) else tokens
     where, apart = "links (left)", False
@@ -466,7 +470,7 @@ def _place(s, found, lines, left, chain_labels, captions, headings, in_structure
         tokens = _before_first_equals(tokens) if tokens and tokens[-1].text == "=" and \
             sum(t.text == "=" for t in tokens) > 1 else tokens
     m = meaning(_label_text(tokens)) if tokens else Meaning()
-    if m.empty and s.kind == "tuple" and (point := _point_by_order(s, found, left)):
+    if m.empty and garbled and s.kind == "tuple" and (point := _point_by_order(s, garbled, left)):
         m, where = Meaning(point=point), "tabelrij (table row)"
     if m.empty and id(s) not in captions:
         above = _above(s, lines, in_structure, captions)
@@ -474,7 +478,7 @@ def _place(s, found, lines, left, chain_labels, captions, headings, in_structure
             tokens, where = above, "erboven (above)"
             m = meaning(_label_text(above))
     if not m.item and (m.point is None) != (m.stage is None) and len(m.points) < 2:
-        header, h = _column_header(s, tokens, lines, in_structure, found)
+        header, h = _column_header(s, tokens, lines, in_structure, garbled)
         if (h.point is None) != (h.stage is None) and not h.item and \
                 (h.point is None) != (m.point is None):
             m = Meaning(point=m.point or h.point, stage=m.stage or h.stage)
