@@ -465,7 +465,7 @@ def test_a_garbled_row_label_is_the_point_the_other_row_leaves_it():
         assert not any(k.startswith("P1") for k in _read(_table(header, rows)).values()), rows
     # a typed page's label that names nothing is none: OCR garbles, a text layer does not
     from viewcalc.reading.model import Page
-    typed = [Word(w.box, w.text) for w in _table(["VC", "Inc", "PCh", "NC", "DC"],
-                                                 [("ra", [1, 2, 3, 4, 5]), ("P2", [6, 7, 8, 9, 0])])]
+    rows = [("ra", [1, 2, 3, 4, 5]), ("P2", [6, 7, 8, 9, 0])]
+    typed = [Word(w.box, w.text) for w in _table(["VC", "Inc", "PCh", "NC", "DC"], rows)]
     got = read_pages("t.pdf", [Page(0, 595, 842, tuple(typed))]).values()
     assert set(got) == {"P2.VC", "P2.PC_h", "P2.NC", "P2.DC"}
