@@ -10,7 +10,7 @@ from reading_support import bmatrix, typeset
 from scan_support import needs_latex, needs_tesseract, scan_image, scan_pdf
 from viewcalc.grading.numbers_text import parse_number
 from viewcalc.reading import ocr, ocr_labels, read_pages
-from viewcalc.reading.labels import meaning, without_ocr_marks
+from viewcalc.reading.labels import meaning, symbol_key, without_ocr_marks
 from viewcalc.reading.model import Box, Word
 
 LABELS = {"p1nc": r"$P_1^{NC} =$", "mvcpc": r"$M_{VC,PC} =$", "tn": r"$T_n =$",
@@ -187,6 +187,9 @@ def test_ocr_spellings_of_a_points_one():
     assert meaning("PZVC").point is None and meaning("PPCh").point is None  # never a guess
     assert meaning("P2PCh").point == "P2"
     assert (meaning("Pl in VC.").point, meaning("Pl in VC.").stage) == ("P1", "VC")
+    # the 1's flag and stem read as two strokes; three strokes, or a 2's curve, name nothing
+    assert (meaning("PiIVC=").point, meaning("PiIVC=").stage) == ("P1", "VC")
+    assert meaning("PiIiVC=").empty and meaning("PzIVC=").point is None
 
 
 #: what PAGE prints, per item (the inline M_{VC,PC} tuple is no item: a 4-tuple matrix)
@@ -257,9 +260,17 @@ def test_ocr_spellings_of_a_points_label(text, point, stage):
 
 @pytest.mark.parametrize("text,item", [
     ("viewmatrix WC VC", "WC_VC"), ("Tn n =", "T_n"), ("Mvene NC =", "VC_NC"),
-    ("Mpene =", "PC_NC"), ("nede =", "NC_DC"), ("mview", "WC_VC"), ("Mper", "VC_PC")])
+    ("Mpene =", "PC_NC"), ("nede =", "NC_DC"), ("mview", "WC_VC"), ("Mper", "VC_PC"),
+    ("MWU CV C=", "WC_VC")])
 def test_ocr_spellings_of_a_matrix_label(text, item):
     assert meaning(text).item == item
+
+
+def test_a_letter_ocr_adds_to_a_w_is_dropped_there_only():
+    """The italic ``W``'s arm read as a ``U`` after it: dropped after a ``w`` only (no symbol
+    holds a ``u``); another letter there, or a ``u`` elsewhere, still names nothing."""
+    assert symbol_key("MWU CV C=") == "mwcvc" and symbol_key("up-vector") == "upvector"
+    assert meaning("MWUrC VC=").item is None and meaning("MuVC NC=").item is None
 
 
 @pytest.mark.parametrize("text", [
@@ -396,3 +407,77 @@ def test_a_label_on_the_page_before_is_above_its_numbers():
                 words=numbers)
     pages = (Page(0, 595, 842, (label,), ocr=True), Page(1, 595, 842, numbers, ocr=True))
     assert ocr.withhold_doubtful(ReportReading("s.pdf", pages, (r,))).readings == (r,)
+
+
+def _grid(page, x, top, first):
+    """A 4×4 grid of OCR words at (x, top), its entries ``first`` + the identity's."""
+    return [w for r in range(4) for w in _words(page, *[(x + 30 * c, top + 14 * r,
+                                                         str(int(r == c) + first))
+                                                        for c in range(4)])]
+
+
+def test_marks_alone_are_no_label():
+    """A speck or a table's rule read ``|`` or ``,`` names nothing: the label is looked for
+    past it — above the grid (``PC NC =``, then ``|``, then the grid) and, between two
+    tuples of a table's row, the row's label — but marks alone are never a label."""
+    label = _words(0, (100, 100, "PC"), (115, 100, "NC"), (130, 100, "="))
+    speck = _words(0, (140, 114, "|"))
+    assert _read(label + speck + _grid(0, 120, 130, 2)).values()["PC_NC"][0] == \
+        ["3", "2", "2", "2"]
+    assert _read(speck + _grid(0, 120, 130, 2)).values() == {}
+    header = _words(0, (150, 100, "P1"), (300, 100, "P2"))
+    row = _words(0, (60, 120, "PC"), (150, 120, "(0,44;"), (190, 120, "1;"), (205, 120, "1,51;"),
+                 (240, 120, "1)"), (280, 120, "|"), (300, 120, "(2,2;"), (340, 120, "2;"),
+                 (360, 120, "3,1;"), (400, 120, "1)"))
+    assert _read(header + row).values() == {"P1.PC": ["0,44", "1", "1,51", "1"],
+                                            "P2.PC": ["2,2", "2", "3,1", "1"]}
+    assert _read(header + row[1:]).values() == {}  # no row label: the rule names no stage
+
+
+def _table(header, rows, top=100):
+    """A results table as OCR reads it: ``header`` words over five columns of tuples, each
+    row (label, its five tuples' first numbers)."""
+    words = _words(0, *[(110 + 80 * k, top, h) for k, h in enumerate(header) if h])
+    for n, (label, firsts) in enumerate(rows):
+        y = top + 20 * (n + 1)
+        words += _words(0, (60, y, label), *[(100 + 80 * k, y, f"({v},2.5,3.5)")
+                                             for k, v in enumerate(firsts)])
+    return words
+
+
+def test_a_garbled_column_header_is_the_stage_the_pipelines_order_leaves_it():
+    """``VC PC), Inc NC DC`` (PC_h read ``PC),``, PC read ``Inc``): between VC and NC two
+    words and two stages, so they are PC_h and PC; a count that does not fit, stages out of
+    order, or a garbled word with no stage named after it: not read."""
+    row = [("P2", [1, 4, 5, 6, 7])]
+    got = _read(_table(["VC", "PC),", "Inc", "NC", "DC"], row)).values()
+    assert got == {f"P2.{s}": [str(v), "2.5", "3.5"] for s, v in
+                   (("VC", 1), ("PC_h", 4), ("PC", 5), ("NC", 6), ("DC", 7))}
+    got = _read(_table(["VC", "Inc", "PC", "NC", "Rx"], row)).values()
+    assert got["P2.PC_h"] == ["4", "2.5", "3.5"] and "P2.DC" not in got  # at the end: no
+    for header in (["NC", "PC),", "VC", "PC", "DC"], ["VC", "Inc", "NC", "PC", "DC"]):
+        assert "P2.PC_h" not in _read(_table(header, row)).values(), header
+    # four columns, one garbled between VC and NC: PC_h or PC, the order cannot say
+    four = _words(0, (110, 100, "VC"), (190, 100, "Inc"), (270, 100, "NC"), (350, 100, "DC"))
+    four += _words(0, (60, 120, "P2"), *[(100 + 80 * k, 120, f"({k},2.5,3.5)")
+                                         for k in range(4)])
+    assert set(_read(four).values()) == {"P2.VC", "P2.NC", "P2.DC"}
+
+
+def test_a_garbled_row_label_is_the_point_the_other_row_leaves_it():
+    """Two rows, ``ra`` (P1 garbled) above ``P2``: the first row is P1's; below P2, beside a
+    third row, or beside a row that names a stage, it names nothing."""
+    header = ["VC", "PC", "PCh", "NC", "DC"]
+    got = _read(_table(header, [("ra", [1, 2, 3, 4, 5]), ("P2", [6, 7, 8, 9, 0])])).values()
+    assert got["P1.VC"] == ["1", "2.5", "3.5"] and got["P1.DC"] == ["5", "2.5", "3.5"]
+    assert got["P2.VC"] == ["6", "2.5", "3.5"]
+    for rows in ([("P2", [6, 7, 8, 9, 0]), ("ra", [1, 2, 3, 4, 5])],
+                 [("ra", [1, 2, 3, 4, 5]), ("P2", [6, 7, 8, 9, 0]), ("xy", [1, 1, 1, 1, 1])],
+                 [("ra", [1, 2, 3, 4, 5]), ("VC", [6, 7, 8, 9, 0])]):
+        assert not any(k.startswith("P1") for k in _read(_table(header, rows)).values()), rows
+    # a typed page's label that names nothing is none: OCR garbles, a text layer does not
+    from viewcalc.reading.model import Page
+    rows = [("ra", [1, 2, 3, 4, 5]), ("P2", [6, 7, 8, 9, 0])]
+    typed = [Word(w.box, w.text) for w in _table(["VC", "Inc", "PCh", "NC", "DC"], rows)]
+    got = read_pages("t.pdf", [Page(0, 595, 842, tuple(typed))]).values()
+    assert set(got) == {"P2.VC", "P2.PC_h", "P2.NC", "P2.DC"}
