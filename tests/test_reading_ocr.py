@@ -266,6 +266,8 @@ def _marks_then_digit(draw_mark):
 @pytest.mark.parametrize("mark, text, read", [
     (lambda d: d.rectangle((10, 38, 34, 42), fill=0), "73", "\u22123"),         # a minus
     (lambda d: d.rectangle((10, 38, 34, 42), fill=0), "=3", "\u22123"),
+    (lambda d: (d.rectangle((10, 38, 34, 42), fill=0),
+                d.rectangle((14, 48, 18, 52), fill=0)), "70.5", "\u22120.5"),  # a speck under it
     (lambda d: d.rectangle((10, 38, 34, 42), fill=0), "[\u201c3", "[\u201c3"),  # no bracket drawn
     (lambda d: (d.rectangle((10, 20, 34, 24), fill=0),
                 d.line((34, 22, 18, 60), fill=0, width=4)), "73", "73"),        # a seven

@@ -1008,7 +1008,7 @@ def _flat_bar(ink: np.ndarray, leading: int) -> bool:
     flat bar at the middle of the digit after it: a minus, not a ``7`` (its bar at the top
     and a stroke down to the baseline) nor an ``=`` (two bars)."""
     pieces = sorted((run_box(runs) for runs in glyph_runs(ink)), key=lambda b: b[2])
-    pieces = [b for b in pieces if max(b[1] - b[0], b[3] - b[2]) > ink.shape[0] / 6]  # specks
+    pieces = [b for b in pieces if max(b[1] - b[0], b[3] - b[2]) > 0.3 * ink.shape[0]]  # specks
     if len(pieces) < leading + 2:
         return False
     (top, bottom, x0, x1), digit = pieces[leading], pieces[leading + 1]
