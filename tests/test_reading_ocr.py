@@ -142,6 +142,16 @@ def test_glued_matrix_entries_are_split_at_column_gaps():
     assert sure == 1.0  # every word sure (≥ 90 %)
 
 
+def test_a_mark_boxed_over_the_rest_of_its_line_is_cut_to_a_mark():
+    # "(−1.5," whose comma tesseract boxed to x 600, over the line's next numbers
+    chars = [("(", 0, 10, 98), ("1", 14, 30, 99), (".", 34, 40, 99), ("5", 44, 62, 99),
+             (",", 64, 600, 99)]
+    word = ocr.words_from_hocr(_hocr(chars), 0, 1)[0][0]
+    assert word.text == "(1.5," and word.box.x1 == 64 + 15
+    chars[-1] = (",", 64, 72, 99)  # a comma boxed as a comma is left alone
+    assert ocr.words_from_hocr(_hocr(chars), 0, 1)[0][0].box.x1 == 72
+
+
 def test_a_word_is_split_after_its_equals_sign():
     # Word's equations: P1^{VC}=(0.2,1) set without a space, read as one word
     text = "P1=(0.2,1,3)"

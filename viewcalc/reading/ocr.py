@@ -167,9 +167,24 @@ class _HocrChars(HTMLParser):
             c = self._char
             if c["text"].strip():
                 word = self.lines[-1][-1]
-                word.append(_doubt_wide_digit(_Char(c["text"].strip(), *c["box"], c["conf"]),
+                word.append(_doubt_wide_digit(_clip_mark(_Char(c["text"].strip(), *c["box"],
+                                                               c["conf"])),
                                               word[-1] if word else None))
             self._char = None
+
+
+def _clip_mark(c: _Char) -> _Char:
+    """A decimal mark or separator boxed wider than half its box's height, cut to that width.
+
+    Tesseract now and then boxes a number's last comma over the rest of its line
+    (``(−1.81357,`` 455 px wide, over ``2, −5.46852,``): the word then covers its
+    neighbours, its second read (a crop of its box) reads them all and disputes it, and
+    ink beside it looks read.  A mark is never that wide; what it covered is left to the
+    words that read it — or, unread, to :func:`doubt_unread_ink`.
+    """
+    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > (c.bottom - c.top) / 2:
+        return _Char(c.text, c.x0, c.top, c.x0 + (c.bottom - c.top) // 2, c.bottom, c.conf)
+    return c
 
 
 def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
