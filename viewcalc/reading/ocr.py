@@ -174,7 +174,7 @@ class _HocrChars(HTMLParser):
 
 
 def _clip_mark(c: _Char) -> _Char:
-    """A decimal mark or separator boxed wider than half its box's height, cut to that width.
+    """A decimal mark or separator boxed wider than its box is high, cut to half that height.
 
     Tesseract now and then boxes a number's last comma over the rest of its line
     (``(−1.81357,`` 455 px wide, over ``2, −5.46852,``): the word then covers its
@@ -182,7 +182,7 @@ def _clip_mark(c: _Char) -> _Char:
     ink beside it looks read.  A mark is never that wide; what it covered is left to the
     words that read it — or, unread, to :func:`doubt_unread_ink`.
     """
-    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > (c.bottom - c.top) / 2:
+    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > c.bottom - c.top:
         return _Char(c.text, c.x0, c.top, c.x0 + (c.bottom - c.top) // 2, c.bottom, c.conf)
     return c
 
