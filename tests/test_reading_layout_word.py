@@ -192,3 +192,45 @@ def test_a_zero_before_a_digit_is_never_read_as_one_number():
     reading = read_pages("r", [glued_page([glued] * 3, "R")])
     assert reading.values() == {}
     assert [u for u in reading.unplaced if "00.500000" in u.text]
+
+
+def ocr_row(top, cells):
+    """An OCR'd row: ``cells`` are (x0, x1, text), the ink's boxes as tesseract gives them."""
+    return [Word(Box(0, x0, top, x1, top + 8.6), text, 0.99, "ocr") for x0, x1, text in cells]
+
+
+# 12-docx-tabs scanned at 200 dpi (NimbusSans 11 pt): its R's first row and its glued third
+ZEROS = [(158.4, 161.76, "1"), (198.72, 204.48, "0"), (240.0, 245.52, "0"), (281.28, 286.56, "0")]
+GLUED_INK = [(157.92, 255.36, "00.3713910.928477"), (281.28, 286.56, "0")]
+
+
+def _ink_page(glued_row, source="ocr"):
+    words = [Word(Box(0, 90, 285, 107, 294), "R=", 0.99, "ocr")] + ocr_row(310.6, ZEROS)
+    words += [Word(w.box, w.text, w.confidence, source) for w in ocr_row(325.7, glued_row)]
+    return Page(0, 595, 842, tuple(words), ocr=True)
+
+
+def test_a_glued_ocr_word_is_split_by_its_ink_box():
+    """The ink lacks the glyphs' outer side bearings: estimated as advances, 0|0.37139|10.928477
+    ended its second piece at the 0.371391's stop too, and the two splits left the row unread;
+    from the ink, 0.37139 ends short of its stop and only 0|0.371391|0.928477 fits."""
+    from viewcalc.reading.layout import lines_of, split_glued
+    lines = lines_of(_ink_page(GLUED_INK))
+    upper, run = ([t for t in ln.tokens if t.numbers or t.glued] for ln in lines[1:3])
+    split = split_glued(run, upper)
+    assert [t.text for t in split] == ["0", "0.371391", "0.928477", "0"]
+    assert all(a.box.x1 <= b.box.x0 for a, b in zip(split, split[1:]))  # in order, apart
+    assert split[1].box.x1 > upper[1].box.x1   # pushed past its stop by the piece before it
+    # the same boxes taken as a text layer's advances: both splits fit, none is chosen
+    lines = lines_of(_ink_page(GLUED_INK, source="text"))
+    upper, run = ([t for t in ln.tokens if t.numbers or t.glued] for ln in lines[1:3])
+    assert split_glued(run, upper) is None
+
+
+def test_a_glued_ocr_word_whose_pieces_fit_no_stop_is_not_split():
+    # the same word 9 pt further left: its pieces end short of the stops, no split stands
+    shifted = [(148.92, 246.36, "00.3713910.928477"), (281.28, 286.56, "0")]
+    from viewcalc.reading.layout import lines_of, split_glued
+    lines = lines_of(_ink_page(shifted))
+    upper, run = ([t for t in ln.tokens if t.numbers or t.glued] for ln in lines[1:3])
+    assert split_glued(run, upper) is None

@@ -112,7 +112,8 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     (never a guess).
 
     A piece's place is estimated from the word's box and the usual widths of its
-    characters (a digit 1, a point 0.5, a hyphen 0.67); it fits its column when its right
+    characters (a digit 1, a point 0.5, a hyphen 0.67) — an OCR'd word's box holds only its
+    ink, short of the advances by a side bearing at each end; it fits its column when its right
     edge falls in that column's slot of a right-aligned table (after the column before,
     up to this one's end), or its left edge in the slot of a left-aligned one.
 
@@ -128,8 +129,13 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     k, g = glued[0], run[glued[0]]
     text = g.text.strip(_OPEN + _CLOSE + ",;")
     units = [_WIDTH.get(c, 1.0) for c in text]
-    scale = (g.box.x1 - g.box.x0) / sum(units)
-    edges = [g.box.x0 + scale * sum(units[:n]) for n in range(len(text) + 1)]
+    # OCR's box holds the ink, a text layer's the glyphs' advances: the ink lacks the first
+    # glyph's left and the last one's right side bearing, and so does each piece's ink
+    bearing = _BEARING if g.word.source == "ocr" else 0.0
+    scale = (g.box.x1 - g.box.x0) / (sum(units) - 2 * bearing)
+    advance = [g.box.x0 + scale * (sum(units[:n]) - bearing) for n in range(len(text) + 1)]
+    ends = [a - scale * bearing for a in advance]     # a piece's ink ending at cut n
+    starts = [a + scale * bearing for a in advance]   # a piece's ink starting at cut n
     tol = 0.5 * scale
     touches = k > 0 and g.box.x0 - run[k - 1].box.x1 < tol
     fits, pushed = [], []
@@ -139,17 +145,17 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
         if not all(_PLAIN.fullmatch(p) for p in parts):
             continue
         cols = range(k, k + len(parts))
-        right = all((c == 0 or upper[c - 1].box.x1 < edges[b]) and edges[b] <= upper[c].box.x1
+        right = all((c == 0 or upper[c - 1].box.x1 < ends[b]) and ends[b] <= upper[c].box.x1
                     + tol for c, b in zip(cols, bounds[1:]))
-        left = all(upper[c].box.x0 - tol <= edges[a] and
-                   (c + 1 == len(upper) or edges[a] < upper[c + 1].box.x0)
+        left = all(upper[c].box.x0 - tol <= starts[a] and
+                   (c + 1 == len(upper) or starts[a] < upper[c + 1].box.x0)
                    for c, a in zip(cols, bounds))
         if right or left:
             fits.append(parts)
         # a piece ending short of its stop would have stood at it, a gap before it: its own
         # word (the estimate's error is within 0.15 of a digit for the usual fonts)
-        if all(upper[c].box.x1 - 0.3 * tol <= edges[b] and
-               (edges[b] <= upper[c].box.x1 + tol or c > k or touches)
+        if all(upper[c].box.x1 - 0.3 * tol <= ends[b] and
+               (ends[b] <= upper[c].box.x1 + tol or c > k or touches)
                for c, b in zip(cols, bounds[1:])):
             pushed.append(parts)
     chosen = fits if len(fits) == 1 else pushed if len(pushed) == 1 else None
@@ -158,13 +164,16 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     split, start = [], 0
     for piece in chosen[0]:  # each piece its own word, boxed where its characters stand
         end = start + len(piece)
-        box = Box(g.box.page, edges[start], g.box.top, edges[end], g.box.bottom)
+        box = Box(g.box.page, starts[start], g.box.top, ends[end], g.box.bottom)
         split.append(Token(Word(box, piece, g.word.confidence, g.word.source), (piece,)))
         start = end
     return run[:k] + split + run[k + 1:]
 
 
 _WIDTH = {".": 0.5, ",": 0.5, "-": 0.67}
+#: a digit's side bearing, in digit widths: "0" of Helvetica/Arial 37/556, of Times 24/500,
+#: of DejaVu Sans 66/636 (the fonts' metrics)
+_BEARING = 0.07
 
 
 def _cut_positions(length: int, pieces: int):
