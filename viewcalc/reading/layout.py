@@ -538,6 +538,13 @@ def _glued_above(lines: list[Line], by_line, i: int, run) -> bool:
 
 
 def _crosses(line: Line, run: list[Token]) -> bool:
-    """A line with words under a grid's columns (text between two rows ends the grid)."""
+    """A line with words under a grid's columns (text between two rows ends the grid); not
+    the row's own commas, set lower than its digits and read as a line of their own by OCR
+    (marks only, within the row's height)."""
     box = Box.around(t.box for t in run)
-    return any(_overlap(t.box, box) > 0 for t in line.tokens)
+    return any(_overlap(t.box, box) > 0 and not (_mark(t.text) and t.box.top < box.bottom)
+               for t in line.tokens)
+
+
+def _mark(text: str) -> bool:
+    return not any(c.isalnum() for c in text)
