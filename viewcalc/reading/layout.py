@@ -322,6 +322,8 @@ def _runs(line: Line, obstacles) -> list[list[Token]]:
 def structures(page: Page, lines: list[Line]) -> list[Structure]:
     """Every tuple and grid of one page, top to bottom."""
     brackets = bracket_columns(page)
+    if page.ocr:
+        brackets = [b for b in brackets if not _rule_read_as_bar(page, b, brackets)]
     obstacles = brackets  # not a table's vertical rules: they stand between a row's cells
     out, loose = [], []   # loose: (line index, run) candidates for grids
     opened: dict[int, list] = {}   # line index → runs that open a bracket and do not close it
@@ -402,6 +404,18 @@ def bracket_columns(page: Page) -> list[Box]:
             out.append(Box(b.page, b.x0, b.top, b.x1, foot))
         whole = not piece
     return out
+
+
+def _rule_read_as_bar(page: Page, bracket: Box, brackets) -> bool:
+    """A lone ``|`` on an OCR'd page: a piece of a table's vertical rule OCR read as a word
+    (a bracket has pieces on the rows above or below it, or is one tall glyph)."""
+    bar = next((w for w in page.words if w.box == bracket), None)
+    if bar is None or bar.text != "|":
+        return False
+    size = bracket.bottom - bracket.top
+    return not any(b is not bracket and _overlap(b, bracket) > 0 and
+                   b.top < bracket.bottom + 1.5 * size and b.bottom > bracket.top - 1.5 * size
+                   for b in brackets)
 
 
 def _bracket_left(run: list[Token], brackets) -> Box | None:
@@ -539,12 +553,13 @@ def _glued_above(lines: list[Line], by_line, i: int, run) -> bool:
 
 def _crosses(line: Line, run: list[Token]) -> bool:
     """A line with words under a grid's columns (text between two rows ends the grid); not
-    the row's own commas, set lower than its digits and read as a line of their own by OCR
-    (marks only, within the row's height)."""
+    marks (OCR reads a row's commas, set low, as a line of their own; a table's rule as
+    ``_``)."""
     box = Box.around(t.box for t in run)
-    return any(_overlap(t.box, box) > 0 and not (_mark(t.text) and t.box.top < box.bottom)
-               for t in line.tokens)
+    return any(_overlap(t.box, box) > 0 and not is_mark(t.text) for t in line.tokens)
 
 
-def _mark(text: str) -> bool:
-    return not any(c.isalnum() for c in text)
+def is_mark(text: str) -> bool:
+    """No letter, digit or ``=``: a speck, a comma, a rule OCR read as ``_`` or ``|`` — never
+    a label nor text (an ``=`` alone is the trace of one)."""
+    return not any(c.isalnum() or c == "=" for c in text)

@@ -28,7 +28,7 @@ from dataclasses import dataclass
 from ..grading import items as it
 from ..grading.numbers_text import NumberError, parse_number
 from .labels import Meaning, closest_claim, meaning, symbol_key
-from .layout import Line, Structure, aligned, lines_of, structures
+from .layout import Line, Structure, aligned, is_mark, lines_of, structures
 from .model import Box, Page, Reading, ReportReading, Unplaced
 
 _OPERATORS = {"=", "·", "×", "*", "⋅", "∗", "x"}
@@ -139,7 +139,7 @@ def _glued_row(line: Line) -> bool:
 def _marks_only(tokens) -> bool:
     """Words without a letter, a digit or an ``=``: a table's rule OCR read ``|``, a speck read
     ``,`` — no label (an ``=`` alone is the trace of one)."""
-    return bool(tokens) and not any(c.isalnum() or c == "=" for t in tokens for c in t.text)
+    return bool(tokens) and all(is_mark(t.text) for t in tokens)
 
 
 def _dangling_label(lines, found, in_structure):
