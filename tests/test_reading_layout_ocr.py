@@ -68,3 +68,38 @@ def test_a_lone_bar_on_a_typed_page_is_still_a_bracket():
              [_word(230, 133, "|", height=13.0, width=4.5)]]
     reading = read_pages("t.pdf", [Page(0, 595, 842, tuple(words))])
     assert "T" not in reading.values()
+
+
+def _table(nc_first_end: str):
+    """A Word results table (rows stages, columns P1 and P2) whose NC cells wrap onto a second
+    line; ``nc_first_end``: P1's last NC number as OCR read it there."""
+    words = [_word(235, 100, "P1"), _word(380, 100, "P2")]
+    for top, stage, p1, p2 in ((115, "VC", "(0,4472; 1; -3,1305; 1)", "(2,2361; 2; -4,4721; 1)"),
+                               (130, "PC", "(0,4472; 1; 1,5179; 3,1305)",
+                                "(2,2361; 2; 3,1034; 4,4721)")):
+        words.append(_word(91, top, stage))
+        for x0, cell in ((235, p1), (380, p2)):
+            for part in cell.split():
+                words.append(_word(x0, top, part))
+                x0 += 5.0 * len(part) + 4
+    words += [_word(91, 145, "NC"), _word(235, 145, "(0,1789;"), _word(280, 145, "-0,2261;"),
+              _word(325, 145, "1,5179;"), _word(380, 145, "(0,8944;"), _word(425, 145, "-0,0944;"),
+              _word(470, 145, "3,1034;"), _word(234, 158, nc_first_end), _word(378, 158, "4,4721)")]
+    return _read(words)
+
+
+def test_a_wrapped_cell_whose_close_ocr_lost_ends_at_the_next_cells_column():
+    """``(0,1789; -0,2261; 1,5179;`` over ``3,1305`` — its ``)`` lost, the word running on into
+    the next cell's ``4,4721)``: the cell ends at that cell's column, both points read."""
+    values = _table("3,1305").values()
+    assert values["P1.NC"] == ["0,1789", "-0,2261", "1,5179", "3,1305"]
+    assert values["P2.NC"] == ["0,8944", "-0,0944", "3,1034", "4,4721"]
+    assert values["P2.PC"] == ["2,2361", "2", "3,1034", "4,4721"]
+
+
+def test_a_wrapped_cell_ending_in_a_separator_is_not_closed():
+    """``3,1305;``: a number after it was lost too — P1's NC is not read (nor P2's, whose
+    start it would swallow)."""
+    values = _table("3,1305;").values()
+    assert "P1.NC" not in values and "P2.NC" not in values
+    assert values["P2.PC"] == ["2,2361", "2", "3,1034", "4,4721"]

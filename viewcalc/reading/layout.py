@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import re
 import statistics
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 from .model import Box, Page, Word
@@ -328,7 +328,7 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
     out, loose = [], []   # loose: (line index, run) candidates for grids
     opened: dict[int, list] = {}   # line index → runs that open a bracket and do not close it
     for i, line in enumerate(lines):
-        for run in _runs(line, obstacles):
+        for run in _cell_pieces(_runs(line, obstacles), opened.get(i - 1, ())):
             if run[0].opens and not run[-1].closes:
                 opened.setdefault(i, []).append(run)
                 continue
@@ -361,6 +361,27 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
     in_grid = {id(t) for g in grids if g.shape[0] > 1 for t in g.tokens}
     out = [t for t in out if id(t.tokens[0]) not in in_grid] + grids
     out.sort(key=lambda s: (s.box.top, s.box.x0))
+    return out
+
+
+def _cell_pieces(runs, starts) -> list[list[Token]]:
+    """``runs`` of a line under wrapped tuples (``starts``: the line above's runs that open a
+    bracket and do not close it), each cut before a word under the start of another one when
+    the number before it ends its tuple (no separator after it): OCR lost the ``)`` of a
+    table cell's ``… 3,1305`` and its word runs on into the next cell's ``4,4721)``."""
+    if len(starts) < 2:
+        return runs
+    out = []
+    for run in runs:
+        piece = []
+        for t in run:
+            if piece and not run[0].opens and not piece[-1].separator and \
+                    any(abs(t.box.x0 - r[0].box.x0) < 4 and r[0].box.x0 > run[0].box.x0 + 4
+                        for r in starts):
+                out.append(piece[:-1] + [replace(piece[-1], closes=True)])
+                piece = []
+            piece.append(t)
+        out.append(piece)
     return out
 
 
