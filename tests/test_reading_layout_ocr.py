@@ -103,3 +103,21 @@ def test_a_wrapped_cell_ending_in_a_separator_is_not_closed():
     values = _table("3,1305;").values()
     assert "P1.NC" not in values and "P2.NC" not in values
     assert values["P2.PC"] == ["2,2361", "2", "3,1034", "4,4721"]
+
+
+def _numpy_point(first: str, last: str):
+    """numpy's ``p2_dc =`` over ``[ 187.17478834 -244.88824081 0.30698723 1.]``, its ``[`` set
+    apart from the first number and read ``first``, its ``1.]`` read ``last``."""
+    words = [_word(65, 100, "p2_dc"), _word(95, 100, "="), _word(67, 112, first, width=3.0),
+             _word(77, 112, "187.17478834"), _word(144, 112, "-244.88824081"),
+             _word(233, 112, "0.30698723"), _word(307, 112, last)]
+    return _read(words).values()
+
+
+def test_a_brace_ocr_read_for_numpys_bracket_opens_the_row():
+    assert _numpy_point("{", "1.]") == {"P2.DC": ["187.17478834", "-244.88824081", "0.30698723",
+                                                 "1"]}
+
+
+def test_a_row_opened_by_a_brace_that_does_not_close_is_no_point():
+    assert _numpy_point("{", "1.") == {}

@@ -237,8 +237,9 @@ def lines_of(page: Page) -> list[Line]:
 def _glue(tokens: list[Token]) -> list[Token]:
     """Lone brackets, separators and signs (TeX sets them apart from a fraction) join their number.
 
-    ``(`` before a number opens it; ``,`` ``;`` ``)`` after one end it; a lone
-    ``−`` right before a number (closer than half the text height) is its sign.
+    ``(`` before a number opens it (so does ``{``, OCR's reading of numpy's ``[``); ``,`` ``;``
+    ``)`` after one end it; a lone ``−`` right before a number (closer than half the text
+    height) is its sign.
     """
     out: list[Token] = []
     for t in tokens:
@@ -251,7 +252,7 @@ def _glue(tokens: list[Token]) -> list[Token]:
                             prev.closes or ")" in t.text or "]" in t.text,
                             prev.separator or "," in t.text or ";" in t.text, prev.led)
         elif prev is not None and t.numbers and not prev.numbers and prev.text and \
-                re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and \
+                re.fullmatch(r"(array\()?[(\[{]*[−-]?", prev.text) and \
                 (near or prev.text[-1] in _OPEN and t.box.x0 - prev.box.x1 < 1.5 * height):
             sign = prev.text[-1] if prev.text[-1] in "−-" else ""  # as printed
             numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
