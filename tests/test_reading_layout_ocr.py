@@ -121,3 +121,36 @@ def test_a_brace_ocr_read_for_numpys_bracket_opens_the_row():
 
 def test_a_row_opened_by_a_brace_that_does_not_close_is_no_point():
     assert _numpy_point("{", "1.") == {}
+
+
+S_N = [["0.3333", "0", "0", "0"], ["0", "0.6667", "0", "0"], ["0", "0", "1.0000", "0"],
+       ["0", "0", "0", "1.0000"]]
+OCTAVE_COLS = (81, 128, 175, 222)
+
+
+def _octave_pages(rows_after):
+    """Octave's ``Sn =`` / ``Diagonal Matrix`` with two rows at the foot of a page (its number
+    below them) and ``rows_after`` at the top of the next."""
+    right = lambda v: 30 - 5.0 * len(v)   # noqa: E731  (Octave right-aligns its columns)
+    first = [_word(66, 710, "Sn"), _word(80, 710, "="), _word(66, 734, "Diagonal"),
+             _word(112, 734, "Matrix"), _word(296, 800, "1")]
+    first += [_word(x + right(v), 758 + 12 * n, v) for n, row in enumerate(S_N[:2])
+              for x, v in zip(OCTAVE_COLS, row)]
+    second = [_word(x + right(v), 70 + 12 * n, v) for n, row in enumerate(rows_after)
+              for x, v in zip(OCTAVE_COLS, row)]
+    second += [_word(66, 120, ">>"), _word(81, 120, "Mp"), _word(66, 132, "Mp"),
+               _word(81, 132, "=")]
+    return ocr.withhold_doubtful(read_pages("s.pdf", [
+        Page(0, 595, 842, tuple(first), ocr=True), Page(1, 595, 842, tuple(second), ocr=True)]))
+
+
+def test_a_diagonal_matrix_broken_by_a_page_break_is_joined():
+    reading = _octave_pages(S_N[2:])
+    assert reading.values() == {"S_n": S_N}
+    assert "vervolg op pagina 2" in reading.reading("S_n").evidence
+
+
+def test_rows_after_a_page_break_that_do_not_complete_the_matrix_are_not_joined():
+    reading = _octave_pages(S_N[1:])   # 2 + 3 rows: no 4×4, nothing read
+    assert reading.values() == {}
+    assert any(u.reason.startswith("Sn =") for u in reading.unplaced)
