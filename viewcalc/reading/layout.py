@@ -19,7 +19,7 @@ from __future__ import annotations
 
 import re
 import statistics
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import cached_property
 
 from .model import Box, Page, Word
@@ -112,7 +112,8 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     (never a guess).
 
     A piece's place is estimated from the word's box and the usual widths of its
-    characters (a digit 1, a point 0.5, a hyphen 0.67); it fits its column when its right
+    characters (a digit 1, a point 0.5, a hyphen 0.67) — an OCR'd word's box holds only its
+    ink, short of the advances by a side bearing at each end; it fits its column when its right
     edge falls in that column's slot of a right-aligned table (after the column before,
     up to this one's end), or its left edge in the slot of a left-aligned one.
 
@@ -128,8 +129,13 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     k, g = glued[0], run[glued[0]]
     text = g.text.strip(_OPEN + _CLOSE + ",;")
     units = [_WIDTH.get(c, 1.0) for c in text]
-    scale = (g.box.x1 - g.box.x0) / sum(units)
-    edges = [g.box.x0 + scale * sum(units[:n]) for n in range(len(text) + 1)]
+    # OCR's box holds the ink, a text layer's the glyphs' advances: the ink lacks the first
+    # glyph's left and the last one's right side bearing, and so does each piece's ink
+    bearing = _BEARING if g.word.source == "ocr" else 0.0
+    scale = (g.box.x1 - g.box.x0) / (sum(units) - 2 * bearing)
+    advance = [g.box.x0 + scale * (sum(units[:n]) - bearing) for n in range(len(text) + 1)]
+    ends = [a - scale * bearing for a in advance]     # a piece's ink ending at cut n
+    starts = [a + scale * bearing for a in advance]   # a piece's ink starting at cut n
     tol = 0.5 * scale
     touches = k > 0 and g.box.x0 - run[k - 1].box.x1 < tol
     fits, pushed = [], []
@@ -139,17 +145,17 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
         if not all(_PLAIN.fullmatch(p) for p in parts):
             continue
         cols = range(k, k + len(parts))
-        right = all((c == 0 or upper[c - 1].box.x1 < edges[b]) and edges[b] <= upper[c].box.x1
+        right = all((c == 0 or upper[c - 1].box.x1 < ends[b]) and ends[b] <= upper[c].box.x1
                     + tol for c, b in zip(cols, bounds[1:]))
-        left = all(upper[c].box.x0 - tol <= edges[a] and
-                   (c + 1 == len(upper) or edges[a] < upper[c + 1].box.x0)
+        left = all(upper[c].box.x0 - tol <= starts[a] and
+                   (c + 1 == len(upper) or starts[a] < upper[c + 1].box.x0)
                    for c, a in zip(cols, bounds))
         if right or left:
             fits.append(parts)
         # a piece ending short of its stop would have stood at it, a gap before it: its own
         # word (the estimate's error is within 0.15 of a digit for the usual fonts)
-        if all(upper[c].box.x1 - 0.3 * tol <= edges[b] and
-               (edges[b] <= upper[c].box.x1 + tol or c > k or touches)
+        if all(upper[c].box.x1 - 0.3 * tol <= ends[b] and
+               (ends[b] <= upper[c].box.x1 + tol or c > k or touches)
                for c, b in zip(cols, bounds[1:])):
             pushed.append(parts)
     chosen = fits if len(fits) == 1 else pushed if len(pushed) == 1 else None
@@ -158,13 +164,16 @@ def split_glued(run: list[Token], upper: list[Token]) -> list[Token] | None:
     split, start = [], 0
     for piece in chosen[0]:  # each piece its own word, boxed where its characters stand
         end = start + len(piece)
-        box = Box(g.box.page, edges[start], g.box.top, edges[end], g.box.bottom)
+        box = Box(g.box.page, starts[start], g.box.top, ends[end], g.box.bottom)
         split.append(Token(Word(box, piece, g.word.confidence, g.word.source), (piece,)))
         start = end
     return run[:k] + split + run[k + 1:]
 
 
 _WIDTH = {".": 0.5, ",": 0.5, "-": 0.67}
+#: a digit's side bearing, in digit widths: "0" of Helvetica/Arial 37/556, of Times 24/500,
+#: of DejaVu Sans 66/636 (the fonts' metrics)
+_BEARING = 0.07
 
 
 def _cut_positions(length: int, pieces: int):
@@ -228,8 +237,9 @@ def lines_of(page: Page) -> list[Line]:
 def _glue(tokens: list[Token]) -> list[Token]:
     """Lone brackets, separators and signs (TeX sets them apart from a fraction) join their number.
 
-    ``(`` before a number opens it; ``,`` ``;`` ``)`` after one end it; a lone
-    ``−`` right before a number (closer than half the text height) is its sign.
+    ``(`` before a number opens it (so does ``{``, OCR's reading of numpy's ``[``); ``,`` ``;``
+    ``)`` after one end it; a lone ``−`` right before a number (closer than half the text
+    height) is its sign.
     """
     out: list[Token] = []
     for t in tokens:
@@ -242,7 +252,7 @@ def _glue(tokens: list[Token]) -> list[Token]:
                             prev.closes or ")" in t.text or "]" in t.text,
                             prev.separator or "," in t.text or ";" in t.text, prev.led)
         elif prev is not None and t.numbers and not prev.numbers and prev.text and \
-                re.fullmatch(r"(array\()?[(\[]*[−-]?", prev.text) and \
+                re.fullmatch(r"(array\()?[(\[{]*[−-]?", prev.text) and \
                 (near or prev.text[-1] in _OPEN and t.box.x0 - prev.box.x1 < 1.5 * height):
             sign = prev.text[-1] if prev.text[-1] in "−-" else ""  # as printed
             numbers = (sign + t.numbers[0],) + t.numbers[1:] if sign else t.numbers
@@ -313,11 +323,13 @@ def _runs(line: Line, obstacles) -> list[list[Token]]:
 def structures(page: Page, lines: list[Line]) -> list[Structure]:
     """Every tuple and grid of one page, top to bottom."""
     brackets = bracket_columns(page)
+    if page.ocr:
+        brackets = [b for b in brackets if not _rule_read_as_bar(page, b, brackets)]
     obstacles = brackets  # not a table's vertical rules: they stand between a row's cells
     out, loose = [], []   # loose: (line index, run) candidates for grids
     opened: dict[int, list] = {}   # line index → runs that open a bracket and do not close it
     for i, line in enumerate(lines):
-        for run in _runs(line, obstacles):
+        for run in _cell_pieces(_runs(line, obstacles), opened.get(i - 1, ())):
             if run[0].opens and not run[-1].closes:
                 opened.setdefault(i, []).append(run)
                 continue
@@ -350,6 +362,27 @@ def structures(page: Page, lines: list[Line]) -> list[Structure]:
     in_grid = {id(t) for g in grids if g.shape[0] > 1 for t in g.tokens}
     out = [t for t in out if id(t.tokens[0]) not in in_grid] + grids
     out.sort(key=lambda s: (s.box.top, s.box.x0))
+    return out
+
+
+def _cell_pieces(runs, starts) -> list[list[Token]]:
+    """``runs`` of a line under wrapped tuples (``starts``: the line above's runs that open a
+    bracket and do not close it), each cut before a word under the start of another one when
+    the number before it ends its tuple (no separator after it): OCR lost the ``)`` of a
+    table cell's ``… 3,1305`` and its word runs on into the next cell's ``4,4721)``."""
+    if len(starts) < 2:
+        return runs
+    out = []
+    for run in runs:
+        piece = []
+        for t in run:
+            if piece and not run[0].opens and not piece[-1].separator and \
+                    any(abs(t.box.x0 - r[0].box.x0) < 4 and r[0].box.x0 > run[0].box.x0 + 4
+                        for r in starts):
+                out.append(piece[:-1] + [replace(piece[-1], closes=True)])
+                piece = []
+            piece.append(t)
+        out.append(piece)
     return out
 
 
@@ -393,6 +426,18 @@ def bracket_columns(page: Page) -> list[Box]:
             out.append(Box(b.page, b.x0, b.top, b.x1, foot))
         whole = not piece
     return out
+
+
+def _rule_read_as_bar(page: Page, bracket: Box, brackets) -> bool:
+    """A lone ``|`` on an OCR'd page: a piece of a table's vertical rule OCR read as a word
+    (a bracket has pieces on the rows above or below it, or is one tall glyph)."""
+    bar = next((w for w in page.words if w.box == bracket), None)
+    if bar is None or bar.text != "|":
+        return False
+    size = bracket.bottom - bracket.top
+    return not any(b is not bracket and _overlap(b, bracket) > 0 and
+                   b.top < bracket.bottom + 1.5 * size and b.bottom > bracket.top - 1.5 * size
+                   for b in brackets)
 
 
 def _bracket_left(run: list[Token], brackets) -> Box | None:
@@ -529,6 +574,14 @@ def _glued_above(lines: list[Line], by_line, i: int, run) -> bool:
 
 
 def _crosses(line: Line, run: list[Token]) -> bool:
-    """A line with words under a grid's columns (text between two rows ends the grid)."""
+    """A line with words under a grid's columns (text between two rows ends the grid); not
+    marks (OCR reads a row's commas, set low, as a line of their own; a table's rule as
+    ``_``)."""
     box = Box.around(t.box for t in run)
-    return any(_overlap(t.box, box) > 0 for t in line.tokens)
+    return any(_overlap(t.box, box) > 0 and not is_mark(t.text) for t in line.tokens)
+
+
+def is_mark(text: str) -> bool:
+    """No letter, digit or ``=``: a speck, a comma, a rule OCR read as ``_`` or ``|`` — never
+    a label nor text (an ``=`` alone is the trace of one)."""
+    return not any(c.isalnum() or c == "=" for c in text)
