@@ -62,6 +62,7 @@ from PIL import Image, ImageFilter, ImageOps
 from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
+from .ocr_fractions import find_fractions, read_fractions, whiten
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
@@ -1044,6 +1045,10 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
         def read(image: Image.Image) -> tuple[list[Word], float]:
             """The page's words: text and labels, the matrices' rows, the brackets."""
             cleaned, brackets = lift_brackets(image, dpi)
+            fractions = find_fractions(cleaned, dpi)
+            in_fractions = read_fractions(cleaned, fractions, lambda crops: _digit_reads(
+                crops, Path(work), what), number, scale)
+            cleaned = whiten(cleaned, fractions)  # the rows of a matrix of fractions line up
             regions = matrix_regions(brackets)
             text_only = cleaned.copy()
             for x0, top, x1, bottom in regions:
@@ -1055,7 +1060,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             in_matrices, in_zones, (margins,) = _pieces_words(
                 cleaned, text_only, regions, zones, _text_height(words, scale), Path(work),
                 number, scale, what, extra=[margin_strip(image)])
-            words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices
+            words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices + in_fractions
             words += margin_words(_points(margins, scale), image, words, number, scale)
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]

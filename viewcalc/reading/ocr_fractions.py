@@ -1,0 +1,272 @@
+"""Typeset fractions on a scanned page (``\\frac{5}{2}``) found by their bars and read as one
+word ``num/den``, as a text layer gives them (:func:`.pdf_layer._fractions`).  Pure apart from
+the reads, which the caller's ``read_digits`` does.
+
+Tesseract reads a fraction as two text lines, the numerator on one and the denominator on the
+next, its bar lost or read as a dash: a matrix of fractions falls apart into rows that fit
+no shape.  Here the bars are found first (:func:`find_fractions`): a flat stroke of ink
+(:data:`MAX_THICK` thick, :data:`BAR_MIN_INCH`–:data:`BAR_MAX_INCH` long) that touches no
+other ink, with one line of glyphs just above it and one just below (each within
+:data:`GAP_INCH` of it), both inside its length and as wide as it (the text's convention:
+a bar is as long as the wider part, a little more) and nothing else beside them.  A minus
+has nothing above and below it, a table's rule is longer than any fraction, an underline
+has nothing below it, an ``=``'s bars have no glyph over them.  A minus left of the bar at its
+height is the fraction's sign.
+
+Each part is read twice, at two scales (:data:`READ_HEIGHTS`), digits only; the word is sure
+(:data:`SURE`) only when both reads of both parts are the same digits and no ink the sign
+does not account for stands just left of the bar (a minus the sign test missed would drop
+the sign: a misread); otherwise it is a word of confidence 0, withheld, never guessed.  The
+fraction's ink is whitened in the page image before tesseract reads the page and its
+matrices, so a matrix's rows line up as one row per matrix row; the word's box is centred
+on the bar (a row's middle), from its top part's top to its bottom part's bottom.
+
+Pixels of the page image throughout (grey, paper 255, at about 300 dpi).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Callable
+
+import numpy as np
+from PIL import Image
+
+from .model import Box, Word
+from .ocr_labels import DARK, glyph_runs, run_box
+
+#: A fraction bar is this thick at most (px: TeX's 0.4 pt rule, blurred by a scan, is 2–4).
+MAX_THICK = 5
+#: A bar's length, inches: a single digit's width at 7 pt (\tfrac), up to six digits at 12 pt.
+BAR_MIN_INCH, BAR_MAX_INCH = 0.03, 0.6
+#: The parts stand within this of the bar (inches: TeX leaves 1–3 pt in a
+#: text's fraction, up to 4 in a displayed one).
+GAP_INCH = 0.08
+#: A part is at most this tall (inches: a 14 pt digit), at least :data:`MIN_PART_INCH`.
+MAX_PART_INCH, MIN_PART_INCH = 0.16, 0.03
+#: Ink beside a part closer than this × its height belongs to something else: not a fraction.
+CLEAR = 0.45
+#: Ink beside a part no larger than this × its height either way is a comma, a point or a speck.
+SMALL = 0.4
+#: A part may overhang its bar by this many pixels (blur), the bar its wider part by this × its
+#: height (TeX adds some 1 pt each side).
+OVERHANG, BAR_MARGIN = 3, 0.8
+#: The parts' digits are one size: the taller part at most this × the other's height.
+LEVEL = 1.35
+#: The sign: a flat stroke whose right end is within this × the parts' height left of the bar.
+SIGN_REACH = 0.9
+#: A minus is at least this × the parts' height long (TeX's: 0.9 × a digit's height).
+SIGN_MIN = 0.3
+#: Each part is read scaled to these heights (px; tesseract reads digits best some 30–45 high).
+READ_HEIGHTS = (32, 44)
+#: The confidence of a word whose parts both reads agree on: as sure as a sure OCR word.
+SURE = 0.95
+_DIGITS = re.compile(r"\d+")
+
+
+@dataclass(frozen=True)
+class Fraction:
+    """One fraction's pieces (px, ends exclusive): bar, parts and sign as (x0, top, x1, bottom);
+    ``sign`` None without a minus; ``stray`` when ink no sign accounts for stands left of it."""
+
+    bar: tuple[int, int, int, int]
+    numerator: tuple[int, int, int, int]
+    denominator: tuple[int, int, int, int]
+    sign: tuple[int, int, int, int] | None
+    stray: bool
+
+    @property
+    def box(self) -> tuple[int, int, int, int]:
+        """The whole fraction, centred on the bar: (x0, top, x1, bottom)."""
+        parts = [self.bar, self.numerator, self.denominator] + ([self.sign] if self.sign else [])
+        middle = (self.bar[1] + self.bar[3]) / 2
+        half = max(middle - self.numerator[1], self.denominator[3] - middle)
+        return (min(p[0] for p in parts), int(middle - half),
+                max(p[2] for p in parts), int(np.ceil(middle + half)))
+
+
+def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
+    """Pieces of ink at most :data:`MAX_THICK` high, ``shortest``–``longest`` long, that touch
+    no other ink (two pixels round them clear): (x0, top, x1, bottom).
+
+    The rows' runs of ink that long, stacked where they overlap, make a stroke; a row above
+    or below it inked over half its length is its blurred edge (a scan breaks a thin rule's
+    edge rows into pieces)."""
+    starts = dark.copy()
+    starts[:, 1:] &= ~dark[:, :-1]
+    lasts = dark.copy()
+    lasts[:, :-1] &= ~dark[:, 1:]
+    rows, firsts = np.nonzero(starts)
+    ends = np.nonzero(lasts)[1] + 1
+    keep = (ends - firsts >= shortest) & (ends - firsts <= longest)
+    open_strokes: dict[int, list[list[int]]] = {}  # by the row after their last: [x0, top, x1, bottom]
+    strokes = []
+    for y, a, b in zip(rows[keep].tolist(), firsts[keep].tolist(), ends[keep].tolist()):
+        for s in open_strokes.get(y, []):
+            if s[0] < b and a < s[2]:
+                open_strokes[y].remove(s)
+                s[0], s[2], s[3] = min(s[0], a), max(s[2], b), y + 1
+                break
+        else:
+            s = [a, y, b, y + 1]
+            strokes.append(s)
+        open_strokes.setdefault(y + 1, []).append(s)
+    height, width = dark.shape
+    out = []
+    for x0, top, x1, bottom in strokes:
+        if bottom - top > MAX_THICK:
+            continue
+        while top > 0 and 2 * dark[top - 1, x0:x1].sum() > x1 - x0:
+            top -= 1
+        while bottom < height and 2 * dark[bottom, x0:x1].sum() > x1 - x0:
+            bottom += 1
+        if bottom - top > MAX_THICK or top < 2 or bottom > height - 2 or x0 < 2 \
+                or x1 > width - 2:
+            continue
+        ring = dark[top - 2:bottom + 2, x0 - 2:x1 + 2].sum() - dark[top:bottom, x0:x1].sum()
+        if ring <= 2:  # a pixel or two of blur at most: no digit's stroke, no letter's bar
+            out.append((x0, top, x1, bottom))
+    return out
+
+
+def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None
+          ) -> tuple | None:
+    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom), when they
+    are one line of glyphs within the bar's length with nothing beside them; else None.
+
+    The part's rows are found by the ink over the bar: past the gap to the next blank row.
+    Given its ``height`` (the other part's), it ends at the row of least ink within
+    :data:`OVERHANG` rows of that height instead: the digit of a matrix's next row stacked
+    over or under it touches it through a blurred row or two."""
+    x0, top, x1, bottom = bar
+    reach, gap = int((MAX_PART_INCH + GAP_INCH) * dpi), int(GAP_INCH * dpi)
+    # a row's gap: the bar's blurred edge is no part
+    rows = range(top - 2, max(-1, top - 2 - reach), -1) if above else \
+        range(bottom + 1, min(dark.shape[0], bottom + 1 + reach))
+    ink = dark[:, max(0, x0 - OVERHANG):x1 + OVERHANG][list(rows)].sum(axis=1)
+    inked = np.nonzero(ink > 1)[0]
+    if not inked.size or inked[0] > gap:
+        return None
+    start = int(inked[0])
+    if height is None:
+        blank = np.nonzero(ink[start:] == 0)[0]
+        if not blank.size:
+            return None  # taller than a part: a line of text
+        end = start + int(blank[0])
+    else:
+        lo, hi = start + height - OVERHANG, min(len(ink), start + height + OVERHANG + 1)
+        if lo >= hi:
+            return None
+        end = lo + int(np.argmin(ink[lo:hi]))
+    y0, y1 = sorted((rows[start], rows[end - 1]))
+    y1 += 1
+    if not MIN_PART_INCH * dpi <= y1 - y0 <= MAX_PART_INCH * dpi:
+        return None
+    c0 = max(0, x0 - reach)
+    pieces = [run_box(r) for r in glyph_runs(dark[y0:y1, c0:x1 + reach])]
+    pieces = [(p[2] + c0, p[0] + y0, p[3] + c0, p[1] + y0) for p in pieces]  # (x0, top, x1, bot)
+    near = [p for p in pieces if p[0] < x1 and p[2] > x0]
+    box = (min(p[0] for p in near), y0, max(p[2] for p in near), y1)
+    if box[0] < x0 - OVERHANG or box[2] > x1 + OVERHANG:
+        return None
+    # a comma after the fraction, a speck, a decimal point are small; a letter or digit is not
+    tall, clear = y1 - y0, CLEAR * (y1 - y0)
+    beside = [p for p in pieces if p not in near and p[0] < box[2] + clear
+              and p[2] > box[0] - clear and max(p[2] - p[0], p[3] - p[1]) > SMALL * tall]
+    return None if beside else box
+
+
+def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: int
+          ) -> tuple[tuple | None, bool]:
+    """The minus left of a fraction (a flat stroke at the bar's height ending within
+    :data:`SIGN_REACH` × ``tall`` of ``left``), and whether another horizontal stroke of ink
+    stands there (a minus the test missed: blurred into a speck, broken)."""
+    middle = (bar[1] + bar[3]) / 2
+    reach = int(SIGN_REACH * tall)
+    signs = [s for s in strokes if left - reach <= s[2] < left and s[2] - s[0] >= SIGN_MIN * tall
+             and abs((s[1] + s[3]) / 2 - middle) <= 0.2 * tall]
+    sign = max(signs, key=lambda s: s[2]) if signs else None
+    x0 = max(0, left - reach)
+    window = dark[max(0, int(middle - 0.25 * tall)):int(middle + 0.25 * tall) + 1, x0:left].copy()
+    if sign is not None:
+        window[:, max(0, sign[0] - 2 - x0):sign[2] + 2 - x0] = False
+    return sign, _longest_run(window) >= SIGN_MIN * tall
+
+
+def _longest_run(mask: np.ndarray) -> int:
+    """The longest horizontal run of ``mask`` (0: none)."""
+    padded = np.zeros((mask.shape[0], mask.shape[1] + 2), np.int8)
+    padded[:, 1:-1] = mask
+    edges = np.diff(padded, axis=1)
+    lengths = np.nonzero(edges == -1)[1] - np.nonzero(edges == 1)[1]
+    return int(lengths.max()) if lengths.size else 0
+
+
+def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
+    """Every fraction on the page image ``grey``: a bar with its two parts (see the module)."""
+    dark = grey < DARK
+    strokes = _flat_strokes(dark, int(BAR_MIN_INCH * dpi), int(BAR_MAX_INCH * dpi))
+    found = []
+    for bar in strokes:
+        num = _part(dark, bar, True, dpi)
+        den = _part(dark, bar, False, dpi) if num else None
+        if num is None or den is None:
+            continue
+        high, low = num[3] - num[1], den[3] - den[1]
+        if max(high, low) > LEVEL * min(high, low):  # a stacked row's digit touches one part
+            num = _part(dark, bar, True, dpi, low) if high > low else num
+            den = _part(dark, bar, False, dpi, high) if low > high else den
+            if num is None or den is None:
+                continue
+        tall = max(num[3] - num[1], den[3] - den[1])
+        widest = max(num[2], den[2]) - min(num[0], den[0])
+        if not widest - OVERHANG <= bar[2] - bar[0] <= widest + BAR_MARGIN * tall:
+            continue  # a rule between two cells of a table, longer than what it divides
+        sign, stray = _sign(dark, strokes, bar, min(bar[0], num[0], den[0]), tall)
+        found.append(Fraction(bar, num, den, sign, stray))
+    return found
+
+
+def whiten(grey: np.ndarray, fractions: list[Fraction]) -> np.ndarray:
+    """``grey`` with every fraction painted white (two pixels round its box: the blur)."""
+    out = grey.copy()
+    for f in fractions:
+        x0, top, x1, bottom = f.box
+        out[max(0, top - 2):bottom + 2, max(0, x0 - 2):x1 + 2] = 255
+    return out
+
+
+def _crop(grey: np.ndarray, box: tuple, height: int) -> Image.Image:
+    """A part's ink, a few pixels of paper round it, scaled so its glyphs are ``height`` high."""
+    x0, top, x1, bottom = box
+    pad = 4
+    img = Image.fromarray(grey[max(0, top - pad):bottom + pad, max(0, x0 - pad):x1 + pad])
+    factor = height / max(1, bottom - top)
+    return img.resize((max(1, round(img.width * factor)), max(1, round(img.height * factor))),
+                      Image.LANCZOS)
+
+
+def read_fractions(grey: np.ndarray, fractions: list[Fraction],
+                   read_digits: Callable[[list[Image.Image]], list[str]], page: int,
+                   scale: float) -> list[Word]:
+    """Each fraction as a word ``−num/den`` (``scale``: points per pixel): both parts read at
+    each of :data:`READ_HEIGHTS` by ``read_digits`` (one call: crops → their texts, digits
+    only); sure (:data:`SURE`) when all reads agree, digits only, and no stray ink stands
+    where its sign would; else confidence 0."""
+    if not fractions:
+        return []
+    crops = [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions
+             for part in (f.numerator, f.denominator)]
+    texts = [t.strip() for t in read_digits(crops)]
+    n = 2 * len(fractions)
+    out = []
+    for k, f in enumerate(fractions):
+        reads = {(texts[s * n + 2 * k], texts[s * n + 2 * k + 1]) for s in range(len(READ_HEIGHTS))}
+        num, den = (texts[2 * k], texts[2 * k + 1])
+        sure = not f.stray and len(reads) == 1 and bool(_DIGITS.fullmatch(num)) and \
+            bool(_DIGITS.fullmatch(den))
+        x0, top, x1, bottom = f.box
+        out.append(Word(Box(page, x0 * scale, top * scale, x1 * scale, bottom * scale),
+                        ("\u2212" if f.sign else "") + f"{num}/{den}", SURE if sure else 0.0,
+                        "ocr"))
+    return out
