@@ -1042,8 +1042,9 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
     img = despeckle(img, dpi)
     scale = 72.0 / dpi
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
-        def read(image: Image.Image) -> tuple[list[Word], float]:
-            """The page's words: text and labels, the matrices' rows, the brackets."""
+        def read(image: Image.Image) -> tuple[list[Word], float, list[Word]]:
+            """The page's words: text and labels, the matrices' rows, the brackets, the
+            fractions (also on their own: read twice already, see :mod:`.ocr_fractions`)."""
             cleaned, brackets = lift_brackets(image, dpi)
             fractions = find_fractions(cleaned, dpi)
             in_fractions = read_fractions(cleaned, fractions, lambda crops: _digit_reads(
@@ -1064,15 +1065,19 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words += margin_words(_points(margins, scale), image, words, number, scale)
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
-            return words, sure
+            return words, sure, in_fractions
 
-        words, sure = read(img)
+        words, sure, fractions = read(img)
         if sure < UPRIGHT_SURE:  # garbage, or upside down: read it turned as well
-            words_180, sure_180 = read(img.rotate(180))
+            words_180, sure_180, fractions_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
+                fractions = fractions_180
         words = lost_points(doubt_unread_ink(grid_marks(words), img, scale), img, scale)
-        words = marks_between_numbers(second_opinion(img, words, Path(work), scale, what))
+        read_twice = set(fractions)  # a fraction's second read, digits only, was its own
+        words = second_opinion(img, [w for w in words if w not in read_twice], Path(work),
+                               scale, what) + [w for w in words if w in read_twice]
+        words = marks_between_numbers(words)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
 

@@ -35,8 +35,9 @@ from PIL import Image
 from .model import Box, Word
 from .ocr_labels import DARK, glyph_runs, run_box
 
-#: A fraction bar is this thick at most (px: TeX's 0.4 pt rule, blurred by a scan, is 2–4).
-MAX_THICK = 5
+#: A fraction bar or a minus is this thick at most (px: TeX's 0.4 pt rule, blurred by a scan,
+#: is 2–4, its blurred edges included).
+MAX_THICK = 6
 #: A bar's length, inches: a single digit's width at 7 pt (\tfrac), up to six digits at 12 pt.
 BAR_MIN_INCH, BAR_MAX_INCH = 0.03, 0.6
 #: The parts stand within this of the bar (inches: TeX leaves 1–3 pt in a
@@ -87,11 +88,11 @@ class Fraction:
 
 def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
     """Pieces of ink at most :data:`MAX_THICK` high, ``shortest``–``longest`` long, that touch
-    no other ink (two pixels round them clear): (x0, top, x1, bottom).
+    no other ink (a pixel above and below, two at the ends): (x0, top, x1, bottom).
 
-    The rows' runs of ink that long, stacked where they overlap, make a stroke; a row above
-    or below it inked over half its length is its blurred edge (a scan breaks a thin rule's
-    edge rows into pieces)."""
+    The rows' runs of ink that long, stacked where they overlap, make a stroke; the rows above
+    and below it with ink over its length are its blurred edges (a scan breaks them into
+    pieces), up to :data:`MAX_THICK` in all."""
     starts = dark.copy()
     starts[:, 1:] &= ~dark[:, :-1]
     lasts = dark.copy()
@@ -114,17 +115,15 @@ def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
     height, width = dark.shape
     out = []
     for x0, top, x1, bottom in strokes:
-        if bottom - top > MAX_THICK:
-            continue
-        while top > 0 and 2 * dark[top - 1, x0:x1].sum() > x1 - x0:
+        while top > 0 and dark[top - 1, x0:x1].any() and bottom - top <= MAX_THICK:
             top -= 1
-        while bottom < height and 2 * dark[bottom, x0:x1].sum() > x1 - x0:
+        while bottom < height and dark[bottom, x0:x1].any() and bottom - top <= MAX_THICK:
             bottom += 1
         if bottom - top > MAX_THICK or top < 2 or bottom > height - 2 or x0 < 2 \
                 or x1 > width - 2:
-            continue
-        ring = dark[top - 2:bottom + 2, x0 - 2:x1 + 2].sum() - dark[top:bottom, x0:x1].sum()
-        if ring <= 2:  # a pixel or two of blur at most: no digit's stroke, no letter's bar
+            continue  # a digit's or letter's stroke goes on up or down
+        ring = dark[top - 1:bottom + 1, x0 - 2:x1 + 2].sum() - dark[top:bottom, x0:x1].sum()
+        if ring <= 2:  # a pixel or two of blur at its ends at most: it stands alone
             out.append((x0, top, x1, bottom))
     return out
 
