@@ -62,7 +62,8 @@ from PIL import Image, ImageFilter, ImageOps
 from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
-from .ocr_fractions import find_fractions, read_fractions, whiten
+from .ocr_fractions import (READ_HEIGHTS, find_fractions, fraction_words, part_crops,
+                             stand_in, take_stand_ins)
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
@@ -368,15 +369,18 @@ def _tesseract_words(image: Path, page: int, scale: float, what: str, psm: int =
 
 
 def _tesseract_many(images: list[Path], page: int, scale: float, what: str, psm: int = 3,
-                    labels_from: float = float("inf")) -> list[tuple[list[Word], float]]:
+                    labels_from: float = float("inf"), allowed: str = ""
+                    ) -> list[tuple[list[Word], float]]:
     """Each image's words (:func:`words_from_hocr`), all read by one tesseract process (a
-    list of images: its start, some 0.6 CPU-s with two languages, paid once)."""
+    list of images: its start, some 0.6 CPU-s with two languages, paid once); only the
+    characters ``allowed`` when given."""
     source = str(images[0])
     if len(images) > 1:
         source = str(images[0].with_name("images.txt"))
         Path(source).write_text("".join(f"{p}\n" for p in images), encoding="utf-8")
+    only = ["-c", f"tessedit_char_whitelist={allowed}"] if allowed else []
     done = _run(["tesseract", source, "-", "-l", LANGUAGES, "--psm", str(psm),
-                 "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
+                 "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", *only, "hocr"], what)
     hocr = done.stdout.decode("utf-8", "replace")
     parts = re.split(r"(?=<div class=.ocr_page.)", hocr)[1:] or [hocr]
     return [words_from_hocr(part, page, scale, labels_from if k == 0 else float("inf"))
@@ -850,6 +854,30 @@ def _digits(text: str) -> str:
     return re.sub(r"[^0-9]", "", text)
 
 
+#: What a number is written with: the characters a digits-only read allows.
+_NUMBER_CHARS = "0123456789.,-\u2212()"
+
+
+def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale: float,
+                    what: str) -> list[Word]:
+    """The page's fractions as words (:func:`.ocr_fractions.fraction_words`): their parts read
+    at each of the read heights, all in one tesseract run that allows only
+    :data:`_NUMBER_CHARS`."""
+    if not fractions:
+        return []
+    crops = part_crops(grey, fractions)
+    each = len(crops) // len(READ_HEIGHTS)
+    sheets = [_stack(crops[k * each:(k + 1) * each]) for k in range(len(READ_HEIGHTS))]
+    paths = [work / f"fractions{n}.pgm" for n in range(len(sheets))]
+    for (sheet, _), path in zip(sheets, paths):
+        _save(sheet, path)
+    read = _tesseract_many(paths, number, 1.0, what, psm=6, allowed=_NUMBER_CHARS)
+    nowhere = [(0, 0, 0, 0)] * each
+    parts = [ws for (found, _), (_, slots) in zip(read, sheets)
+             for ws in _region_words(found, slots, nowhere)]
+    return fraction_words(fractions, parts, number, scale, MIN_CONFIDENCE)
+
+
 def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     """The text of each crop, stacked one per line into one image and read as a block
     (``--psm 6``) with only digits, signs, decimal marks and parentheses allowed."""
@@ -857,7 +885,7 @@ def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     path = work / "numbers.pgm"
     _save(sheet, path)
     done = _run(["tesseract", str(path), "-", "--psm", "6", "-c",
-                 "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
+                 f"tessedit_char_whitelist={_NUMBER_CHARS}", "tsv"], what)
     read = [""] * len(crops)
     for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
         cells = row.split("\t")
@@ -1047,9 +1075,8 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             fractions (also on their own: read twice already, see :mod:`.ocr_fractions`)."""
             cleaned, brackets = lift_brackets(image, dpi)
             fractions = find_fractions(cleaned, dpi)
-            in_fractions = read_fractions(cleaned, fractions, lambda crops: _digit_reads(
-                crops, Path(work), what), number, scale)
-            cleaned = whiten(cleaned, fractions)  # the rows of a matrix of fractions line up
+            in_fractions = _fraction_words(cleaned, fractions, Path(work), number, scale, what)
+            cleaned = stand_in(cleaned, fractions)
             regions = matrix_regions(brackets)
             text_only = cleaned.copy()
             for x0, top, x1, bottom in regions:
@@ -1061,7 +1088,9 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             in_matrices, in_zones, (margins,) = _pieces_words(
                 cleaned, text_only, regions, zones, _text_height(words, scale), Path(work),
                 number, scale, what, extra=[margin_strip(image)])
-            words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices + in_fractions
+            words, in_fractions = take_stand_ins(
+                _replace_in_zones(words, zones, in_zones, scale) + in_matrices, in_fractions)
+            words += in_fractions
             words += margin_words(_points(margins, scale), image, words, number, scale)
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]

@@ -26,11 +26,9 @@ Pixels of the page image throughout (grey, paper 255, at about 300 dpi).
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
-from typing import Callable
-
+from dataclasses import dataclass, replace
 import numpy as np
-from PIL import Image
+from PIL import Image, ImageDraw
 
 from .model import Box, Word
 from .ocr_labels import DARK, glyph_runs, run_box
@@ -182,8 +180,11 @@ def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: i
     stands there (a minus the test missed: blurred into a speck, broken)."""
     middle = (bar[1] + bar[3]) / 2
     reach = int(SIGN_REACH * tall)
+    clear = int(CLEAR * tall)  # a minus has no ink over or under it (another fraction's bar)
     signs = [s for s in strokes if left - reach <= s[2] < left and s[2] - s[0] >= SIGN_MIN * tall
-             and abs((s[1] + s[3]) / 2 - middle) <= 0.2 * tall]
+             and abs((s[1] + s[3]) / 2 - middle) <= 0.2 * tall
+             and not dark[max(0, s[1] - clear):s[3] + clear, s[0]:s[2]].sum()
+             - dark[s[1]:s[3], s[0]:s[2]].sum()]
     sign = max(signs, key=lambda s: s[2]) if signs else None
     x0 = max(0, left - reach)
     window = dark[max(0, int(middle - 0.25 * tall)):int(middle + 0.25 * tall) + 1, x0:left].copy()
@@ -226,13 +227,71 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
     return found
 
 
-def whiten(grey: np.ndarray, fractions: list[Fraction]) -> np.ndarray:
-    """``grey`` with every fraction painted white (two pixels round its box: the blur)."""
-    out = grey.copy()
+def stand_in(grey: np.ndarray, fractions: list[Fraction]) -> np.ndarray:
+    """``grey`` with every fraction painted white (two pixels round its box: the blur) and a
+    ring the size of a digit drawn on its bar, where its middle was: a zero to tesseract.
+
+    A matrix row or a tuple with holes where its fractions stood falls apart for tesseract
+    (its page layout drops ``(1,   ,   , 1)`` as noise, or reads letters there); with a digit
+    in each hole it reads the row as any other, its brackets, commas and other numbers, and
+    :func:`take_stand_ins` puts the fractions back in its words."""
+    img = Image.fromarray(grey.copy())
+    draw = ImageDraw.Draw(img)
     for f in fractions:
         x0, top, x1, bottom = f.box
-        out[max(0, top - 2):bottom + 2, max(0, x0 - 2):x1 + 2] = 255
-    return out
+        draw.rectangle((x0 - 2, top - 2, x1 + 1, bottom + 1), fill=255)
+        tall = max(f.numerator[3] - f.numerator[1], f.denominator[3] - f.denominator[1])
+        cx, cy = (x0 + x1) / 2, (f.bar[1] + f.bar[3]) / 2
+        draw.ellipse((cx - 0.3 * tall, cy - 0.5 * tall, cx + 0.3 * tall, cy + 0.5 * tall),
+                     outline=0, width=max(2, round(tall / 10)))
+    return np.asarray(img)
+
+
+#: A stand-in as tesseract reads it: its zero (or O), brackets round it, a separator after it.
+_STAND_IN = re.compile(r"[(\[]*[0Oo][)\]]*[,;]?\.?")
+
+
+def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word], list[Word]]:
+    """``words`` read on a page with :func:`stand_in` s without the stand-ins, and the
+    fractions (``fractions``, as :func:`fraction_words` made them) with the brackets and
+    separators read round their stand-ins (``(0,`` → ``(−5/2,``).
+
+    Tesseract glues a stand-in to what follows it in a tuple (``0,1)``, ``0,0`` for two
+    fractions): a word over fractions is cut at its separators, each piece that is a
+    stand-in taken by the fraction under it, in turn, the others kept as words between the
+    fractions.  A word whose stand-ins do not match the fractions under it one for one is
+    dropped and its fractions made doubtful: a stand-in's zero never stays a number."""
+    out, found = [], {id(f): f for f in fractions}
+    for w in words:
+        over = sorted((f for f in fractions if f.box.x0 < w.box.x1 and w.box.x0 < f.box.x1
+                       and f.box.top < (w.box.top + w.box.bottom) / 2 < f.box.bottom),
+                      key=lambda f: f.box.x0)
+        if not over:
+            out.append(w)
+            continue
+        pieces = [p for p in re.findall(r"[^,;]*[,;]?", w.text) if p]
+        ins = [k for k, p in enumerate(pieces) if _STAND_IN.fullmatch(p)]
+        if len(ins) != len(over) or any(found[id(f)] is not f for f in over):
+            for f in over:
+                found[id(f)] = replace(found[id(f)], confidence=0.0)
+            continue
+        edges = [w.box.x0] + [x for f in over for x in (f.box.x0, f.box.x1)] + [w.box.x1]
+        for k, p in enumerate(pieces):
+            done = sum(i < k for i in ins)  # stand-ins before this piece
+            if k in ins:
+                f = over[done]
+                found[id(f)] = Word(f.box, p.replace("0", f.text, 1).replace("O", f.text, 1)
+                                    .replace("o", f.text, 1) if p.count("0") + p.count("O")
+                                    + p.count("o") == 1 else f.text, f.confidence, f.source)
+            else:  # between the fractions it stands between
+                x0, x1 = edges[2 * done], edges[2 * done + 1]
+                out.append(Word(Box(w.box.page, x0, w.box.top, max(x0, x1), w.box.bottom), p,
+                                w.confidence, w.source))
+    return out, list(found.values())
+
+
+def _middle_x(w: Word) -> float:
+    return (w.box.x0 + w.box.x1) / 2
 
 
 def _crop(grey: np.ndarray, box: tuple, height: int) -> Image.Image:
@@ -245,27 +304,32 @@ def _crop(grey: np.ndarray, box: tuple, height: int) -> Image.Image:
                       Image.LANCZOS)
 
 
-def read_fractions(grey: np.ndarray, fractions: list[Fraction],
-                   read_digits: Callable[[list[Image.Image]], list[str]], page: int,
-                   scale: float) -> list[Word]:
-    """Each fraction as a word ``−num/den`` (``scale``: points per pixel): both parts read at
-    each of :data:`READ_HEIGHTS` by ``read_digits`` (one call: crops → their texts, digits
-    only); sure (:data:`SURE`) when all reads agree, digits only, and no stray ink stands
+def part_crops(grey: np.ndarray, fractions: list[Fraction]) -> list[Image.Image]:
+    """Every fraction's numerator and denominator, scaled to each of :data:`READ_HEIGHTS` in
+    turn: [h₀: num₀, den₀, num₁, den₁ …, h₁: num₀ …]."""
+    return [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions
+            for part in (f.numerator, f.denominator)]
+
+
+def fraction_words(fractions: list[Fraction], reads: list[list[Word]], page: int,
+                   scale: float, sure: float) -> list[Word]:
+    """Each fraction as a word ``−num/den`` (``scale``: points per pixel), from the words read
+    on each of its :func:`part_crops` (digits only): confident when every read of each part
+    is the same digits, each word of them read at ``sure`` or more, and no stray ink stands
     where its sign would; else confidence 0."""
-    if not fractions:
-        return []
-    crops = [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions
-             for part in (f.numerator, f.denominator)]
-    texts = [t.strip() for t in read_digits(crops)]
+    texts = ["".join(w.text for w in sorted(ws, key=lambda w: w.box.x0)) for ws in reads]
+    confident = [bool(ws) and min(w.confidence for w in ws) >= sure for ws in reads]
     n = 2 * len(fractions)
     out = []
     for k, f in enumerate(fractions):
-        reads = {(texts[s * n + 2 * k], texts[s * n + 2 * k + 1]) for s in range(len(READ_HEIGHTS))}
-        num, den = (texts[2 * k], texts[2 * k + 1])
-        sure = not f.stray and len(reads) == 1 and bool(_DIGITS.fullmatch(num)) and \
+        mine = [s * n + 2 * k + j for s in range(len(READ_HEIGHTS)) for j in (0, 1)]
+        num, den = texts[2 * k], texts[2 * k + 1]
+        agreed = all(texts[i] == (num, den)[i % 2] for i in mine) and \
+            all(confident[i] for i in mine)
+        ok = agreed and not f.stray and bool(_DIGITS.fullmatch(num)) and \
             bool(_DIGITS.fullmatch(den))
         x0, top, x1, bottom = f.box
         out.append(Word(Box(page, x0 * scale, top * scale, x1 * scale, bottom * scale),
-                        ("\u2212" if f.sign else "") + f"{num}/{den}", SURE if sure else 0.0,
+                        ("\u2212" if f.sign else "") + f"{num}/{den}", SURE if ok else 0.0,
                         "ocr"))
     return out
