@@ -62,8 +62,8 @@ from PIL import Image, ImageFilter, ImageOps
 from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
-from .ocr_fractions import (READ_HEIGHTS, find_fractions, fraction_words, part_crops,
-                             stand_in, take_stand_ins)
+from .ocr_fractions import (READ_HEIGHTS, find_fractions, fraction_lines, fraction_words,
+                             part_crops, stand_in, take_stand_ins)
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
@@ -878,6 +878,23 @@ def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale:
     return fraction_words(fractions, parts, number, scale, MIN_CONFIDENCE)
 
 
+def _lines_again(words: list[Word], text_only: np.ndarray, lines, work: Path, number: int,
+                 scale: float, what: str) -> list[Word]:
+    """``words`` with those on the ``lines`` (rows (top, bottom) of ``text_only``, px) replaced
+    by the lines' own words, read stacked as a block (``--psm 6``)."""
+    if not lines:
+        return words
+    sheet, slots = _stack([Image.fromarray(text_only[top:bottom]) for top, bottom in lines])
+    path = work / "lines.pgm"
+    _save(sheet, path)
+    found, _ = _tesseract_words(path, number, 1.0, what, psm=6)
+    width = text_only.shape[1]
+    again = _region_words(found, slots, [(0, top, width, bottom) for top, bottom in lines])
+    return [w for w in words if not any(top * scale <= _middle([w]) <= bottom * scale
+                                        for top, bottom in lines)] + \
+        _points([w for ws in again for w in ws], scale)
+
+
 def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     """The text of each crop, stacked one per line into one image and read as a block
     (``--psm 6``) with only digits, signs, decimal marks and parentheses allowed."""
@@ -1084,6 +1101,8 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             path = Path(work) / "page.pgm"
             _save(Image.fromarray(text_only), path)
             words, sure = _tesseract_words(path, number, scale, what)
+            words = _lines_again(words, text_only, fraction_lines(fractions, regions),
+                                 Path(work), number, scale, what)
             zones = label_zones(text_only, words, brackets, regions, scale)
             in_matrices, in_zones, (margins,) = _pieces_words(
                 cleaned, text_only, regions, zones, _text_height(words, scale), Path(work),

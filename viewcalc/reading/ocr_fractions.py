@@ -56,6 +56,9 @@ LEVEL = 1.35
 SIGN_REACH = 0.9
 #: A minus is at least this × the parts' height long (TeX's: 0.9 × a digit's height).
 SIGN_MIN = 0.3
+#: A line with a fraction reaches this × the fraction's part height above and below its bar
+#: (a tuple's parentheses and other entries, the label's letters).
+LINE_REACH = 0.9
 #: Each part is read scaled to these heights (px; tesseract reads digits best some 30–45 high).
 READ_HEIGHTS = (32, 44)
 #: The confidence of a word whose parts both reads agree on: as sure as a sure OCR word.
@@ -245,6 +248,32 @@ def stand_in(grey: np.ndarray, fractions: list[Fraction]) -> np.ndarray:
         draw.ellipse((cx - 0.3 * tall, cy - 0.5 * tall, cx + 0.3 * tall, cy + 0.5 * tall),
                      outline=0, width=max(2, round(tall / 10)))
     return np.asarray(img)
+
+
+def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
+    """The rows (top, bottom) of the lines that hold fractions outside the matrices
+    (``regions``: (x0, top, x1, bottom)), :data:`LINE_REACH` × a part's height round each
+    bar, overlapping ones joined.
+
+    Tesseract's page layout drops a tuple of fractions even with its stand-ins (a line
+    ``P₁ᴺᶜ = (0, 0, 0, 1)`` set far from any other): these lines are read again as a block."""
+    bands = []
+    for f in fractions:
+        x0, top, x1, bottom = f.box
+        if any(r[0] <= (x0 + x1) / 2 <= r[2] and r[1] <= (top + bottom) / 2 <= r[3]
+               for r in regions):
+            continue
+        middle = (f.bar[1] + f.bar[3]) / 2
+        reach = LINE_REACH * max(f.numerator[3] - f.numerator[1],
+                                 f.denominator[3] - f.denominator[1])
+        bands.append((max(0, int(middle - reach)), int(middle + reach)))
+    joined: list[tuple[int, int]] = []
+    for top, bottom in sorted(bands):
+        if joined and top <= joined[-1][1]:
+            joined[-1] = (joined[-1][0], max(joined[-1][1], bottom))
+        else:
+            joined.append((top, bottom))
+    return joined
 
 
 #: A stand-in as tesseract reads it: its zero (or O), brackets round it, a separator after it.
