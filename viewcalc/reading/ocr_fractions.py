@@ -292,7 +292,8 @@ def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word]
     dropped and its fractions made doubtful: a stand-in's zero never stays a number."""
     out, found = [], {id(f): f for f in fractions}
     for w in words:
-        over = sorted((f for f in fractions if f.box.x0 < w.box.x1 and w.box.x0 < f.box.x1
+        # the fractions whose stand-in (a ring on the box's middle) the word covers
+        over = sorted((f for f in fractions if w.box.x0 < _middle_x(f) < w.box.x1
                        and f.box.top < (w.box.top + w.box.bottom) / 2 < f.box.bottom),
                       key=lambda f: f.box.x0)
         if not over:
