@@ -280,6 +280,11 @@ def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
 _STAND_IN = re.compile(r"[(\[]*[0Oo][)\]]*[,;]?\.?")
 
 
+#: What may stand glued to a stand-in: a number with its brackets and separator, or one mark
+#: (``))`` is a misread ``1)``: the tuple would lose its last entry).
+_BESIDE = re.compile(r"[(\[]?[-\u2212]?\d[\d.]*[)\]]?[,;]?|[()\[\],;]")
+
+
 def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word], list[Word]]:
     """``words`` read on a page with :func:`stand_in` s without the stand-ins, and the
     fractions (``fractions``, as :func:`fraction_words` made them) with the brackets and
@@ -301,7 +306,9 @@ def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word]
             continue
         pieces = [p for p in re.findall(r"[^,;]*[,;]?", w.text) if p]
         ins = [k for k, p in enumerate(pieces) if _STAND_IN.fullmatch(p)]
-        if len(ins) != len(over) or any(found[id(f)] is not f for f in over):
+        others = [p for k, p in enumerate(pieces) if k not in ins]
+        if len(ins) != len(over) or any(found[id(f)] is not f for f in over) or \
+                not all(_BESIDE.fullmatch(p) for p in others):
             for f in over:
                 found[id(f)] = replace(found[id(f)], confidence=0.0)
             continue
