@@ -332,10 +332,12 @@ def _middle_x(w: Word) -> float:
 
 
 def _crop(grey: np.ndarray, box: tuple, height: int) -> Image.Image:
-    """A part's ink, a few pixels of paper round it, scaled so its glyphs are ``height`` high."""
+    """A part's ink alone (the bar and a touching digit's blur left out), on paper a few
+    pixels wide round it, scaled so its glyphs are ``height`` high."""
     x0, top, x1, bottom = box
-    pad = 4
-    img = Image.fromarray(grey[max(0, top - pad):bottom + pad, max(0, x0 - pad):x1 + pad])
+    pad = 6
+    img = Image.new("L", (x1 - x0 + 2 * pad, bottom - top + 2 * pad), 255)
+    img.paste(Image.fromarray(grey[top:bottom, x0:x1]), (pad, pad))
     factor = height / max(1, bottom - top)
     return img.resize((max(1, round(img.width * factor)), max(1, round(img.height * factor))),
                       Image.LANCZOS)
