@@ -60,7 +60,7 @@ SIGN_MIN = 0.3
 #: (a tuple's parentheses and other entries, the label's letters).
 LINE_REACH = 0.9
 #: Each part is read scaled to these heights (px; tesseract reads digits best some 30–45 high).
-READ_HEIGHTS = (32, 44)
+READ_HEIGHTS = (32, 40, 48)
 #: The confidence of a word whose parts both reads agree on: as sure as a sure OCR word.
 SURE = 0.95
 _DIGITS = re.compile(r"\d+")
@@ -211,16 +211,18 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
     strokes = _flat_strokes(dark, int(BAR_MIN_INCH * dpi), int(BAR_MAX_INCH * dpi))
     found = []
     for bar in strokes:
-        num = _part(dark, bar, True, dpi)
-        den = _part(dark, bar, False, dpi) if num else None
+        num, den = _part(dark, bar, True, dpi), _part(dark, bar, False, dpi)
+        if num is None and den is None:
+            continue
+        high, low = (p[3] - p[1] if p else 0 for p in (num, den))
+        # a stacked row's digit touches one part (or the minus beside that digit): that part
+        # cut to the other's height
+        if num and (den is None or low > LEVEL * high):
+            den = _part(dark, bar, False, dpi, high)
+        elif den and (num is None or high > LEVEL * low):
+            num = _part(dark, bar, True, dpi, low)
         if num is None or den is None:
             continue
-        high, low = num[3] - num[1], den[3] - den[1]
-        if max(high, low) > LEVEL * min(high, low):  # a stacked row's digit touches one part
-            num = _part(dark, bar, True, dpi, low) if high > low else num
-            den = _part(dark, bar, False, dpi, high) if low > high else den
-            if num is None or den is None:
-                continue
         tall = max(num[3] - num[1], den[3] - den[1])
         widest = max(num[2], den[2]) - min(num[0], den[0])
         if not widest - OVERHANG <= bar[2] - bar[0] <= widest + BAR_MARGIN * tall:
@@ -353,22 +355,26 @@ def part_crops(grey: np.ndarray, fractions: list[Fraction]) -> list[Image.Image]
 def fraction_words(fractions: list[Fraction], reads: list[list[Word]], page: int,
                    scale: float, sure: float) -> list[Word]:
     """Each fraction as a word ``−num/den`` (``scale``: points per pixel), from the words read
-    on each of its :func:`part_crops` (digits only): confident when every read of each part
-    is the same digits, each word of them read at ``sure`` or more, and no stray ink stands
-    where its sign would; else confidence 0."""
+    on each of its :func:`part_crops` (digits only).  A part is the digits at least two of its
+    reads give, each of their words read at ``sure`` or more, when no read gives other ones
+    (a read that finds nothing — tesseract drops a lone digit now and then — says nothing);
+    the fraction is confident when both parts are and no stray ink stands where its sign
+    would; else its confidence is 0."""
     texts = ["".join(w.text for w in sorted(ws, key=lambda w: w.box.x0)) for ws in reads]
     confident = [bool(ws) and min(w.confidence for w in ws) >= sure for ws in reads]
     n = 2 * len(fractions)
     out = []
     for k, f in enumerate(fractions):
-        mine = [s * n + 2 * k + j for s in range(len(READ_HEIGHTS)) for j in (0, 1)]
-        num, den = texts[2 * k], texts[2 * k + 1]
-        agreed = all(texts[i] == (num, den)[i % 2] for i in mine) and \
-            all(confident[i] for i in mine)
-        ok = agreed and not f.stray and bool(_DIGITS.fullmatch(num)) and \
-            bool(_DIGITS.fullmatch(den))
+        parts, agreed = [], not f.stray
+        for j in (0, 1):
+            mine = [s * n + 2 * k + j for s in range(len(READ_HEIGHTS))]
+            said = [i for i in mine if texts[i]]
+            parts.append(texts[said[0]] if said else "")
+            agreed = agreed and len(said) >= 2 and all(
+                texts[i] == parts[-1] and confident[i] for i in said) and \
+                bool(_DIGITS.fullmatch(parts[-1]))
         x0, top, x1, bottom = f.box
         out.append(Word(Box(page, x0 * scale, top * scale, x1 * scale, bottom * scale),
-                        ("\u2212" if f.sign else "") + f"{num}/{den}", SURE if ok else 0.0,
+                        ("\u2212" if f.sign else "") + "/".join(parts), SURE if agreed else 0.0,
                         "ocr"))
     return out
