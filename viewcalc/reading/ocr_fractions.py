@@ -52,6 +52,9 @@ SMALL = 0.4
 OVERHANG, BAR_MARGIN = 3, 0.8
 #: The parts' digits are one size: the taller part at most this × the other's height.
 LEVEL = 1.35
+#: A piece of a part wider than this × the part's height is no digit (as
+#: :data:`.ocr.DIGIT_WIDTH`).
+DIGIT_WIDTH = 0.9
 #: The sign: a flat stroke whose right end is within this × the parts' height left of the bar.
 SIGN_REACH = 0.9
 #: A minus is at least this × the parts' height long (TeX's: 0.9 × a digit's height).
@@ -69,7 +72,8 @@ _DIGITS = re.compile(r"\d+")
 @dataclass(frozen=True)
 class Fraction:
     """One fraction's pieces (px, ends exclusive): bar, parts and sign as (x0, top, x1, bottom);
-    ``sign`` None without a minus; ``stray`` when ink no sign accounts for stands left of it."""
+    ``sign`` None without a minus; ``stray`` when ink no sign accounts for stands left of it or
+    a part holds a piece wider than a digit (a radical): the fraction is then never sure."""
 
     bar: tuple[int, int, int, int]
     numerator: tuple[int, int, int, int]
@@ -131,8 +135,9 @@ def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
 
 def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None
           ) -> tuple | None:
-    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom), when they
-    are one line of glyphs within the bar's length with nothing beside them; else None.
+    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, wide), when
+    they are one line of glyphs within the bar's length with nothing beside them (``wide``:
+    one of them wider than a digit); else None.
 
     The part's rows are found by the ink over the bar: past the gap to the next blank row.
     Given its ``height`` (the other part's), it ends at the row of least ink within
@@ -173,7 +178,12 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     tall, clear = y1 - y0, CLEAR * (y1 - y0)
     beside = [p for p in pieces if p not in near and p[0] < box[2] + clear
               and p[2] > box[0] - clear and max(p[2] - p[0], p[3] - p[1]) > SMALL * tall]
-    return None if beside else box
+    if beside:
+        return None
+    # a piece wider than a digit: a radical's sign under its bar (2√5 read 429), digits
+    # blurred together
+    wide = any(p[2] - p[0] > DIGIT_WIDTH * tall for p in near)
+    return box + (wide,)
 
 
 def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: int
@@ -228,7 +238,7 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
         if not widest - OVERHANG <= bar[2] - bar[0] <= widest + BAR_MARGIN * tall:
             continue  # a rule between two cells of a table, longer than what it divides
         sign, stray = _sign(dark, strokes, bar, min(bar[0], num[0], den[0]), tall)
-        found.append(Fraction(bar, num, den, sign, stray))
+        found.append(Fraction(bar, num[:4], den[:4], sign, stray or num[4] or den[4]))
     return found
 
 
