@@ -1,0 +1,183 @@
+"""Typeset fractions on scanned pages: found by their bars (not a minus, an equals sign, a
+table's rule or an underline), read as one word ``num/den``, doubtful when their reads are."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from PIL import Image, ImageDraw
+
+from reading_support import pdflatex
+from scan_support import needs_latex, needs_tesseract, scan_image
+from viewcalc.reading import ocr
+from viewcalc.reading.model import Box, Word
+from viewcalc.reading.ocr_fractions import (READ_HEIGHTS, SURE, Fraction, find_fractions,
+                                            fraction_words, stand_in, take_stand_ins)
+
+FRACTIONS_TEX = r"""\documentclass[a4paper,12pt]{article}
+\usepackage{amsmath}
+\pagestyle{empty}
+\begin{document}
+\[ M = \begin{bmatrix} -\frac{5}{2} & 0 & 0\\ 0 & \frac{120}{19} & 1 \end{bmatrix} \]
+\[ P = \left(-\frac{25}{36}, \frac{5}{36}, 1\right) \]
+
+Een minteken $a - b = c$ en \underline{1234} onderstreept.
+
+\begin{tabular}{cc} 12 & 34 \\ \hline 56 & 78 \end{tabular}
+\qquad
+\begin{tabular}{c} 90 \\ \hline 17 \end{tabular}
+\end{document}
+"""
+#: What FRACTIONS_TEX prints as fractions, top to bottom, left to right.
+PRINTED = ["\u22125/2", "120/19", "\u221225/36", "5/36"]
+
+
+@pytest.fixture(scope="module")
+def page(tmp_path_factory):
+    """The typed fractions scanned at 300 dpi, blurred as a copier does, ready as ocr.py
+    reads a page (grey, straightened, brackets lifted)."""
+    tex = tmp_path_factory.mktemp("fractions") / "fractions.tex"
+    tex.write_text(FRACTIONS_TEX)
+    img, dpi, _ = ocr.prepare(scan_image(pdflatex(tex), 300), 300)
+    return ocr.despeckle(img, dpi)
+
+
+def _reading_order(words):
+    return sorted(words, key=lambda w: (round(w.box.top / 20), w.box.x0))
+
+
+@needs_latex
+def test_only_the_bars_of_fractions_are_found(page):
+    """Four fractions, two sizes; the minus, the equals sign, the underline and both tables'
+    rules (digits above and below them) are none."""
+    cleaned, _ = ocr.lift_brackets(page, 300)
+    found = find_fractions(cleaned, 300)
+    assert len(found) == len(PRINTED)
+    in_order = sorted(found, key=lambda f: (round(f.bar[1] / 50), f.bar[0]))
+    assert [f.sign is not None for f in in_order] == [True, False, True, False]
+    assert len({round(f.bar[1] / 50) for f in found}) == 3  # two matrix rows, one tuple
+    for f in found:
+        assert not f.stray
+        # the box is centred on the bar and holds both parts
+        x0, top, x1, bottom = f.box
+        middle = (f.bar[1] + f.bar[3]) / 2
+        assert abs((top + bottom) / 2 - middle) <= 1
+        assert top <= f.numerator[1] and f.denominator[3] <= bottom
+        assert x0 <= min(f.numerator[0], f.denominator[0], f.bar[0])
+
+
+@needs_tesseract
+@needs_latex
+def test_a_scanned_fraction_is_one_word_as_typed(page):
+    """The page read end to end: every sure fraction word is the fraction printed there, and
+    the fractions' stand-ins leave no zero behind."""
+    words = ocr.ocr_page_image(page, 300, 0, "fractions").words
+    fractions = [w for w in words if "/" in w.text]
+    sure = [w.text.strip("(),;") for w in _reading_order(fractions)
+            if w.confidence >= ocr.MIN_CONFIDENCE]
+    assert set(sure) <= set(PRINTED)
+    assert len(sure) >= 3
+    # the matrix's row 2 reads 0, 120/19, 1: no stand-in zero where a fraction stood
+    for f in fractions:
+        assert not [w for w in words if w is not f and w.text.strip("(),;") in ("0", "O")
+                    and f.box.x0 < (w.box.x0 + w.box.x1) / 2 < f.box.x1
+                    and f.box.top < (w.box.top + w.box.bottom) / 2 < f.box.bottom]
+
+
+def _drawn(bar_width=30, above=True, below=True, rule_thick=3):
+    """A bar with a digit-sized blot above and below it (or not), on white paper."""
+    img = Image.new("L", (200, 160), 255)
+    d = ImageDraw.Draw(img)
+    d.rectangle((80, 80, 80 + bar_width - 1, 80 + rule_thick - 1), fill=0)
+    if above:
+        d.rectangle((87, 50, 101, 74), outline=0, width=3)  # a 0 as a box: 15 × 25
+    if below:
+        d.rectangle((87, 89, 101, 113), outline=0, width=3)
+    return np.asarray(img)
+
+
+def test_a_bar_with_digits_over_and_under_it_is_a_fraction():
+    found = find_fractions(_drawn(), 300)
+    assert len(found) == 1
+    assert found[0].numerator[3] <= 80 <= found[0].denominator[1]
+    assert found[0].sign is None
+
+
+@pytest.mark.parametrize("kind", ["minus", "underline", "overline", "rule"])
+def test_a_bar_without_its_two_parts_is_no_fraction(kind):
+    """A minus has nothing over and under it, an underline nothing under it; a table's rule is
+    far longer than the digits it parts."""
+    grey = {"minus": _drawn(above=False, below=False), "underline": _drawn(below=False),
+            "overline": _drawn(above=False), "rule": _drawn(bar_width=120)}[kind]
+    assert find_fractions(grey, 300) == []
+
+
+def test_a_thick_stroke_is_no_bar():
+    assert find_fractions(_drawn(rule_thick=9), 300) == []
+
+
+def _fraction(sign=False, stray=False):
+    return Fraction((80, 80, 110, 83), (87, 50, 102, 75), (87, 89, 102, 114),
+                    (50, 80, 70, 83) if sign else None, stray)
+
+
+def _reads(texts, confidence=0.95):
+    """Words as :func:`fraction_words` gets them: per read height, numerator then denominator."""
+    return [[Word(Box(0, 0, 0, 10, 10), t, confidence, "ocr")] if t else [] for t in texts]
+
+
+@pytest.mark.parametrize("texts, text, sure", [
+    (["5", "2"] * len(READ_HEIGHTS), "\u22125/2", True),
+    (["5", "2", "", "2", "5", "2"], "\u22125/2", True),     # one read found nothing: two agree
+    (["5", "2", "5", "2", "6", "2"], "\u22125/2", False),   # one read says otherwise
+    (["5", "2", "", "2", "", "2"], "\u22125/2", False),     # the numerator read once only
+    (["5.", "2"] * len(READ_HEIGHTS), "\u22125./2", False),  # not digits only
+])
+def test_a_fraction_is_sure_only_when_its_reads_agree(texts, text, sure):
+    (word,) = fraction_words([_fraction(sign=True)], _reads(texts), 0, 0.24, 0.8)
+    assert word.text == text
+    assert word.confidence == (SURE if sure else 0.0)
+    # the sign's left end to the bar's right one, the numerator's top to the denominator's foot
+    assert word.box.x0 == pytest.approx(50 * 0.24) and word.box.x1 == pytest.approx(110 * 0.24)
+    assert word.box.top <= 50 * 0.24 and word.box.bottom >= 114 * 0.24
+
+
+def test_a_doubtful_numerator_makes_the_fraction_doubtful():
+    texts = ["5", "2"] * len(READ_HEIGHTS)
+    (low,) = fraction_words([_fraction()], _reads(texts, confidence=0.6), 0, 1.0, 0.8)
+    (stray,) = fraction_words([_fraction(stray=True)], _reads(texts), 0, 1.0, 0.8)
+    assert low.confidence == 0.0 and stray.confidence == 0.0
+
+
+def _word(text, x0, x1, top=60, bottom=100):
+    return Word(Box(0, x0, top, x1, bottom), text, 0.97, "ocr")
+
+
+def test_a_stand_in_gives_its_brackets_and_separators_to_its_fraction():
+    fractions = [_word("\u22125/2", 100, 140, 40, 120), _word("7/2", 200, 230, 40, 120)]
+    words = [_word("(0,", 90, 130), _word("0,1)", 205, 260), _word("P", 10, 30)]
+    kept, taken = take_stand_ins(words, fractions)
+    assert [w.text for w in taken] == ["(\u22125/2,", "7/2,"]
+    assert all(w.confidence == 0.97 for w in taken)
+    assert sorted(w.text for w in kept) == ["1)", "P"]
+    assert next(w for w in kept if w.text == "1)").box.x0 >= 230  # after its fraction
+
+
+@pytest.mark.parametrize("text", ["))", "10", "0,0", "5"])
+def test_a_word_over_a_fraction_that_is_not_its_stand_in_makes_it_doubtful(text):
+    """No zero of a stand-in stays a number, and no misread piece (``))`` for ``1)``) ends a
+    tuple early."""
+    fraction = _word("7/2", 100, 140, 40, 120)
+    pieces = {"))": "0,))"}.get(text, text)
+    kept, (taken,) = take_stand_ins([_word(pieces, 95, 160)], [fraction])
+    assert kept == [] and taken.confidence == 0.0
+
+
+def test_the_stand_in_is_a_ring_where_the_fraction_was():
+    grey = _drawn()
+    (f,) = find_fractions(grey, 300)
+    out = stand_in(grey, [f])
+    x0, top, x1, bottom = f.box
+    inside = out[top:bottom, x0:x1] < 128
+    assert inside.any()
+    assert not inside[:, :2].any() and not inside[:, -2:].any()  # only the ring, centred
+    assert (out < 128).sum() < (grey < 128).sum()
