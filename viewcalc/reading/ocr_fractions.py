@@ -1,6 +1,6 @@
 """Typeset fractions on a scanned page (``\\frac{5}{2}``) found by their bars and read as one
-word ``num/den``, as a text layer gives them (:func:`.pdf_layer._fractions`).  Pure apart from
-the reads, which the caller's ``read_digits`` does.
+word ``num/den``, as a text layer gives them (:func:`.pdf_layer._fractions`).  Pure: the
+reads are :mod:`.ocr`'s (:func:`.ocr._fraction_words`).
 
 Tesseract reads a fraction as two text lines, the numerator on one and the denominator on the
 next, its bar lost or read as a dash: a matrix of fractions falls apart into rows that fit
@@ -8,18 +8,23 @@ no shape.  Here the bars are found first (:func:`find_fractions`): a flat stroke
 (:data:`MAX_THICK` thick, :data:`BAR_MIN_INCH`–:data:`BAR_MAX_INCH` long) that touches no
 other ink, with one line of glyphs just above it and one just below (each within
 :data:`GAP_INCH` of it), both inside its length and as wide as it (the text's convention:
-a bar is as long as the wider part, a little more) and nothing else beside them.  A minus
-has nothing above and below it, a table's rule is longer than any fraction, an underline
-has nothing below it, an ``=``'s bars have no glyph over them.  A minus left of the bar at its
-height is the fraction's sign.
+a bar is as long as the wider part, a little more) and nothing but a comma or a speck beside
+them.  A minus has nothing above and below it, a table's rule is longer than what it parts,
+an underline has nothing below it, an ``=``'s bars no glyph over them.  A minus left of the
+bar at its height is the fraction's sign.
 
-Each part is read twice, at two scales (:data:`READ_HEIGHTS`), digits only; the word is sure
-(:data:`SURE`) only when both reads of both parts are the same digits and no ink the sign
-does not account for stands just left of the bar (a minus the sign test missed would drop
-the sign: a misread); otherwise it is a word of confidence 0, withheld, never guessed.  The
-fraction's ink is whitened in the page image before tesseract reads the page and its
-matrices, so a matrix's rows line up as one row per matrix row; the word's box is centred
-on the bar (a row's middle), from its top part's top to its bottom part's bottom.
+Each part is read on paper of its own at three heights (:data:`READ_HEIGHTS`), digits only
+(:func:`part_crops`, :func:`fraction_words`); the word is sure (:data:`SURE`) only when two
+reads of each part give the same digits, sure, and none gives others, no ink the sign does
+not account for stands just left of the bar (a minus the sign test missed would drop the
+sign: a misread) and no part holds a piece wider than a digit (a radical); otherwise it is a
+word of confidence 0, withheld, never guessed.  Before tesseract reads the page and its
+matrices each fraction is replaced by a stand-in, a ring the size of a digit
+(:func:`stand_in`): the rows of a matrix and a tuple's commas and brackets read as they would
+around a number, and :func:`take_stand_ins` puts the fraction back in the stand-in's word.
+The lines with fractions outside a matrix are read again as a block
+(:func:`fraction_lines`: the page layout drops them).  The word's box is centred on the bar
+(a row's middle), from its top part's top to its bottom part's bottom.
 
 Pixels of the page image throughout (grey, paper 255, at about 300 dpi).
 """
@@ -27,6 +32,7 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, replace
+
 import numpy as np
 from PIL import Image, ImageDraw
 
@@ -64,7 +70,7 @@ SIGN_MIN = 0.3
 LINE_REACH = 0.9
 #: Each part is read scaled to these heights (px; tesseract reads digits best some 30–45 high).
 READ_HEIGHTS = (32, 40, 48)
-#: The confidence of a word whose parts both reads agree on: as sure as a sure OCR word.
+#: The confidence of a fraction whose reads agree: as sure as a sure OCR word.
 SURE = 0.95
 _DIGITS = re.compile(r"\d+")
 
@@ -105,7 +111,8 @@ def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
     rows, firsts = np.nonzero(starts)
     ends = np.nonzero(lasts)[1] + 1
     keep = (ends - firsts >= shortest) & (ends - firsts <= longest)
-    open_strokes: dict[int, list[list[int]]] = {}  # by the row after their last: [x0, top, x1, bottom]
+    # [x0, top, x1, bottom] by the row after their last
+    open_strokes: dict[int, list[list[int]]] = {}
     strokes = []
     for y, a, b in zip(rows[keep].tolist(), firsts[keep].tolist(), ends[keep].tolist()):
         for s in open_strokes.get(y, []):
