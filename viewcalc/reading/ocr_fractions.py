@@ -178,6 +178,8 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     pieces = [run_box(r) for r in glyph_runs(dark[y0:y1, c0:x1 + reach])]
     pieces = [(p[2] + c0, p[0] + y0, p[3] + c0, p[1] + y0) for p in pieces]  # (x0, top, x1, bot)
     near = [p for p in pieces if p[0] < x1 and p[2] > x0]
+    if not near:
+        return None  # the ink over the bar's ends belongs to its neighbours
     box = (min(p[0] for p in near), y0, max(p[2] for p in near), y1)
     if box[0] < x0 - OVERHANG or box[2] > x1 + OVERHANG:
         return None
