@@ -181,3 +181,13 @@ def test_the_stand_in_is_a_ring_where_the_fraction_was():
     assert inside.any()
     assert not inside[:, :2].any() and not inside[:, -2:].any()  # only the ring, centred
     assert (out < 128).sum() < (grey < 128).sum()
+
+
+def test_ink_beside_a_bars_ends_is_no_part():
+    """Glyphs just past a dash's ends, over and under it (a Word table's cells): no fraction,
+    and no error."""
+    img = Image.fromarray(_drawn(above=False, below=False))
+    d = ImageDraw.Draw(img)
+    d.rectangle((111, 50, 125, 74), outline=0, width=3)
+    d.rectangle((111, 89, 125, 113), outline=0, width=3)
+    assert find_fractions(np.asarray(img), 300) == []
