@@ -191,3 +191,9 @@ def test_ink_beside_a_bars_ends_is_no_part():
     d.rectangle((111, 50, 125, 74), outline=0, width=3)
     d.rectangle((111, 89, 125, 113), outline=0, width=3)
     assert find_fractions(np.asarray(img), 300) == []
+
+
+def test_a_point_after_a_stand_in_is_its_comma():
+    """A fraction has no decimal point: ``0.`` after it is the tuple's comma read small."""
+    _, (taken,) = take_stand_ins([_word("0.", 95, 145)], [_word("38/39", 100, 140, 40, 120)])
+    assert taken.text == "38/39," and taken.confidence == 0.97

@@ -298,7 +298,7 @@ def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
 
 
 #: A stand-in as tesseract reads it: its zero (or O), brackets round it, a separator after it.
-_STAND_IN = re.compile(r"[(\[]*[0Oo][)\]]*[,;]?\.?")
+_STAND_IN = re.compile(r"([(\[]*)[0Oo]([)\]]*)([,;.]?)")
 
 
 #: What may stand glued to a stand-in: a number with its brackets and separator, or one mark
@@ -338,9 +338,10 @@ def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word]
             done = sum(i < k for i in ins)  # stand-ins before this piece
             if k in ins:
                 f = over[done]
-                found[id(f)] = Word(f.box, p.replace("0", f.text, 1).replace("O", f.text, 1)
-                                    .replace("o", f.text, 1) if p.count("0") + p.count("O")
-                                    + p.count("o") == 1 else f.text, f.confidence, f.source)
+                opening, closing, mark = _STAND_IN.fullmatch(p).groups()
+                # a fraction has no decimal point: a point after it is a comma read small
+                found[id(f)] = Word(f.box, opening + f.text + closing + mark.replace(".", ","),
+                                    f.confidence, f.source)
             else:  # between the fractions it stands between
                 x0, x1 = edges[2 * done], edges[2 * done + 1]
                 out.append(Word(Box(w.box.page, x0, w.box.top, max(x0, x1), w.box.bottom), p,
