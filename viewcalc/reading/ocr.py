@@ -32,7 +32,9 @@ line (:mod:`.ocr_labels`), in the same tesseract run as the matrices, and
 replace the page pass's words there.  The matrices are read again at other
 scales (:data:`VOTE_SCALES`) and their entries voted on (:func:`vote_rows`).
 The top and bottom bands are read again (:func:`margin_words`): the layout pass
-drops a lone page number.  All these images go to one tesseract process.
+drops a lone page number.  All these images go to one tesseract process.  Before
+all this, typeset fractions are found by their bars, read digits only and replaced
+by stand-ins (:mod:`.ocr_fractions`, :func:`_fraction_words`, :func:`_lines_again`).
 
 Coordinates: pixels of the straightened, scaled image → PDF points by the
 image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
