@@ -57,7 +57,7 @@ SMALL = 0.4
 #: height (TeX adds some 1 pt each side).
 OVERHANG, BAR_MARGIN = 3, 0.8
 #: The parts' digits are one size: the taller part at most this × the other's height.
-LEVEL = 1.35
+LEVEL = 1.1
 #: A piece of a part wider than this × the part's height is no digit (as
 #: :data:`.ocr.DIGIT_WIDTH`).
 DIGIT_WIDTH = 0.9
@@ -78,8 +78,9 @@ _DIGITS = re.compile(r"\d+")
 @dataclass(frozen=True)
 class Fraction:
     """One fraction's pieces (px, ends exclusive): bar, parts and sign as (x0, top, x1, bottom);
-    ``sign`` None without a minus; ``stray`` when ink no sign accounts for stands left of it or
-    a part holds a piece wider than a digit (a radical): the fraction is then never sure."""
+    ``sign`` None without a minus; ``stray`` when ink no sign accounts for stands left of it, a
+    part holds a piece wider than a digit (a radical) or may have lost a stroke: the fraction
+    is then never sure."""
 
     bar: tuple[int, int, int, int]
     numerator: tuple[int, int, int, int]
@@ -142,9 +143,9 @@ def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
 
 def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None
           ) -> tuple | None:
-    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, wide), when
-    they are one line of glyphs within the bar's length with nothing beside them (``wide``:
-    one of them wider than a digit); else None.
+    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, odd), when
+    they are one line of glyphs within the bar's length with nothing beside them (``odd``:
+    one of them wider than a digit, or more ink just past the part's end); else None.
 
     The part's rows are found by the ink over the bar: past the gap to the next blank row.
     Given its ``height`` (the other part's), it ends at the row of least ink within
@@ -165,11 +166,14 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
         if not blank.size:
             return None  # taller than a part: a line of text
         end = start + int(blank[0])
+        # more ink a row or two past it: a digit's own stroke a light row cut off (a 7's top)
+        broken = bool((ink[end + 1:end + 3] > 1).any())
     else:
         lo, hi = start + height - OVERHANG, min(len(ink), start + height + OVERHANG + 1)
         if lo >= hi:
             return None
         end = lo + int(np.argmin(ink[lo:hi]))
+        broken = False
     y0, y1 = sorted((rows[start], rows[end - 1]))
     y1 += 1
     if not MIN_PART_INCH * dpi <= y1 - y0 <= MAX_PART_INCH * dpi:
@@ -192,7 +196,7 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     # a piece wider than a digit: a radical's sign under its bar (2√5 read 429), digits
     # blurred together
     wide = any(p[2] - p[0] > DIGIT_WIDTH * tall for p in near)
-    return box + (wide,)
+    return box + (wide or broken,)
 
 
 def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: int
