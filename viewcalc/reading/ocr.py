@@ -32,7 +32,9 @@ line (:mod:`.ocr_labels`), in the same tesseract run as the matrices, and
 replace the page pass's words there.  The matrices are read again at other
 scales (:data:`VOTE_SCALES`) and their entries voted on (:func:`vote_rows`).
 The top and bottom bands are read again (:func:`margin_words`): the layout pass
-drops a lone page number.  All these images go to one tesseract process.
+drops a lone page number.  All these images go to one tesseract process.  Before
+all this, typeset fractions are found by their bars, read digits only and replaced
+by stand-ins (:mod:`.ocr_fractions`, :func:`_fraction_words`, :func:`_lines_again`).
 
 Coordinates: pixels of the straightened, scaled image → PDF points by the
 image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
@@ -63,6 +65,8 @@ from PIL import Image, ImageFilter, ImageOps
 from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
+from .ocr_fractions import (READ_HEIGHTS, find_fractions, fraction_lines, fraction_words,
+                             part_crops, stand_in, take_stand_ins)
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
@@ -383,15 +387,18 @@ def _tesseract_words(image: Path, page: int, scale: float, what: str, psm: int =
 
 
 def _tesseract_many(images: list[Path], page: int, scale: float, what: str, psm: int = 3,
-                    labels_from: float = float("inf")) -> list[tuple[list[Word], float]]:
+                    labels_from: float = float("inf"), allowed: str = ""
+                    ) -> list[tuple[list[Word], float]]:
     """Each image's words (:func:`words_from_hocr`), all read by one tesseract process (a
-    list of images: its start, some 0.6 CPU-s with two languages, paid once)."""
+    list of images: its start, some 0.6 CPU-s with two languages, paid once); only the
+    characters ``allowed`` when given."""
     source = str(images[0])
     if len(images) > 1:
         source = str(images[0].with_name("images.txt"))
         Path(source).write_text("".join(f"{p}\n" for p in images), encoding="utf-8")
+    only = ["-c", f"tessedit_char_whitelist={allowed}"] if allowed else []
     done = _run(["tesseract", source, "-", "-l", LANGUAGES, "--psm", str(psm),
-                 "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", "hocr"], what)
+                 "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", *only, "hocr"], what)
     hocr = done.stdout.decode("utf-8", "replace")
     parts = re.split(r"(?=<div class=.ocr_page.)", hocr)[1:] or [hocr]
     return [words_from_hocr(part, page, scale, labels_from if k == 0 else float("inf"))
@@ -900,6 +907,47 @@ def _digits(text: str) -> str:
     return re.sub(r"[^0-9]", "", text)
 
 
+#: What a number is written with: the characters a digits-only read allows.
+_NUMBER_CHARS = "0123456789.,-\u2212()"
+
+
+def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale: float,
+                    what: str) -> list[Word]:
+    """The page's fractions as words (:func:`.ocr_fractions.fraction_words`): their parts read
+    at each of the read heights, all in one tesseract run that allows only
+    :data:`_NUMBER_CHARS`."""
+    if not fractions:
+        return []
+    crops = part_crops(grey, fractions)
+    each = len(crops) // len(READ_HEIGHTS)
+    sheets = [_stack(crops[k * each:(k + 1) * each]) for k in range(len(READ_HEIGHTS))]
+    paths = [work / f"fractions{n}.pgm" for n in range(len(sheets))]
+    for (sheet, _), path in zip(sheets, paths):
+        _save(sheet, path)
+    read = _tesseract_many(paths, number, 1.0, what, psm=6, allowed=_NUMBER_CHARS)
+    nowhere = [(0, 0, 0, 0)] * each
+    parts = [ws for (found, _), (_, slots) in zip(read, sheets)
+             for ws in _region_words(found, slots, nowhere)]
+    return fraction_words(fractions, parts, number, scale, MIN_CONFIDENCE)
+
+
+def _lines_again(words: list[Word], text_only: np.ndarray, lines, work: Path, number: int,
+                 scale: float, what: str) -> list[Word]:
+    """``words`` with those on the ``lines`` (rows (top, bottom) of ``text_only``, px) replaced
+    by the lines' own words, read stacked as a block (``--psm 6``)."""
+    if not lines:
+        return words
+    sheet, slots = _stack([Image.fromarray(text_only[top:bottom]) for top, bottom in lines])
+    path = work / "lines.pgm"
+    _save(sheet, path)
+    found, _ = _tesseract_words(path, number, 1.0, what, psm=6)
+    width = text_only.shape[1]
+    again = _region_words(found, slots, [(0, top, width, bottom) for top, bottom in lines])
+    return [w for w in words if not any(top * scale <= _middle([w]) <= bottom * scale
+                                        for top, bottom in lines)] + \
+        _points([w for ws in again for w in ws], scale)
+
+
 def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     """The text of each crop, stacked one per line into one image and read as a block
     (``--psm 6``) with only digits, signs, decimal marks and parentheses allowed."""
@@ -907,7 +955,7 @@ def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     path = work / "numbers.pgm"
     _save(sheet, path)
     done = _run(["tesseract", str(path), "-", "--psm", "6", "-c",
-                 "tessedit_char_whitelist=0123456789.,-\u2212()", "tsv"], what)
+                 f"tessedit_char_whitelist={_NUMBER_CHARS}", "tsv"], what)
     read = [""] * len(crops)
     for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
         cells = row.split("\t")
@@ -1135,9 +1183,13 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
     img = despeckle(img, dpi)
     scale = 72.0 / dpi
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
-        def read(image: Image.Image) -> tuple[list[Word], float]:
-            """The page's words: text and labels, the matrices' rows, the brackets."""
+        def read(image: Image.Image) -> tuple[list[Word], float, list[Word]]:
+            """The page's words: text and labels, the matrices' rows, the brackets, the
+            fractions (also on their own: read twice already, see :mod:`.ocr_fractions`)."""
             cleaned, brackets = lift_brackets(image, dpi)
+            fractions = find_fractions(cleaned, dpi)
+            in_fractions = _fraction_words(cleaned, fractions, Path(work), number, scale, what)
+            cleaned = stand_in(cleaned, fractions)
             regions = matrix_regions(brackets)
             text_only = cleaned.copy()
             for x0, top, x1, bottom in regions:
@@ -1145,24 +1197,32 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             path = Path(work) / "page.pgm"
             _save(Image.fromarray(text_only), path)
             words, sure = _tesseract_words(path, number, scale, what)
+            words = _lines_again(words, text_only, fraction_lines(fractions, regions),
+                                 Path(work), number, scale, what)
             zones = label_zones(text_only, words, brackets, regions, scale)
             in_matrices, in_zones, (margins,) = _pieces_words(
                 cleaned, text_only, regions, zones, _text_height(words, scale), Path(work),
                 number, scale, what, extra=[margin_strip(image)])
-            words = _replace_in_zones(words, zones, in_zones, scale) + in_matrices
+            words, in_fractions = take_stand_ins(
+                _replace_in_zones(words, zones, in_zones, scale) + in_matrices, in_fractions)
+            words += in_fractions
             words += margin_words(_points(margins, scale), image, words, number, scale)
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
-            return words, sure
+            return words, sure, in_fractions
 
-        words, sure = read(img)
+        words, sure, fractions = read(img)
         if sure < UPRIGHT_SURE:  # garbage, or upside down: read it turned as well
-            words_180, sure_180 = read(img.rotate(180))
+            words_180, sure_180, fractions_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
+                fractions = fractions_180
         words = minus_by_ink(grid_marks(words), img, scale)
         words = lost_points(doubt_unread_ink(words, img, scale), img, scale)
-        words = marks_between_numbers(second_opinion(img, words, Path(work), scale, what))
+        read_twice = set(fractions)  # a fraction's second read, digits only, was its own
+        words = second_opinion(img, [w for w in words if w not in read_twice], Path(work),
+                               scale, what) + [w for w in words if w in read_twice]
+        words = marks_between_numbers(words)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)
 
