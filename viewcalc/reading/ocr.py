@@ -178,7 +178,8 @@ class _HocrChars(HTMLParser):
 
 
 def _clip_mark(c: _Char) -> _Char:
-    """A decimal mark or separator boxed wider than its box is high, cut to half that height.
+    """A decimal mark or separator boxed over three times as wide as high, cut to half its
+    height (boxed over the bracket after it, the bracket's ink is its own still).
 
     Tesseract now and then boxes a number's last comma over the rest of its line
     (``(−1.81357,`` 455 px wide, over ``2, −5.46852,``): the word then covers its
@@ -186,7 +187,7 @@ def _clip_mark(c: _Char) -> _Char:
     ink beside it looks read.  A mark is never that wide; what it covered is left to the
     words that read it — or, unread, to :func:`doubt_unread_ink`.
     """
-    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > c.bottom - c.top:
+    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > 3 * (c.bottom - c.top):
         return _Char(c.text, c.x0, c.top, c.x0 + (c.bottom - c.top) // 2, c.bottom, c.conf)
     return c
 
