@@ -675,7 +675,8 @@ def grid_marks(words: list[Word]) -> list[Word]:
     next tuple opens) a speck, ``—l`` beside a number the minus one and a colon beside a
     number's decimal point a speck; a table's rule read as a number (:func:`_rule_read`) is
     dropped.  No digit is made up but the zero and the one."""
-    boxes = collections.Counter(w.box for w in words)  # a word split in pieces keeps its box
+    # a label zone's words share the box of the ink they cover (_pieces_words): not too wide
+    boxes = collections.Counter(w.box for w in words)
     words = [w for w in words if boxes[w.box] > 1 or not _rule_read(w)]
     words = [_zero_for_o([w])[0] if left or right else w
              for w, left, right in _number_neighbours(words)]
@@ -1093,13 +1094,13 @@ def minus_by_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word
     a misread, so such a number was only ever doubtful.  The pixels decide: one flat bar at
     the digits' middle height is a minus.
     """
-    ink = np.asarray(img) < 128
+    grey = np.asarray(img)
     out = []
     for w in words:
         m = _MINUS_LIKE.fullmatch(w.text)
         if m:
-            box = ink[int(w.box.top / scale):int(w.box.bottom / scale) + 1,
-                      int(w.box.x0 / scale):int(w.box.x1 / scale) + 1]
+            box = grey[int(w.box.top / scale):int(w.box.bottom / scale) + 1,
+                       int(w.box.x0 / scale):int(w.box.x1 / scale) + 1] < 128
             if box.size and _flat_bar(box, len(m.group(1))):
                 w = Word(w.box, f"{m.group(1)}\u2212{m.group(2)}", MIN_CONFIDENCE, w.source)
         out.append(w)
