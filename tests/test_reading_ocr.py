@@ -169,9 +169,23 @@ def test_a_word_is_split_after_its_equals_sign():
     ("|0,8575|", "|0,8575|"),     # two numbers could be one with a decimal comma: a table's cell
     ("0,8575|", "0,8575|"),       # no tuple opens here
     ("|x,1,2|", "|x,1,2|"),
+    ("(0.083,\u22120.111,\u22120.567,1]", "(0.083,\u22120.111,\u22120.567,1)"),  # a bracket
+    ("(2.200,2,4.600,1}", "(2.200,2,4.600,1)"),
+    ("[1,2,3]", "[1,2,3]"),       # a row vector opened by its bracket keeps it
 ])
 def test_a_tuples_parentheses_read_as_bars(text, read):
     assert ocr._tuple_bars(text) == read
+
+
+@pytest.mark.parametrize("before, text, read", [
+    ("(0.167,0.833,\u22120.567,", "1|", "1)"),   # the closing bar in a word of its own
+    ("(0.167,0.833,", "1]", "1)"),
+    ("(0.167,0.833)", "1|", "1|"),               # the tuple closed already
+    ("=", "1|", "1|"),                           # no tuple before it
+    ("(a,b,", "1|", "1|"),
+])
+def test_a_tuples_closing_bar_after_the_tuple(before, text, read):
+    assert ocr._tuple_bars(text, before) == read
 
 
 def test_a_digit_that_swallowed_a_minus_is_doubtful():
@@ -181,6 +195,33 @@ def test_a_digit_that_swallowed_a_minus_is_doubtful():
     words, _ = ocr.words_from_hocr(_hocr([("1", 0, 18, 99), ("e", 20, 38, 99),
                                           ("4", 40, 94, 97)], height=31), page=0, scale=1)
     assert [(w.text, w.confidence) for w in words] == [("1e4", 0.0)]
+
+
+def _drawn(draw_more):
+    """A white 200×200 page, dark pixels true, with a zero (a ring 22 wide, 31 high at x 60, y 100)
+    and whatever ``draw_more`` adds; the zero boxed with it from x 20 to 90 (wide: 70 px)."""
+    img = Image.new("L", (200, 200), 255)
+    draw = ImageDraw.Draw(img)
+    draw.ellipse((60, 100, 82, 131), outline=0, width=4)
+    draw_more(draw)
+    return np.asarray(img) < 128
+
+
+@pytest.mark.parametrize("draw_more, sure", [
+    (lambda d: d.rectangle((30, 108, 33, 111), fill=0), True),      # dust: a dot of 4 px
+    (lambda d: d.rectangle((20, 100, 22, 131), fill=0), True),      # a table rule's piece
+    (lambda d: d.rectangle((30, 114, 52, 117), fill=0), False),     # a minus sign
+    (lambda d: d.rectangle((30, 104, 34, 131), fill=0), False),     # a stroke: a 1's part
+    (lambda d: d.rectangle((55, 114, 64, 117), fill=0), False),     # a minus touching the 0
+])
+def test_a_wide_digit_boxed_over_dust_or_a_rule_stays_sure(draw_more, sure):
+    ink = _drawn(draw_more)
+    words, _ = ocr.words_from_hocr(_hocr([("0", 20, 90, 97)], height=31), 0, 1, ink=ink)
+    assert words[0].confidence == (0.97 if sure else 0.0)
+    # a sure one is boxed as the zero's ring, not over the dust or the rule
+    assert (words[0].box.x0, words[0].box.x1) == ((60, 83) if sure else (20, 90))
+    # without the image the box alone decides, as for a hOCR read with no ink at hand
+    assert ocr.words_from_hocr(_hocr([("0", 20, 90, 97)], height=31), 0, 1)[0][0].confidence == 0
 
 
 def test_a_wide_digit_after_a_letter_is_a_labels_and_keeps_its_confidence():
@@ -454,6 +495,13 @@ def _line(texts, y=100):
     (["is", "-l", "en"], ["is", "-l", "en"]),
     # a speck over a decimal point
     (["0", "-0.:600", "0"], ["0", "-0.600", "0"]),
+    # a quote mark before a zero: dust, or a minus the zero's value does not see
+    (["0", "0", "\u20180"], ["0", "0", "0"]),
+    (["\u201e0", "0", "1"], ["0", "0", "1"]),
+    (["\u20181", "0"], ["\u20181", "0"]),           # before another digit it could be a sign
+    (["zie", "\u20180\u2019"], ["zie", "\u20180\u2019"]),  # no number beside it: a quotation
+    (["0.800", "0\u00b0", "\u22120.600"], ["0.800", "0", "\u22120.600"]),  # a raised speck after
+    (["hoek", "36.87\u00b0"], ["hoek", "36.87\u00b0"]),                    # an angle in the text
 ])
 def test_a_row_of_numbers_gets_its_zeros_and_brackets(texts, read):
     assert [w.text for w in sorted(ocr.grid_marks(_line(texts)), key=lambda w: w.box.x0)] == read
@@ -580,3 +628,30 @@ def test_the_closing_sentence_on_an_ocr_page(line, claim):
 def test_a_typed_sentence_names_a_point_by_its_digit_only():
     assert _closing([("Pl", 1.0)] + _SAYS, ocr_page=False) is None
     assert _closing([("P1", 1.0)] + _SAYS, ocr_page=False) == "P1"
+
+
+@pytest.mark.parametrize("gap, rule", [(0, True), (1, True), (2, True), (4, False)])
+def test_a_table_rule_broken_by_a_short_gap_is_one_rule(gap, rule):
+    # a cell's double border breaks the vertical rule after 72 px; the rule is 3 lines long
+    ink = np.zeros((300, 20), bool)
+    ink[10:82, 8:11] = True
+    ink[82 + gap:250, 8:11] = True
+    found = ocr._rules(ink, 90)
+    assert found[20:70, 8:11].all() == rule  # the short piece is a rule when the gap is bridged
+    assert found[100:240, 8:11].all()
+    assert not found[:, 15:].any()
+
+
+def test_a_numbers_own_crop_leaves_out_its_neighbours_ink():
+    # "206.7308,0.6363" set tight: the second read of the first must not see the next's 0
+    page = np.full((60, 120), 255, np.uint8)
+    page[20:40, 10:40] = 0    # this number's ink
+    page[20:40, 44:70] = 0    # the next number's, 4 px away
+    page[20:40, 2:6] = 0      # ink no word read, left of it: a lost minus, say
+    words = [Word(Box(0, 10, 20, 40, 40), "206.7308,", 0.99, "ocr"),
+             Word(Box(0, 44, 20, 70, 40), "0.6363,", 0.99, "ocr")]
+    crop = np.asarray(ocr.own_crop(Image.fromarray(page), words, 0, scale=1.0))
+    assert crop.shape == (32, 42)                       # the box and 6 px round it
+    assert (crop[6:26, 6:36] == 0).all()                # its own ink
+    assert (crop[:, 40:] == 255).all()                  # the neighbour's ink whitened
+    assert (crop[6:26, 0:2] == 0).all()                 # unread ink kept (x 4-5 of the page)

@@ -481,3 +481,16 @@ def test_a_garbled_row_label_is_the_point_the_other_row_leaves_it():
     typed = [Word(w.box, w.text) for w in _table(["VC", "Inc", "PCh", "NC", "DC"], rows)]
     got = read_pages("t.pdf", [Page(0, 595, 842, tuple(typed))]).values()
     assert set(got) == {"P2.VC", "P2.PC_h", "P2.NC", "P2.DC"}
+
+
+def test_the_next_numbers_blurred_edge_is_not_unread_ink():
+    """A tuple set tight, ``206.7308,0.6363``: the scan blurs the next zero's left side a few
+    pixels out of its box, into the first number's right margin; a digit there is ink."""
+    img = Image.new("L", (500, 120), 255)
+    draw = ImageDraw.Draw(img)
+    first = Word(Box(0, 100, 30, 200, 72), "206.7308,", 0.99, "ocr")
+    second = Word(Box(0, 230, 34, 300, 72), "0.6363,", 0.99, "ocr")
+    draw.rectangle((225, 40, 226, 62), fill=0)    # a sliver 4 px out of the second's box
+    assert ocr.doubt_unread_ink([first, second], img, 1.0)[0].confidence == 0.99
+    draw.rectangle((210, 40, 218, 70), fill=0)    # a digit tesseract left out
+    assert ocr.doubt_unread_ink([first, second], img, 1.0)[0].confidence == 0.0

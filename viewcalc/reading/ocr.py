@@ -142,8 +142,9 @@ class _Char:
 class _HocrChars(HTMLParser):
     """Collects ``ocrx_cinfo`` characters grouped per ``ocrx_word`` and per ``ocr_line``."""
 
-    def __init__(self):
+    def __init__(self, ink: np.ndarray | None = None):
         super().__init__()
+        self.ink = ink
         self.lines: list[list[list[_Char]]] = []
         self._stack: list[str] = []
         self._char: dict | None = None
@@ -173,7 +174,7 @@ class _HocrChars(HTMLParser):
                 word = self.lines[-1][-1]
                 word.append(_doubt_wide_digit(_clip_mark(_Char(c["text"].strip(), *c["box"],
                                                                c["conf"])),
-                                              word[-1] if word else None))
+                                              word[-1] if word else None, self.ink))
             self._char = None
 
 
@@ -192,7 +193,31 @@ def _clip_mark(c: _Char) -> _Char:
     return c
 
 
-def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
+def _digit_alone(ink: np.ndarray, c: _Char) -> tuple[int, int] | None:
+    """The columns (x0, x1) of the digit in a digit's box (in ``ink``, the image tesseract
+    read) when the box holds it and nothing that could be a sign: one glyph no wider than a
+    digit, and beside it only dust (dots under a fifth of its height) or a table rule's piece
+    (thin, edge to edge); else None."""
+    left, top = max(0, c.x0), max(0, c.top)
+    crop = ink[top:c.bottom, left:c.x1]
+    pieces = sorted(glyph_runs(crop), key=lambda runs: -sum(end - start for _, start, end in runs))
+    if not pieces:
+        return None
+    glyph = run_box(pieces[0])
+    height = glyph[1] - glyph[0]
+    if glyph[3] - glyph[2] > DIGIT_WIDTH * height:
+        return None
+    for runs in pieces[1:]:
+        y0, y1, x0, x1 = run_box(runs)
+        speck = max(y1 - y0, x1 - x0) < height / 5
+        rule = min(y1 - y0, x1 - x0) <= height / 6 and (
+            x0 == 0 and x1 == crop.shape[1] or y0 == 0 and y1 == crop.shape[0])
+        if not (speck or rule):
+            return None
+    return left + glyph[2], left + glyph[3]
+
+
+def _doubt_wide_digit(c: _Char, before: _Char | None, ink: np.ndarray | None = None) -> _Char:
     """Confidence 0 for a digit wider than :data:`DIGIT_WIDTH` × its height where a minus
     could stand before it (not after a digit, a decimal mark or a letter).
 
@@ -204,13 +229,18 @@ def _doubt_wide_digit(c: _Char, before: _Char | None) -> _Char:
     tesseract's estimate: no sign stands there; nor after a letter, in a label,
     whose digits tesseract boxes wide as well (``P2``'s ``2`` 47 px wide, 33 high;
     ``MVC3NC``, the arrow read ``3``) — but after an exponent's ``e`` (``1e−4``
-    read ``1e4``) a sign may stand.
+    read ``1e4``) a sign may stand.  Where the ink shows the box holds the digit alone,
+    boxed over a speck of dust or a table's rule (:func:`_digit_alone`), it stays sure, its
+    box cut to the digit (a box over the next column's ink would join two columns).
     """
     last = before.text[-1:] if before is not None else ""
     inside = last.isdigit() or last.isalpha() and last not in "eE" or last in (".", ",")
     if c.text.isdigit() and len(c.text) == 1 and not inside and \
             c.x1 - c.x0 > DIGIT_WIDTH * (c.bottom - c.top):
-        return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
+        alone = _digit_alone(ink, c) if ink is not None else None
+        if alone is None:
+            return _Char(c.text, c.x0, c.top, c.x1, c.bottom, 0.0)
+        return _Char(c.text, alone[0], c.top, alone[1], c.bottom, c.conf)  # the digit's box
     return c
 
 
@@ -254,36 +284,46 @@ _LOST_POINT = re.compile(r"[(\[]?[-\u2212]?(?:\d{4,}|0\d+)[,;)\]]*")
 _PLUS_SIGN = re.compile(r"(?:^|[(,;\[])\+(?=\d)")
 
 
-def _tuple_bars(text: str) -> str:
+def _tuple_bars(text: str, before: str = "") -> str:
     """A tuple's parentheses read as bars, ``|0.200,1,3.600,1|`` (Word's tall ones), made
-    parentheses: a word of numbers and commas, a bar at an end beside a digit or sign."""
+    parentheses: a word of numbers and commas, a bar at an end beside a digit or sign; its
+    closing one read as a bracket, ``(0.083,−0.111,−0.567,1]``, too — or as a bar or a bracket
+    in a word of its own after the tuple's open rest (``before``): ``(0.167,0.833,`` ``1|``."""
+    if _TUPLE_END.fullmatch(text) and _TUPLE_OPEN.fullmatch(before):
+        return text[:-1] + ")"
     if not _TUPLE_BODY.fullmatch(text):
         return text
-    return re.sub(r"(?<=\d)\|$", ")", re.sub(r"^\|", "(", text))
+    return re.sub(r"(?<=\d)[|\]}]$", ")", re.sub(r"^\|", "(", text))
 
 
 #: A tuple's start to its end as one word: an opening mark, three numbers or more and their
-#: commas (two numbers could be one with a decimal comma), maybe a bar.
+#: commas (two numbers could be one with a decimal comma), maybe a bar or a bracket.
 _TUPLE_BODY = re.compile(
-    r"[(|][-\u2212]?\d[\d.\-\u2212]*(?:,[-\u2212]?\d[\d.\-\u2212]*){2,},?\|?")
+    r"[(|][-\u2212]?\d[\d.\-\u2212]*(?:,[-\u2212]?\d[\d.\-\u2212]*){2,},?[|\]}]?")
+#: A tuple's opening to its last comma (numbers only), and its last number with a bar for ``)``.
+_TUPLE_OPEN = re.compile(r"[(|][-\u2212]?\d[-\u2212\d.,]*,")
+_TUPLE_END = re.compile(r"[-\u2212]?\d[\d.]*[|\]}]")
 
 
-def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = float("inf")
-                    ) -> tuple[list[Word], float]:
+def words_from_hocr(hocr: str, page: int, scale: float, labels_from: float = float("inf"),
+                    ink: np.ndarray | None = None) -> tuple[list[Word], float]:
     """The words of an hOCR text (``scale``: points per pixel) and the share of sure words.
 
     The share (words at ≥ 90 % confidence) is what decides between a page and
     the page turned 180° (:func:`ocr_page_image`).  Words below the row
     ``labels_from`` (px) are labels: their confidence is that of their letters and
     digits, the only characters that name an item (a subscript's comma read as
-    ``;`` at 87 % names the same item).
+    ``;`` at 87 % names the same item).  ``ink``: the image read, dark pixels true, where
+    a wide digit's box is looked into (:func:`_doubt_wide_digit`).
     """
-    parser = _HocrChars()
+    parser = _HocrChars(ink)
     parser.feed(hocr)
     words = []
     for line in parser.lines:
+        before = ""
         for chars in _words_of_line(line):
-            text = _tuple_bars(_DASH_MINUS.sub("\u2212", "".join(c.text for c in chars)))
+            text = _tuple_bars(_DASH_MINUS.sub("\u2212", "".join(c.text for c in chars)), before)
+            before = text
             box = Box(page, min(c.x0 for c in chars) * scale, min(c.top for c in chars) * scale,
                       max(c.x1 for c in chars) * scale, max(c.bottom for c in chars) * scale)
             named = [c for c in chars if c.text.isalnum()] \
@@ -402,8 +442,12 @@ def _tesseract_many(images: list[Path], page: int, scale: float, what: str, psm:
                  "--dpi", str(OCR_DPI), "-c", "hocr_char_boxes=1", *only, "hocr"], what)
     hocr = done.stdout.decode("utf-8", "replace")
     parts = re.split(r"(?=<div class=.ocr_page.)", hocr)[1:] or [hocr]
-    return [words_from_hocr(part, page, scale, labels_from if k == 0 else float("inf"))
-            for k, part in enumerate(parts)]
+    inks = []
+    for path in images:
+        with Image.open(path) as img:
+            inks.append(np.asarray(img.convert("L")) < 128)
+    return [words_from_hocr(part, page, scale, labels_from if k == 0 else float("inf"), ink)
+            for k, (part, ink) in enumerate(zip(parts, inks))]
 
 
 def margin_strip(img: Image.Image) -> Image.Image:
@@ -651,6 +695,11 @@ _STRAY_CLOSE = re.compile(r"[-\u2212]?\d[\d.,]*\)")
 _MINUS_ONE = re.compile(r"[-\u2212\u2010-\u2015]+[lI]")
 #: A speck over a decimal point read as a colon beside it: ``-0.:600000``.
 _SPECK_COLON = re.compile(r"[-\u2212]?\d+(?:\.:|:\.)\d+")
+#: A quote mark glued before a zero: a speck, or a minus, which a zero's value does not see
+#: (a digit read as the mark is the digits-only read's to find: ``second_opinion``).
+_MARK_ZERO = re.compile(r"[\u2018\u2019\u201a\u201e\u201c\u201d`'\"]+(0(?:[.,]0*)?)")
+#: A raised mark glued after a number (``0°``): a speck; no digit is raised in a matrix.
+_MARK_AFTER = re.compile(r"([-\u2212]?\d[\d.,]*)[\u00b0\u2018\u2019`'\"]+")
 
 
 #: A character is at most this many times as wide as the word is high (a minus, a zero: about
@@ -672,8 +721,9 @@ def grid_marks(words: list[Word]) -> list[Word]:
     ``J`` or ``}`` after its last ``]`` and ``ID)`` numpy's closing ``]])`` (Octave's and
     numpy's printouts have no tall brackets to find them by), and a ``)`` no ``(`` opened
     inside a row (``0) 1 0 -3``: a tuple's last number has a separator before it, and the
-    next tuple opens) a speck, ``—l`` beside a number the minus one and a colon beside a
-    number's decimal point a speck; a table's rule read as a number (:func:`_rule_read`) is
+    next tuple opens) a speck, ``—l`` beside a number the minus one, a colon beside a
+    number's decimal point, a quote mark before a zero (``‘0``, ``„0``) and a raised mark after a
+    number (``0°``) specks; a table's rule read as a number (:func:`_rule_read`) is
     dropped.  No digit is made up but the zero and the one."""
     # a label zone's words share the box of the ink they cover (_pieces_words): not too wide
     boxes = collections.Counter(w.box for w in words)
@@ -693,6 +743,9 @@ def grid_marks(words: list[Word]) -> list[Word]:
             w = replace(w, text="\u22121")
         elif _SPECK_COLON.fullmatch(w.text):
             w = replace(w, text=w.text.replace(":", ""))
+        elif (left or right) and (speck := _MARK_ZERO.fullmatch(w.text) or
+                                  _MARK_AFTER.fullmatch(w.text)):
+            w = replace(w, text=speck[1])
         out.append(w)
     return out
 
@@ -971,6 +1024,27 @@ def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     return read
 
 
+def own_crop(img: Image.Image, words: list[Word], i: int, scale: float, pad: int = 6
+             ) -> Image.Image:
+    """Word ``i``'s box cut out of the page with ``pad`` pixels round it, the ink of the other
+    words' boxes in that margin whitened: a tuple set tight (``206.7308,0.6363``) would
+    lend the next number's digits to the second read of this one.  Ink no word accounts for
+    stays: digits tesseract left unread make the reads differ, as they must."""
+    b = words[i].box
+    x0, top = max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad)
+    crop = np.array(img.crop((x0, top, int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
+    own = (int(b.x0 / scale) - x0, int(b.x1 / scale) - x0)
+    for k, o in enumerate(words):
+        if k == i or o.box.bottom <= b.top - pad * scale or o.box.top >= b.bottom + pad * scale:
+            continue
+        rows = slice(max(0, int(o.box.top / scale) - top), max(0, int(o.box.bottom / scale) - top))
+        left, right = int(o.box.x0 / scale) - x0, int(o.box.x1 / scale) - x0
+        for a, z in ((max(0, left), min(own[0], right)), (max(own[1], left), right)):
+            if a < z:
+                crop[rows, a:z] = 255
+    return Image.fromarray(crop)
+
+
 def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float,
                    what: str) -> list[Word]:
     """``words`` with every number that a second, digits-only read disagrees with made doubtful.
@@ -985,12 +1059,7 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     sure = [i for i, w in enumerate(words) if w.confidence >= MIN_CONFIDENCE and _is_number(w.text)]
     if not sure:
         return words
-    pad = 6
-    crops = []
-    for i in sure:
-        b = words[i].box
-        crops.append(img.crop((max(0, int(b.x0 / scale) - pad), max(0, int(b.top / scale) - pad),
-                               int(b.x1 / scale) + pad, int(b.bottom / scale) + pad)))
+    crops = [own_crop(img, words, i, scale) for i in sure]
     read = _digit_reads(crops, work, what)
     differ = [k for k, i in enumerate(sure) if _digits(read[k]) != _digits(words[i].text)]
     if differ:
@@ -1007,10 +1076,21 @@ def second_opinion(img: Image.Image, words: list[Word], work: Path, scale: float
     return out
 
 
+#: A table rule broken by a gap this short (pixels) is one rule: a cell's double border
+#: leaves one, a scanner's noise another.
+RULE_GAP = 2
+
+
 def _rules(ink: np.ndarray, length: int) -> np.ndarray:
-    """The pixels of ``ink`` on vertical runs at least ``length`` long, grown a pixel aside."""
+    """The pixels of ``ink`` on vertical runs at least ``length`` long, grown a pixel aside;
+    a run goes on over gaps of up to :data:`RULE_GAP` pixels."""
+    joined = ink.copy()
+    for gap in range(1, RULE_GAP + 1):
+        bridged = ink[:-gap - 1] & ink[gap + 1:]
+        for k in range(1, gap + 1):
+            joined[k:len(ink) - gap - 1 + k] |= bridged
     out = np.zeros_like(ink)
-    for col, top, bottom in _vertical_strokes(ink, length):
+    for col, top, bottom in _vertical_strokes(joined, length):
         out[top:bottom, max(0, col - 1):col + 2] = True
     return out
 
@@ -1041,8 +1121,9 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     covered = np.zeros_like(ink)
     for w in words:
         top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
-        # tesseract draws a long minus's box short at its left end
-        lead = (bottom - top) // 4 if w.text[:1] in ("-", "\u2212") else 0
+        # tesseract draws a long minus's box short at its left end, and a round glyph's edge
+        # blurred by the scan a few pixels outside its box (a zero's left side)
+        lead = (bottom - top) // 4 if w.text[:1] in ("-", "\u2212") else (bottom - top) // 10
         covered[max(0, top - 2):bottom + 3,
                 max(0, int(w.box.x0 / scale) - 2 - lead):int(w.box.x1 / scale) + 3] = True
     height = _text_height(words, scale)
