@@ -3,6 +3,7 @@ upside-down and skewed pages, bounded images, a clear error without tesseract.""
 from __future__ import annotations
 
 import re
+from pathlib import Path
 from dataclasses import replace
 
 import numpy as np
@@ -655,3 +656,21 @@ def test_a_numbers_own_crop_leaves_out_its_neighbours_ink():
     assert (crop[6:26, 6:36] == 0).all()                # its own ink
     assert (crop[:, 40:] == 255).all()                  # the neighbour's ink whitened
     assert (crop[6:26, 0:2] == 0).all()                 # unread ink kept (x 4-5 of the page)
+
+
+CORPUS_SCANS = Path(__file__).parent / "corpus" / "scans"
+
+
+@needs_tesseract
+def test_a_decimal_comma_tuples_separator_is_no_digit_to_the_second_read(tmp_path):
+    # 06's P1 in VC, "(0,4472; 1; -3,1305; 1)" scanned at 200 dpi: with no ";" to write, the
+    # digits-only read wrote "1;" as "15" and the item was withheld
+    pdf_page = ocr._pdf_pages(CORPUS_SCANS / "06-docx-caption-200dpi.pdf")[1]
+    img, dpi = ocr._scanned_image(pdf_page, float(pdf_page.mediabox.width),
+                                  float(pdf_page.mediabox.height))
+    img, dpi, _ = ocr.prepare(img, dpi)
+    scale = 72 / dpi
+    words = [Word(Box(1, 278, 370, 286, 380), "1;", 0.99, "ocr"),
+             Word(Box(1, 235, 370, 274, 380), "(0,4472;", 0.99, "ocr"),
+             Word(Box(1, 290, 370, 332, 380), "-3,1305;", 0.99, "ocr")]
+    assert [w.confidence for w in ocr.second_opinion(img, words, tmp_path, scale, "06")] == [0.99] * 3

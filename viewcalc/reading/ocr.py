@@ -964,6 +964,9 @@ def _digits(text: str) -> str:
 
 #: What a number is written with: the characters a digits-only read allows.
 _NUMBER_CHARS = "0123456789.,-\u2212()"
+#: What a number's second read allows: a decimal-comma tuple's separator too (``(0,4472; 1;``:
+#: with no ``;`` to write, tesseract writes ``1;`` as ``15``).
+_SECOND_READ_CHARS = _NUMBER_CHARS + ";"
 
 
 def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale: float,
@@ -1005,12 +1008,12 @@ def _lines_again(words: list[Word], text_only: np.ndarray, lines, work: Path, nu
 
 def _digit_reads(crops: list[Image.Image], work: Path, what: str) -> list[str]:
     """The text of each crop, stacked one per line into one image and read as a block
-    (``--psm 6``) with only digits, signs, decimal marks and parentheses allowed."""
+    (``--psm 6``) with only digits, signs, decimal marks, separators and parentheses allowed."""
     sheet, slots = _stack(crops)
     path = work / "numbers.pgm"
     _save(sheet, path)
     done = _run(["tesseract", str(path), "-", "--psm", "6", "-c",
-                 f"tessedit_char_whitelist={_NUMBER_CHARS}", "tsv"], what)
+                 f"tessedit_char_whitelist={_SECOND_READ_CHARS}", "tsv"], what)
     read = [""] * len(crops)
     for row in done.stdout.decode("utf-8", "replace").splitlines()[1:]:
         cells = row.split("\t")
