@@ -68,6 +68,7 @@ from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unpl
 from .ocr_fractions import (READ_HEIGHTS, find_fractions, fraction_lines, fraction_words,
                              part_crops, stand_in, take_stand_ins)
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
+from .ocr_monospace import read_by_cells
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
 OCR_DPI = 300
@@ -1219,7 +1220,7 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
                 fractions = fractions_180
-        words = minus_by_ink(grid_marks(words), img, scale)
+        words = minus_by_ink(grid_marks(read_by_cells(words, img, scale)), img, scale)
         words = lost_points(doubt_unread_ink(words, img, scale), img, scale)
         read_twice = set(fractions)  # a fraction's second read, digits only, was its own
         words = second_opinion(img, [w for w in words if w not in read_twice], Path(work),

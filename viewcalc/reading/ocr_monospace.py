@@ -1,0 +1,392 @@
+"""Printout lines in a monospace font (numpy, Octave, a ``verbatim`` block) read per character cell.
+
+Tesseract reads a typewriter font (cmtt, Courier, DejaVu Sans Mono) on a scan badly:
+``-1.`` as ``v1.``, ``,`` as ``»``, ``0.`` as ``O.`` or ``i.``, ``]`` as ``1,``, whole rows
+as garbage, often sure of it.  In a monospace font every character fills one cell of the
+same width, the *pitch* ``p``, so a printout line is a row of cells at ``x0 + k·p``; that
+tells where each character stands and that a blank cell is a space.
+
+1. **Lines and pitch** (:func:`_lines`, :func:`_page_pitch`): the OCR words grouped into
+   lines; on each, the glyphs are the runs of inked columns, and their centres ``c`` sit
+   on one grid when ``|mean exp(2πi·c/p)|`` (the *coherence*) is near 1 at the page's
+   pitch — a proportional font's glyphs scatter (coherence ≤ 0.65 on the corpus, printout
+   lines ≥ 0.85).  The pitch and each line's origin are then fitted by least squares.
+2. **Templates from the page** (:func:`_templates`): the words tesseract read sure
+   (≥ :data:`HARVEST_CONFIDENCE`) whose inked cells are exactly as many as their
+   characters give each cell's ink (grey, the line's cell window) a label.  Samples are
+   aligned (a shift of up to :data:`SHIFT` px) and averaged per character; a sample that
+   matches another character's mean better than its own (tesseract's ``4`` for a ``1``)
+   is dropped, and a character needs :data:`MIN_SAMPLES` agreeing samples.  No font file:
+   it works for any monospace font the page shows enough of.
+3. **Cells** (:func:`_read_cells`): each inked cell is the character whose template
+   correlates best (normalised, best shift); it is *sure* when that correlation is at
+   least :data:`MATCH` and :data:`MARGIN` above the second best.  A character without a
+   template cannot be read so: that cell stays unsure.
+4. **Words** (:func:`read_by_cells`): blank cells split the cells into words.  A
+   tesseract word all of whose cell words read sure, as printout tokens
+   (:data:`_TOKEN`), is replaced by them; a word with a digit that the cells contradict
+   where they are sure gets confidence 0 (never a guess).  Sure cell words no tesseract
+   word covers (a row it dropped) are added.  Words with letters in the cells' reading
+   (labels, ``array(``) are left to tesseract.
+
+Pure numpy on the lines found; no tesseract run.
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import replace
+
+import numpy as np
+from PIL import Image
+
+from .model import Box, Word
+
+#: Grey below this is a glyph's ink when the lines' glyphs are found.
+INK = 128
+#: A line is monospace when its glyph centres' coherence at the page's pitch is at least this.
+MONO_COHERENCE = 0.8
+#: ... and it has at least this many glyphs (a short line is coherent by chance).
+MIN_GLYPHS = 6
+#: Pitches looked for, × the median height of a printout line's words.
+PITCH_RANGE = (0.3, 1.1)
+#: Tesseract's words at least this sure give templates.
+HARVEST_CONFIDENCE = 0.95
+#: A character needs this many samples that agree to be read by cells.
+MIN_SAMPLES = 2
+#: Largest shift (px, each way) between a cell and a template.
+SHIFT = 2
+#: A cell is read sure when its best correlation is at least MATCH and MARGIN above the next.
+MATCH = 0.85
+MARGIN = 0.10
+#: A cell with fewer inked pixels than this share of a decimal point's is blank.
+BLANK_SHARE = 0.3
+#: A confidence for a word read by its cells: sure, as tesseract's sure words.
+CELL_CONFIDENCE = 0.96
+
+#: A printout's token the cells may write: a number with its brackets and separator, or
+#: brackets alone.
+_TOKEN = re.compile(r"[\[(]*-?\d+(?:\.\d*)?[\]),;]*|[\[\]()]*[,;]?")
+#: Characters the cells compare, tesseract's minus forms as one.
+_SAME = str.maketrans({"\u2212": "-"})
+#: Tesseract's characters for a digit or a minus that :mod:`.ocr`'s rules mend from the ink
+#: (``O.`` the zero, ``=1.`` and ``73.5`` the minus, ``—l`` the one).
+_FIXED_LATER = "OoQ7=\u201c\u201d\"~lI"
+#: Letters that open a call (``array(``): their cells give templates, never words.
+_CALL = re.compile(r"[A-Za-z_]+\(")
+#: Tesseract's words whose cells give templates: tokens, a call's letters before one.
+_HARVESTED = re.compile(f"(?:{_CALL.pattern})?(?:{_TOKEN.pattern})")
+
+
+def _lines(words: list[Word], scale: float) -> list[tuple[list[Word], float, float]]:
+    """The words in lines (a word joins a line its height overlaps by half the smaller
+    height: a low comma joins its row), each line's words left to right with its top and
+    bottom in px."""
+    lines: list[list] = []
+    for w in sorted(words, key=lambda w: w.box.top + w.box.bottom):
+        top, bottom = w.box.top / scale, w.box.bottom / scale
+        for line in lines:
+            if min(bottom, line[2]) - max(top, line[1]) > 0.5 * min(bottom - top, line[2] - line[1]):
+                line[0].append(w)
+                line[1], line[2] = min(line[1], top), max(line[2], bottom)
+                break
+        else:
+            lines.append([[w], top, bottom])
+    return [(sorted(ws, key=lambda w: w.box.x0), top, bottom) for ws, top, bottom in lines]
+
+
+def _glyph_centres(ink: np.ndarray, x0: int, x1: int, top: int, bottom: int) -> np.ndarray:
+    """The middles (px) of the runs of inked columns of ``ink[top:bottom, x0:x1]``."""
+    cols = ink[max(0, top):bottom, max(0, x0):x1].any(0).astype(np.int8)
+    edges = np.diff(np.r_[0, cols, 0])
+    starts, ends = np.nonzero(edges == 1)[0], np.nonzero(edges == -1)[0]
+    return (starts + ends) / 2 + max(0, x0)
+
+
+def _coherence(centres: np.ndarray, pitch: float) -> complex:
+    return complex(np.exp(2j * np.pi * centres / pitch).mean())
+
+
+def _page_pitch(glyphs: list[np.ndarray], height: float) -> float | None:
+    """The pitch most lines' glyphs share: of the local maxima of the summed coherence
+    (glyphs weighing) above 0.8 × the highest, the largest pitch (a half or a third of the
+    pitch is as coherent; twice it is not)."""
+    pitches = np.arange(PITCH_RANGE[0] * height, PITCH_RANGE[1] * height, 0.05)
+    score = np.zeros(len(pitches))
+    for c in glyphs:
+        score += np.abs(np.exp(2j * np.pi * c[None, :] / pitches[:, None]).sum(1))
+    total = sum(len(c) for c in glyphs)
+    if not total or len(pitches) < 3:
+        return None
+    score /= total
+    peaks = [k for k in range(1, len(score) - 1)
+             if score[k] >= score[k - 1] and score[k] >= score[k + 1]
+             and score[k] >= 0.8 * score.max()]
+    return float(pitches[max(peaks)]) if peaks else None
+
+
+def _fit_grid(glyphs: list[np.ndarray], pitch: float) -> tuple[float, list[float]]:
+    """Least squares: one pitch and each line's origin, from its glyphs' cell numbers."""
+    origins = [float(np.angle(_coherence(c, pitch)) / (2 * np.pi) * pitch) for c in glyphs]
+    ks = [np.round((c - o) / pitch) for c, o in zip(glyphs, origins)]
+    # centred per line, the slope of centre over cell number is the pitch
+    num = sum(float(((k - k.mean()) * (c - c.mean())).sum()) for k, c in zip(ks, glyphs))
+    den = sum(float(((k - k.mean()) ** 2).sum()) for k in ks)
+    if den > 0:
+        pitch = num / den
+    origins = [float((c - k * pitch).mean()) for c, k in zip(glyphs, ks)]
+    return pitch, origins
+
+
+def _cell_windows(grey: np.ndarray, origin: float, pitch: float, k0: int, k1: int,
+                  mid: float, height: int) -> np.ndarray:
+    """Cells k0..k1 of a line: each cell's window (height + 2·SHIFT, width + 2·SHIFT) of
+    the page's ``grey`` as ink (1 black, 0 paper), the cell at its centre."""
+    width = int(round(pitch))
+    out = np.zeros((k1 - k0, height + 2 * SHIFT, width + 2 * SHIFT), np.float32)
+    top = int(round(mid - height / 2)) - SHIFT
+    padded_top, padded_left = max(0, -top), 0
+    for n, k in enumerate(range(k0, k1)):
+        left = int(round(origin + k * pitch - pitch / 2)) - SHIFT
+        ys, xs = slice(max(0, top), top + height + 2 * SHIFT), slice(max(0, left),
+                                                                     left + width + 2 * SHIFT)
+        piece = (255 - grey[ys, xs].astype(np.float32)) / 255
+        out[n, padded_top:padded_top + piece.shape[0],
+            max(0, -left):max(0, -left) + piece.shape[1]] = piece
+    return out
+
+
+def _shifts(windows: np.ndarray) -> np.ndarray:
+    """Every cell-sized crop of each window: (cells, shifts, pixels), each crop normalised
+    (mean 0, norm 1; a blank crop stays 0)."""
+    n, hh, ww = windows.shape
+    h, w = hh - 2 * SHIFT, ww - 2 * SHIFT
+    crops = np.empty((n, (2 * SHIFT + 1) ** 2, h, w), np.float32)
+    for dy in range(2 * SHIFT + 1):
+        for dx in range(2 * SHIFT + 1):
+            crops[:, dy * (2 * SHIFT + 1) + dx] = windows[:, dy:dy + h, dx:dx + w]
+    return _normalised(crops.reshape(n, -1, h * w))
+
+
+def _normalised(a: np.ndarray) -> np.ndarray:
+    """``a`` with each last-axis vector of mean 0 and norm 1 (a blank one stays 0), in place
+    when it is a float32 array of its own."""
+    a = a if a.dtype == np.float32 else a.astype(np.float32)
+    a -= a.mean(-1, keepdims=True)
+    norm = np.sqrt(np.einsum("...d,...d->...", a, a))[..., None]
+    np.divide(a, norm, out=a, where=norm > 0)
+    return a
+
+
+def _body(ink: np.ndarray, x0: int, x1: int, top: int, bottom: int) -> tuple[float, float]:
+    """A line's body (px): the rows from the digits' tops to the baseline, where the row's ink
+    is at least a quarter of the fullest row's (brackets and commas reach further, thinly)."""
+    rows = ink[max(0, top):bottom, max(0, x0):x1].sum(1)
+    full = np.nonzero(rows >= 0.25 * rows.max())[0] if rows.size and rows.max() else []
+    if not len(full):
+        return top, bottom
+    return max(0, top) + float(full[0]), max(0, top) + float(full[-1]) + 1
+
+
+def _mono_lines(words: list[Word], ink: np.ndarray, scale: float):
+    """The monospace lines of a page: (words, origin, first cell, last cell + 1, body top,
+    body bottom) each, and the pitch (px); none when the page has no printout."""
+    found = []
+    for ws, top, bottom in _lines(words, scale):
+        x0, x1 = int(ws[0].box.x0 / scale) - 2, int(max(w.box.x1 for w in ws) / scale) + 3
+        centres = _glyph_centres(ink, x0, x1, int(top), int(bottom) + 1)
+        if len(centres) >= MIN_GLYPHS:
+            found.append((ws, top, bottom, x0, x1, centres))
+    if not found:
+        return [], 0.0
+    height = float(np.median([b - t for _, t, b, *_ in found]))
+    pitch = _page_pitch([f[5] for f in found], height)
+    if pitch is None:
+        return [], 0.0
+    mono = [f for f in found if abs(_coherence(f[5], pitch)) >= MONO_COHERENCE]
+    if not mono:
+        return [], 0.0
+    pitch, origins = _fit_grid([f[5] for f in mono], pitch)
+    out = []
+    for (ws, top, bottom, x0, x1, centres), origin in zip(mono, origins):
+        if abs(_coherence(centres - origin, pitch)) < MONO_COHERENCE:
+            continue
+        ks = np.round((centres - origin) / pitch)
+        body = _body(ink, x0, x1, int(top), int(bottom) + 1)
+        out.append((ws, origin, int(ks.min()), int(ks.max()) + 1) + body)
+    return out, pitch
+
+
+def _harvest(line, inked: np.ndarray, k0: int, scale: float,
+             origin: float, pitch: float) -> list[tuple[str, int]]:
+    """(character, cell index in the line's windows) for each cell of a word tesseract read
+    sure whose inked cells are as many as its characters (a printout token, or letters
+    opening a call: ``array(``)."""
+    out = []
+    for w in line:
+        text = w.text.translate(_SAME)
+        if w.confidence < HARVEST_CONFIDENCE or not _HARVESTED.fullmatch(text):
+            continue
+        first = int(np.ceil((w.box.x0 / scale - origin) / pitch - 0.3))
+        last = int(np.floor((w.box.x1 / scale - origin) / pitch + 0.3))
+        cells = [k - k0 for k in range(first, last + 1)
+                 if 0 <= k - k0 < len(inked) and inked[k - k0]]
+        if len(cells) == len(text):
+            out += list(zip(text, cells))
+    return out
+
+
+def _best(shifted: np.ndarray, templates: np.ndarray) -> np.ndarray:
+    """(cells, characters): each cell's correlation with each template at its best shift."""
+    if not len(templates):
+        return np.zeros((len(shifted), 0), np.float32)
+    n, shifts, pixels = shifted.shape
+    return (shifted.reshape(n * shifts, pixels) @ templates.T).reshape(n, shifts, -1).max(1)
+
+
+def _templates(samples: list[tuple[str, np.ndarray]]) -> tuple[list[str], np.ndarray]:
+    """The characters and their templates (normalised, flattened) from labelled cells'
+    shifted crops (:func:`_shifts`): per character the mean of its samples, each at the
+    shift that fits the mean best; a sample that fits another character's template better
+    than its own (the own without it) is dropped; a character keeps its template with
+    :data:`MIN_SAMPLES` samples left, and two characters whose templates are alike (one
+    glyph under two names: ``0`` and a letter O tesseract was sure of) keep neither."""
+    by_char: dict[str, list[np.ndarray]] = {}
+    for char, shifted in samples:
+        by_char.setdefault(char, []).append(shifted)
+    middle = SHIFT * (2 * SHIFT + 1) + SHIFT  # the crop at no shift
+    chars, sums, aligned = [], [], []
+    for char, group in by_char.items():
+        if len(group) < MIN_SAMPLES:
+            continue
+        stack = np.stack(group)  # (n, shifts, pixels)
+        mean = _normalised(stack[:, middle].mean(0))
+        for _ in range(2):
+            pick = np.einsum("nsd,d->ns", stack, mean).argmax(1)
+            crops = stack[np.arange(len(stack)), pick]
+            mean = _normalised(crops.mean(0))
+        chars.append(char)
+        sums.append(crops.sum(0))
+        aligned.append((stack, crops))
+    if not chars:
+        return [], np.zeros((0, 0), np.float32)
+    means = _normalised(np.stack(sums))
+    keep_chars, keep_sums = [], []
+    for m, (stack, crops) in enumerate(aligned):
+        n = len(crops)
+        own = _normalised((sums[m][None, :] - crops))  # each sample's own template without it
+        fit_own = np.einsum("nsd,nd->ns", stack, own).max(1)
+        others = np.delete(means, m, axis=0)
+        fit_other = _best(stack, others).max(1) if len(others) else np.zeros(n)
+        good = (fit_own >= fit_other) & (fit_own >= MATCH)
+        if good.sum() >= MIN_SAMPLES:
+            keep_chars.append(chars[m])
+            keep_sums.append(crops[good].sum(0))
+    if not keep_chars:
+        return [], np.zeros((0, 0), np.float32)
+    means = _normalised(np.stack(keep_sums))
+    alike = (means @ means.T) - 2 * np.eye(len(means)) >= 1 - MARGIN
+    clear = ~alike.any(1)
+    return [c for c, ok in zip(keep_chars, clear) if ok], means[clear]
+
+
+def _cell_words(k0: int, reads: list[str], inked: np.ndarray) -> list[tuple[int, int, str]]:
+    """Runs of inked cells (first, last + 1, text with ``?`` for an unsure cell), a call's
+    letters split off the bracket after them (``array([[0.4``)."""
+    runs, start = [], None
+    for n in range(len(inked) + 1):
+        if n < len(inked) and inked[n]:
+            start = n if start is None else start
+        elif start is not None:
+            runs.append((start, n))
+            start = None
+    out = []
+    for a, b in runs:
+        text = "".join(reads[a:b])
+        call = _CALL.match(text)
+        if call and call.end() < len(text):
+            out += [(a, a + call.end(), text[:call.end()]), (a + call.end(), b, text[call.end():])]
+        else:
+            out.append((a, b, text))
+    return [(a + k0, b + k0, t) for a, b, t in out]
+
+
+def read_by_cells(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
+    """``words`` (a page's OCR words, boxes in points; ``scale`` points per pixel of ``img``)
+    with those on its monospace lines read by their cells (see the module's text)."""
+    grey = np.asarray(img)
+    ink = grey < INK
+    lines, pitch = _mono_lines(words, ink, scale)
+    if not lines:
+        return words
+    height = int(round(1.6 * float(np.median([b - t for *_, t, b in lines]))))
+    blank = 0.015 * pitch ** 2
+    cells = []  # per line: (shifted crops, inked)
+    samples: list[tuple[str, np.ndarray]] = []
+    for ws, origin, k0, k1, top, bottom in lines:
+        windows = _cell_windows(grey, origin, pitch, k0, k1, (top + bottom) / 2, height)
+        core = windows[:, SHIFT + 1:-SHIFT - 1, SHIFT + 1:-SHIFT - 1]
+        inked = core.sum((1, 2)) >= blank
+        shifted = _shifts(windows[inked])
+        row = np.cumsum(inked) - 1  # a cell's row in ``shifted``
+        cells.append((shifted, inked))
+        samples += [(c, shifted[row[n]]) for c, n in _harvest(ws, inked, k0, scale, origin, pitch)]
+    chars, templates = _templates(samples)
+    out_of_lines = {id(w) for ws, *_ in lines for w in ws}
+    out = [w for w in words if id(w) not in out_of_lines]
+    for (ws, origin, k0, k1, top, bottom), (shifted, inked) in zip(lines, cells):
+        reads = ["?"] * len(inked)
+        if len(chars) and len(shifted):
+            fit = _best(shifted, templates)
+            order = np.sort(fit, 1)
+            second = order[:, -2] if len(chars) > 1 else np.zeros(len(fit))
+            sure = (order[:, -1] >= MATCH) & (order[:, -1] - second >= MARGIN)
+            for n, r in zip(np.nonzero(inked)[0], range(len(fit))):
+                if sure[r]:
+                    reads[n] = chars[int(fit[r].argmax())]
+        if not {"[", "]"} & set(reads):  # no numpy row (an Octave one reads well as it is)
+            out += ws
+            continue
+        out += _line_words(ws, _cell_words(k0, reads, inked), origin, pitch, top, bottom, scale)
+    return out
+
+
+def _contradicts(cell: str, read: str) -> bool:
+    """Whether a cell read sure and tesseract's character there differ on a digit: two digits,
+    or a digit and a mark (not a mark the rules after make a digit or a minus of:
+    :data:`_FIXED_LATER`)."""
+    if cell == "?" or cell == read or not (cell.isdigit() or read.isdigit()):
+        return False
+    return cell.isdigit() == read.isdigit() or read not in _FIXED_LATER
+
+
+def _line_words(line: list[Word], groups: list[tuple[int, int, str]], origin: float,
+                pitch: float, top: float, bottom: float, scale: float) -> list[Word]:
+    """A monospace line's words: tesseract's, each replaced by the cell words it overlaps when
+    all of them read sure as printout tokens; kept, but doubtful when it has a digit and the
+    cells, where sure, say otherwise (or have another count of characters); and the sure
+    cell words no kept word overlaps."""
+    spans = [((origin + (a - 0.5) * pitch) * scale, (origin + (b - 0.5) * pitch) * scale)
+             for a, b, _ in groups]
+    sure = [bool(_TOKEN.fullmatch(t)) for _, _, t in groups]
+
+    def over(w: Word, span) -> bool:
+        shared = min(w.box.x1, span[1]) - max(w.box.x0, span[0])
+        return shared > 0.3 * min(w.box.x1 - w.box.x0, span[1] - span[0])
+
+    out, blocked = [], set()
+    for w in line:
+        mine = [g for g, span in enumerate(spans) if over(w, span)]
+        if mine and all(sure[g] for g in mine):
+            continue
+        blocked.update(mine)
+        text = w.text.translate(_SAME)
+        cells = "".join(groups[g][2] for g in mine)
+        if any(c.isdigit() for c in text) and len(cells) == len(text) and any(
+                _contradicts(c, t) for c, t in zip(cells, text)):
+            w = replace(w, confidence=0.0)
+        out.append(w)
+    for g, ((x0, x1), (_, _, text)) in enumerate(zip(spans, groups)):
+        if sure[g] and g not in blocked:
+            out.append(Word(Box(line[0].box.page, x0, top * scale, x1, bottom * scale), text,
+                            CELL_CONFIDENCE, "ocr"))
+    return out
