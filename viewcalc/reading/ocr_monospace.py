@@ -16,12 +16,12 @@ tells where each character stands and that a blank cell is a space.
    characters give each cell's ink (grey, the line's cell window) a label.  Samples are
    aligned (a shift of up to :data:`SHIFT` px) and averaged per character; a sample that
    matches another character's mean better than its own (tesseract's ``4`` for a ``1``)
-   is dropped, and a character needs :data:`MIN_SAMPLES` agreeing samples.  No font file:
+   is dropped; a character read once is kept when it is unlike every other template.  No font file:
    it works for any monospace font the page shows enough of.
-3. **Cells** (:func:`_read_cells`): each inked cell is the character whose template
+3. **Cells** (:func:`read_by_cells`): each inked cell is the character whose template
    correlates best (normalised, best shift); it is *sure* when that correlation is at
-   least :data:`MATCH` and :data:`MARGIN` above the second best.  A character without a
-   template cannot be read so: that cell stays unsure.
+   least :data:`MATCH` and clearly nearer than the second best (:data:`DISTANCE`).  A
+   character without a template cannot be read so: that cell stays unsure.
 4. **Words** (:func:`read_by_cells`): blank cells split the cells into words.  A
    tesseract word all of whose cell words read sure, as printout tokens
    (:data:`_TOKEN`), is replaced by them; a word with a digit that the cells contradict
@@ -51,30 +51,30 @@ MIN_GLYPHS = 6
 PITCH_RANGE = (0.3, 1.1)
 #: Tesseract's words at least this sure give templates.
 HARVEST_CONFIDENCE = 0.95
-#: A character needs this many samples that agree to be read by cells.
-MIN_SAMPLES = 2
 #: Largest shift (px, each way) between a cell and a template.
 SHIFT = 2
-#: A cell is read sure when its best correlation is at least MATCH and MARGIN above the next.
-MATCH = 0.85
-MARGIN = 0.10
-#: A cell with fewer inked pixels than this share of a decimal point's is blank.
-BLANK_SHARE = 0.3
+#: A cell is read sure when its best correlation ``r1`` is at least MATCH and its distance
+#: from that template, ``1 − r1``, at most DISTANCE × its distance from the next best's
+#: (``1 − r2``): a real ``8`` fits its template at 0.96–0.98 and the ``3``'s at 0.84–0.86.
+MATCH = 0.80
+DISTANCE = 0.4
+#: Two templates that correlate this well are one glyph under two names.
+ALIKE = 0.90
+#: A cell with less ink (darkness summed, in px) than this × pitch² is blank (a decimal
+#: point has about 0.05).
+BLANK = 0.015
 #: A confidence for a word read by its cells: sure, as tesseract's sure words.
 CELL_CONFIDENCE = 0.96
 
 #: A printout's token the cells may write: a number with its brackets and separator, or
 #: brackets alone.
-_TOKEN = re.compile(r"[\[(]*-?\d+(?:\.\d*)?[\]),;]*|[\[\]()]*[,;]?")
+_TOKEN = re.compile(r"(?:[A-Za-z_]+\()?(?:[\[(]*-?\d+(?:\.\d*)?[\]),;]*|[\[\]()]*[,;]?)")
 #: Characters the cells compare, tesseract's minus forms as one.
 _SAME = str.maketrans({"\u2212": "-"})
 #: Tesseract's characters for a digit or a minus that :mod:`.ocr`'s rules mend from the ink
 #: (``O.`` the zero, ``=1.`` and ``73.5`` the minus, ``—l`` the one).
 _FIXED_LATER = "OoQ7=\u201c\u201d\"~lI"
-#: Letters that open a call (``array(``): their cells give templates, never words.
-_CALL = re.compile(r"[A-Za-z_]+\(")
-#: Tesseract's words whose cells give templates: tokens, a call's letters before one.
-_HARVESTED = re.compile(f"(?:{_CALL.pattern})?(?:{_TOKEN.pattern})")
+
 
 
 def _lines(words: list[Word], scale: float) -> list[tuple[list[Word], float, float]]:
@@ -224,7 +224,7 @@ def _harvest(line, inked: np.ndarray, k0: int, scale: float,
     out = []
     for w in line:
         text = w.text.translate(_SAME)
-        if w.confidence < HARVEST_CONFIDENCE or not _HARVESTED.fullmatch(text):
+        if w.confidence < HARVEST_CONFIDENCE or not _TOKEN.fullmatch(text):
             continue
         first = int(np.ceil((w.box.x0 / scale - origin) / pitch - 0.3))
         last = int(np.floor((w.box.x1 / scale - origin) / pitch + 0.3))
@@ -247,8 +247,8 @@ def _templates(samples: list[tuple[str, np.ndarray]]) -> tuple[list[str], np.nda
     """The characters and their templates (normalised, flattened) from labelled cells'
     shifted crops (:func:`_shifts`): per character the mean of its samples, each at the
     shift that fits the mean best; a sample that fits another character's template better
-    than its own (the own without it) is dropped; a character keeps its template with
-    :data:`MIN_SAMPLES` samples left, and two characters whose templates are alike (one
+    than its own (the own without it) is dropped, one read once is kept when it fits no
+    other character's template (:data:`MATCH`), and two characters whose templates are alike (one
     glyph under two names: ``0`` and a letter O tesseract was sure of) keep neither."""
     by_char: dict[str, list[np.ndarray]] = {}
     for char, shifted in samples:
@@ -256,8 +256,6 @@ def _templates(samples: list[tuple[str, np.ndarray]]) -> tuple[list[str], np.nda
     middle = SHIFT * (2 * SHIFT + 1) + SHIFT  # the crop at no shift
     chars, sums, aligned = [], [], []
     for char, group in by_char.items():
-        if len(group) < MIN_SAMPLES:
-            continue
         stack = np.stack(group)  # (n, shifts, pixels)
         mean = _normalised(stack[:, middle].mean(0))
         for _ in range(2):
@@ -277,21 +275,21 @@ def _templates(samples: list[tuple[str, np.ndarray]]) -> tuple[list[str], np.nda
         fit_own = np.einsum("nsd,nd->ns", stack, own).max(1)
         others = np.delete(means, m, axis=0)
         fit_other = _best(stack, others).max(1) if len(others) else np.zeros(n)
-        good = (fit_own >= fit_other) & (fit_own >= MATCH)
-        if good.sum() >= MIN_SAMPLES:
+        # a character read once: kept when it is unlike every other character's template
+        good = (fit_own >= fit_other) & (fit_own >= MATCH) if n > 1 else fit_other < MATCH
+        if good.sum():
             keep_chars.append(chars[m])
             keep_sums.append(crops[good].sum(0))
     if not keep_chars:
         return [], np.zeros((0, 0), np.float32)
     means = _normalised(np.stack(keep_sums))
-    alike = (means @ means.T) - 2 * np.eye(len(means)) >= 1 - MARGIN
+    alike = (means @ means.T) - 2 * np.eye(len(means)) >= ALIKE
     clear = ~alike.any(1)
     return [c for c, ok in zip(keep_chars, clear) if ok], means[clear]
 
 
 def _cell_words(k0: int, reads: list[str], inked: np.ndarray) -> list[tuple[int, int, str]]:
-    """Runs of inked cells (first, last + 1, text with ``?`` for an unsure cell), a call's
-    letters split off the bracket after them (``array([[0.4``)."""
+    """Runs of inked cells: (first, last + 1, text with ``?`` for an unsure cell)."""
     runs, start = [], None
     for n in range(len(inked) + 1):
         if n < len(inked) and inked[n]:
@@ -299,15 +297,7 @@ def _cell_words(k0: int, reads: list[str], inked: np.ndarray) -> list[tuple[int,
         elif start is not None:
             runs.append((start, n))
             start = None
-    out = []
-    for a, b in runs:
-        text = "".join(reads[a:b])
-        call = _CALL.match(text)
-        if call and call.end() < len(text):
-            out += [(a, a + call.end(), text[:call.end()]), (a + call.end(), b, text[call.end():])]
-        else:
-            out.append((a, b, text))
-    return [(a + k0, b + k0, t) for a, b, t in out]
+    return [(a + k0, b + k0, "".join(reads[a:b])) for a, b in runs]
 
 
 def read_by_cells(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
@@ -319,7 +309,7 @@ def read_by_cells(words: list[Word], img: Image.Image, scale: float) -> list[Wor
     if not lines:
         return words
     height = int(round(1.6 * float(np.median([b - t for *_, t, b in lines]))))
-    blank = 0.015 * pitch ** 2
+    blank = BLANK * pitch ** 2
     cells = []  # per line: (shifted crops, inked)
     samples: list[tuple[str, np.ndarray]] = []
     for ws, origin, k0, k1, top, bottom in lines:
@@ -339,15 +329,33 @@ def read_by_cells(words: list[Word], img: Image.Image, scale: float) -> list[Wor
             fit = _best(shifted, templates)
             order = np.sort(fit, 1)
             second = order[:, -2] if len(chars) > 1 else np.zeros(len(fit))
-            sure = (order[:, -1] >= MATCH) & (order[:, -1] - second >= MARGIN)
+            sure = (order[:, -1] >= MATCH) & (1 - order[:, -1] <= DISTANCE * (1 - second))
             for n, r in zip(np.nonzero(inked)[0], range(len(fit))):
                 if sure[r]:
                     reads[n] = chars[int(fit[r].argmax())]
         if not {"[", "]"} & set(reads):  # no numpy row (an Octave one reads well as it is)
             out += ws
             continue
-        out += _line_words(ws, _cell_words(k0, reads, inked), origin, pitch, top, bottom, scale)
+        out += _line_words(ws, [(text, _ink_box(ink, origin + (a - 0.5) * pitch,
+                                                origin + (b - 0.5) * pitch, (top, bottom),
+                                                height, ws[0].box.page, scale))
+                                for a, b, text in _cell_words(k0, reads, inked)])
     return out
+
+
+def _ink_box(ink: np.ndarray, x0: float, x1: float, body: tuple[float, float], height: int,
+             page: int, scale: float) -> Box:
+    """The box (points) of a cell word whose cells span ``x0``–``x1`` (px): as wide as its
+    ink, from the line's ``body`` (top, baseline) to wherever its ink reaches within the
+    cells' ``height`` (a lone separator's box is the line's, as a text layer has it)."""
+    mid = (body[0] + body[1]) / 2
+    x0, top = max(0, int(x0)), max(0, int(mid - height / 2))
+    piece = ink[top:int(mid + height / 2) + 1, x0:int(x1) + 1]
+    rows, cols = np.nonzero(piece.any(1))[0], np.nonzero(piece.any(0))[0]
+    if not len(rows):
+        return Box(page, x0 * scale, body[0] * scale, x1 * scale, body[1] * scale)
+    return Box(page, (x0 + cols[0]) * scale, min(body[0], top + rows[0]) * scale,
+               (x0 + cols[-1] + 1) * scale, max(body[1], top + rows[-1] + 1) * scale)
 
 
 def _contradicts(cell: str, read: str) -> bool:
@@ -359,15 +367,13 @@ def _contradicts(cell: str, read: str) -> bool:
     return cell.isdigit() == read.isdigit() or read not in _FIXED_LATER
 
 
-def _line_words(line: list[Word], groups: list[tuple[int, int, str]], origin: float,
-                pitch: float, top: float, bottom: float, scale: float) -> list[Word]:
-    """A monospace line's words: tesseract's, each replaced by the cell words it overlaps when
-    all of them read sure as printout tokens; kept, but doubtful when it has a digit and the
-    cells, where sure, say otherwise (or have another count of characters); and the sure
+def _line_words(line: list[Word], groups: list[tuple[str, Box]]) -> list[Word]:
+    """A monospace line's words: tesseract's, each replaced by the cell words (text, box)
+    it overlaps when all of them read sure as printout tokens; kept, but doubtful when it
+    has a digit that the cells, where sure, contradict (:func:`_contradicts`); and the sure
     cell words no kept word overlaps."""
-    spans = [((origin + (a - 0.5) * pitch) * scale, (origin + (b - 0.5) * pitch) * scale)
-             for a, b, _ in groups]
-    sure = [bool(_TOKEN.fullmatch(t)) for _, _, t in groups]
+    spans = [(box.x0, box.x1) for _, box in groups]
+    sure = [bool(_TOKEN.fullmatch(t)) for t, _ in groups]
 
     def over(w: Word, span) -> bool:
         shared = min(w.box.x1, span[1]) - max(w.box.x0, span[0])
@@ -380,13 +386,10 @@ def _line_words(line: list[Word], groups: list[tuple[int, int, str]], origin: fl
             continue
         blocked.update(mine)
         text = w.text.translate(_SAME)
-        cells = "".join(groups[g][2] for g in mine)
+        cells = "".join(groups[g][0] for g in mine)
         if any(c.isdigit() for c in text) and len(cells) == len(text) and any(
                 _contradicts(c, t) for c, t in zip(cells, text)):
             w = replace(w, confidence=0.0)
         out.append(w)
-    for g, ((x0, x1), (_, _, text)) in enumerate(zip(spans, groups)):
-        if sure[g] and g not in blocked:
-            out.append(Word(Box(line[0].box.page, x0, top * scale, x1, bottom * scale), text,
-                            CELL_CONFIDENCE, "ocr"))
-    return out
+    return out + [Word(box, text, CELL_CONFIDENCE, "ocr")
+                  for g, (text, box) in enumerate(groups) if sure[g] and g not in blocked]
