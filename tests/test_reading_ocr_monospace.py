@@ -25,7 +25,7 @@ array([[ 1.,  0.,  0., -3.],
        [ 0.,  0.,  1., -4.],
        [ 0.,  0.,  0.,  1.]])
 """
-TOKENS = PRINTOUT.replace("array(", " ").split()
+TOKENS = PRINTOUT.split()
 
 
 def _noisy(img: Image.Image, seed: int = 3) -> Image.Image:

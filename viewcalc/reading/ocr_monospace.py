@@ -51,8 +51,10 @@ MIN_GLYPHS = 6
 PITCH_RANGE = (0.3, 1.1)
 #: Tesseract's words at least this sure give templates.
 HARVEST_CONFIDENCE = 0.95
+#: A template is the mean of at most this many samples (an Octave page has hundreds of 0s).
+MAX_SAMPLES = 30
 #: Largest shift (px, each way) between a cell and a template.
-SHIFT = 2
+SHIFT = 1
 #: A cell is read sure when its best correlation ``r1`` is at least MATCH and its distance
 #: from that template, ``1 − r1``, at most DISTANCE × its distance from the next best's
 #: (``1 − r2``): a real ``8`` fits its template at 0.96–0.98 and the ``3``'s at 0.84–0.86.
@@ -63,6 +65,9 @@ ALIKE = 0.90
 #: A cell with less ink (darkness summed, in px) than this × pitch² is blank (a decimal
 #: point has about 0.05).
 BLANK = 0.015
+#: A line is read whole when a bracket is among its first GATE inked cells (``Out[3]:
+#: array([[``) or its last three.
+GATE = 9
 #: A confidence for a word read by its cells: sure, as tesseract's sure words.
 CELL_CONFIDENCE = 0.96
 
@@ -156,15 +161,14 @@ def _cell_windows(grey: np.ndarray, origin: float, pitch: float, k0: int, k1: in
 
 
 def _shifts(windows: np.ndarray) -> np.ndarray:
-    """Every cell-sized crop of each window: (cells, shifts, pixels), each crop normalised
-    (mean 0, norm 1; a blank crop stays 0)."""
+    """Every cell-sized crop of each window: (cells, shifts, pixels)."""
     n, hh, ww = windows.shape
     h, w = hh - 2 * SHIFT, ww - 2 * SHIFT
     crops = np.empty((n, (2 * SHIFT + 1) ** 2, h, w), np.float32)
     for dy in range(2 * SHIFT + 1):
         for dx in range(2 * SHIFT + 1):
             crops[:, dy * (2 * SHIFT + 1) + dx] = windows[:, dy:dy + h, dx:dx + w]
-    return _normalised(crops.reshape(n, -1, h * w))
+    return crops.reshape(n, -1, h * w)
 
 
 def _normalised(a: np.ndarray) -> np.ndarray:
@@ -236,11 +240,18 @@ def _harvest(line, inked: np.ndarray, k0: int, scale: float,
 
 
 def _best(shifted: np.ndarray, templates: np.ndarray) -> np.ndarray:
-    """(cells, characters): each cell's correlation with each template at its best shift."""
+    """(cells, characters): each cell's correlation with each template (normalised) at its
+    best shift; the crops ``shifted`` need not be normalised: a template's mean is 0, so
+    only a crop's spread (``|c − mean c|``, from its sums) divides."""
     if not len(templates):
         return np.zeros((len(shifted), 0), np.float32)
     n, shifts, pixels = shifted.shape
-    return (shifted.reshape(n * shifts, pixels) @ templates.T).reshape(n, shifts, -1).max(1)
+    flat = shifted.reshape(n * shifts, pixels)
+    spread = np.einsum("ij,ij->i", flat, flat) - np.square(flat.sum(1)) / pixels
+    spread = np.sqrt(np.maximum(spread, 0))[:, None]
+    dots = flat @ templates.T
+    fit = np.divide(dots, spread, out=np.zeros_like(dots), where=spread > 1e-6)
+    return fit.reshape(n, shifts, -1).max(1)
 
 
 def _templates(samples: list[tuple[str, np.ndarray]]) -> tuple[list[str], np.ndarray]:
@@ -252,11 +263,13 @@ def _templates(samples: list[tuple[str, np.ndarray]]) -> tuple[list[str], np.nda
     glyph under two names: ``0`` and a letter O tesseract was sure of) keep neither."""
     by_char: dict[str, list[np.ndarray]] = {}
     for char, shifted in samples:
-        by_char.setdefault(char, []).append(shifted)
+        group = by_char.setdefault(char, [])
+        if len(group) < MAX_SAMPLES:
+            group.append(shifted)
     middle = SHIFT * (2 * SHIFT + 1) + SHIFT  # the crop at no shift
     chars, sums, aligned = [], [], []
     for char, group in by_char.items():
-        stack = np.stack(group)  # (n, shifts, pixels)
+        stack = _normalised(np.stack(group))  # (n, shifts, pixels)
         mean = _normalised(stack[:, middle].mean(0))
         for _ in range(2):
             pick = np.einsum("nsd,d->ns", stack, mean).argmax(1)
@@ -288,6 +301,22 @@ def _templates(samples: list[tuple[str, np.ndarray]]) -> tuple[list[str], np.nda
     return [c for c, ok in zip(keep_chars, clear) if ok], means[clear]
 
 
+#: Brackets that are each other's mirror image in every monospace font.
+_MIRRORS = {"(": ")", ")": "(", "[": "]", "]": "["}
+
+
+def _mirrored(chars: list[str], templates: np.ndarray, height: int
+              ) -> tuple[list[str], np.ndarray]:
+    """``chars`` and ``templates`` (each ``height`` rows), with the mirror image of a
+    bracket's template for its partner when the page gave it none (numpy's closing ``]])``
+    is what tesseract reads worst: ``IND)``, ``1D``)."""
+    extra = [(_MIRRORS[c], t.reshape(height, -1)[:, ::-1].ravel())
+             for c, t in zip(chars, templates) if c in _MIRRORS and _MIRRORS[c] not in chars]
+    if not extra:
+        return chars, templates
+    return chars + [c for c, _ in extra], np.concatenate([templates, [t for _, t in extra]])
+
+
 def _cell_words(k0: int, reads: list[str], inked: np.ndarray) -> list[tuple[int, int, str]]:
     """Runs of inked cells: (first, last + 1, text with ``?`` for an unsure cell)."""
     runs, start = [], None
@@ -302,40 +331,51 @@ def _cell_words(k0: int, reads: list[str], inked: np.ndarray) -> list[tuple[int,
 
 def read_by_cells(words: list[Word], img: Image.Image, scale: float) -> list[Word]:
     """``words`` (a page's OCR words, boxes in points; ``scale`` points per pixel of ``img``)
-    with those on its monospace lines read by their cells (see the module's text)."""
+    with those on its monospace lines read by their cells (see the module's text).
+
+    Only a line with a bracket among its first :data:`GATE` or last three inked cells is
+    read whole (a numpy row; Octave's rows, without brackets, read well as they are)."""
     grey = np.asarray(img)
     ink = grey < INK
     lines, pitch = _mono_lines(words, ink, scale)
     if not lines:
         return words
     height = int(round(1.6 * float(np.median([b - t for *_, t, b in lines]))))
-    blank = BLANK * pitch ** 2
-    cells = []  # per line: (shifted crops, inked)
+    cells = []  # per line: its cells' windows, and which are inked
     samples: list[tuple[str, np.ndarray]] = []
     for ws, origin, k0, k1, top, bottom in lines:
         windows = _cell_windows(grey, origin, pitch, k0, k1, (top + bottom) / 2, height)
         core = windows[:, SHIFT + 1:-SHIFT - 1, SHIFT + 1:-SHIFT - 1]
-        inked = core.sum((1, 2)) >= blank
-        shifted = _shifts(windows[inked])
-        row = np.cumsum(inked) - 1  # a cell's row in ``shifted``
-        cells.append((shifted, inked))
-        samples += [(c, shifted[row[n]]) for c, n in _harvest(ws, inked, k0, scale, origin, pitch)]
-    chars, templates = _templates(samples)
-    out_of_lines = {id(w) for ws, *_ in lines for w in ws}
-    out = [w for w in words if id(w) not in out_of_lines]
-    for (ws, origin, k0, k1, top, bottom), (shifted, inked) in zip(lines, cells):
-        reads = ["?"] * len(inked)
-        if len(chars) and len(shifted):
-            fit = _best(shifted, templates)
-            order = np.sort(fit, 1)
-            second = order[:, -2] if len(chars) > 1 else np.zeros(len(fit))
-            sure = (order[:, -1] >= MATCH) & (1 - order[:, -1] <= DISTANCE * (1 - second))
-            for n, r in zip(np.nonzero(inked)[0], range(len(fit))):
-                if sure[r]:
-                    reads[n] = chars[int(fit[r].argmax())]
-        if not {"[", "]"} & set(reads):  # no numpy row (an Octave one reads well as it is)
+        inked = core.sum((1, 2)) >= BLANK * pitch ** 2
+        cells.append((windows, inked))
+        found = _harvest(ws, inked, k0, scale, origin, pitch)
+        if found:
+            shifted = _shifts(windows[[n for _, n in found]])
+            samples += [(c, shifted[m]) for m, (c, _) in enumerate(found)]
+    chars, templates = _mirrored(*_templates(samples), height)
+    if not chars:
+        return words
+
+    def read(windows: np.ndarray, which: np.ndarray) -> dict[int, str]:
+        """The sure characters of the cells ``which``: cell → character."""
+        fit = _best(_shifts(windows[which]), templates)
+        order = np.sort(fit, 1)
+        second = order[:, -2] if len(chars) > 1 else np.zeros(len(fit))
+        sure = (order[:, -1] >= MATCH) & (1 - order[:, -1] <= DISTANCE * (1 - second))
+        return {int(n): chars[int(fit[r].argmax())] for r, n in enumerate(which) if sure[r]}
+
+    taken = {id(w) for ws, *_ in lines for w in ws}
+    out = [w for w in words if id(w) not in taken]
+    for (ws, origin, k0, k1, top, bottom), (windows, inked) in zip(lines, cells):
+        places = np.nonzero(inked)[0]
+        ends = np.r_[places[:GATE], places[-3:]] if len(places) > GATE + 3 else places
+        known = read(windows, ends) if len(ends) else {}
+        if not {"[", "]"} & set(known.values()):
             out += ws
             continue
+        known.update(read(windows, np.setdiff1d(places, ends)) if len(places) > len(ends)
+                     else {})
+        reads = [known.get(n, "?") for n in range(len(inked))]
         out += _line_words(ws, [(text, _ink_box(ink, origin + (a - 0.5) * pitch,
                                                 origin + (b - 0.5) * pitch, (top, bottom),
                                                 height, ws[0].box.page, scale))
