@@ -1,4 +1,4 @@
-"""Printout lines in a monospace font (numpy, Octave, a ``verbatim`` block) read per character cell.
+"""Printout lines in a monospace font (numpy, Octave, ``verbatim``) read per character cell.
 
 Tesseract reads a typewriter font (cmtt, Courier, DejaVu Sans Mono) on a scan badly:
 ``-1.`` as ``v1.``, ``,`` as ``»``, ``0.`` as ``O.`` or ``i.``, ``]`` as ``1,``, whole rows
@@ -16,18 +16,20 @@ tells where each character stands and that a blank cell is a space.
    characters give each cell's ink (grey, the line's cell window) a label.  Samples are
    aligned (a shift of up to :data:`SHIFT` px) and averaged per character; a sample that
    matches another character's mean better than its own (tesseract's ``4`` for a ``1``)
-   is dropped; a character read once is kept when it is unlike every other template.  No font file:
-   it works for any monospace font the page shows enough of.
+   is dropped; a character read once is kept when it is unlike every other template; a
+   bracket the page gave no sample of is its partner's mirror image (:func:`_mirrored`).
+   No font file: it works for any monospace font the page shows enough of.
 3. **Cells** (:func:`read_by_cells`): each inked cell is the character whose template
    correlates best (normalised, best shift); it is *sure* when that correlation is at
    least :data:`MATCH` and clearly nearer than the second best (:data:`DISTANCE`).  A
    character without a template cannot be read so: that cell stays unsure.
-4. **Words** (:func:`read_by_cells`): blank cells split the cells into words.  A
-   tesseract word all of whose cell words read sure, as printout tokens
-   (:data:`_TOKEN`), is replaced by them; a word with a digit that the cells contradict
-   where they are sure gets confidence 0 (never a guess).  Sure cell words no tesseract
-   word covers (a row it dropped) are added.  Words with letters in the cells' reading
-   (labels, ``array(``) are left to tesseract.
+4. **Words** (:func:`_line_words`), on a line with a bracket at an end (a numpy row;
+   Octave's read well as they are): blank cells split the cells into words.  A tesseract
+   word all of whose cell words read sure as printout tokens (:data:`_TOKEN`: numbers with
+   their brackets and separators, ``array([-0.7,``) is replaced by them; a word with a digit
+   that the sure cells contradict on a digit (:func:`_contradicts`) gets confidence 0
+   (never a guess); sure cell words no kept word overlaps (a row tesseract dropped) are
+   added.  Labels (``>>> M_wcvc``) are left to tesseract.
 
 Pure numpy on the lines found; no tesseract run.
 """
@@ -81,7 +83,6 @@ _SAME = str.maketrans({"\u2212": "-"})
 _FIXED_LATER = "OoQ7=\u201c\u201d\"~lI"
 
 
-
 def _lines(words: list[Word], scale: float) -> list[tuple[list[Word], float, float]]:
     """The words in lines (a word joins a line its height overlaps by half the smaller
     height: a low comma joins its row), each line's words left to right with its top and
@@ -90,7 +91,8 @@ def _lines(words: list[Word], scale: float) -> list[tuple[list[Word], float, flo
     for w in sorted(words, key=lambda w: w.box.top + w.box.bottom):
         top, bottom = w.box.top / scale, w.box.bottom / scale
         for line in lines:
-            if min(bottom, line[2]) - max(top, line[1]) > 0.5 * min(bottom - top, line[2] - line[1]):
+            shared = min(bottom, line[2]) - max(top, line[1])
+            if shared > 0.5 * min(bottom - top, line[2] - line[1]):
                 line[0].append(w)
                 line[1], line[2] = min(line[1], top), max(line[2], bottom)
                 break
@@ -149,7 +151,7 @@ def _cell_windows(grey: np.ndarray, origin: float, pitch: float, k0: int, k1: in
     width = int(round(pitch))
     out = np.zeros((k1 - k0, height + 2 * SHIFT, width + 2 * SHIFT), np.float32)
     top = int(round(mid - height / 2)) - SHIFT
-    padded_top, padded_left = max(0, -top), 0
+    padded_top = max(0, -top)
     for n, k in enumerate(range(k0, k1)):
         left = int(round(origin + k * pitch - pitch / 2)) - SHIFT
         ys, xs = slice(max(0, top), top + height + 2 * SHIFT), slice(max(0, left),
@@ -220,11 +222,11 @@ def _mono_lines(words: list[Word], ink: np.ndarray, scale: float):
     return out, pitch
 
 
-def _harvest(line, inked: np.ndarray, k0: int, scale: float,
-             origin: float, pitch: float) -> list[tuple[str, int]]:
+def _harvest(line: list[Word], inked: np.ndarray, k0: int, scale: float, origin: float,
+             pitch: float) -> list[tuple[str, int]]:
     """(character, cell index in the line's windows) for each cell of a word tesseract read
-    sure whose inked cells are as many as its characters (a printout token, or letters
-    opening a call: ``array(``)."""
+    sure whose inked cells are as many as its characters (a printout token, :data:`_TOKEN`;
+    ``array(`` gives the call's letters)."""
     out = []
     for w in line:
         text = w.text.translate(_SAME)
