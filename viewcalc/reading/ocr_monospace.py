@@ -74,7 +74,8 @@ GATE = 9
 CELL_CONFIDENCE = 0.96
 
 #: A printout's token the cells may write: a number with its brackets and separator, or
-#: brackets alone.
+#: brackets or a separator alone; after a call's letters (``array([-0.7``, as a text layer
+#: has it: no space between).
 _TOKEN = re.compile(r"(?:[A-Za-z_]+\()?(?:[\[(]*-?\d+(?:\.\d*)?[\]),;]*|[\[\]()]*[,;]?)")
 #: Characters the cells compare, tesseract's minus forms as one.
 _SAME = str.maketrans({"\u2212": "-"})
