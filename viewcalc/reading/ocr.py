@@ -35,6 +35,8 @@ The top and bottom bands are read again (:func:`margin_words`): the layout pass
 drops a lone page number.  All these images go to one tesseract process.  Before
 all this, typeset fractions are found by their bars, read digits only and replaced
 by stand-ins (:mod:`.ocr_fractions`, :func:`_fraction_words`, :func:`_lines_again`).
+After all this, printout lines in a monospace font (numpy's) are read again per character
+cell, against glyphs of the same page (:mod:`.ocr_monospace`), before the rules below.
 
 Coordinates: pixels of the straightened, scaled image → PDF points by the
 image's dpi (``points = pixels · 72 / dpi``), origin top left, so a
