@@ -698,9 +698,11 @@ _STRAY_CLOSE = re.compile(r"[-\u2212]?\d[\d.,]*\)")
 _MINUS_ONE = re.compile(r"[-\u2212\u2010-\u2015]+[lI]")
 #: A speck over a decimal point read as a colon beside it: ``-0.:600000``.
 _SPECK_COLON = re.compile(r"[-\u2212]?\d+(?:\.:|:\.)\d+")
-#: A quote mark glued before a zero: a speck, or a minus, which a zero's value does not see
-#: (a digit read as the mark is the digits-only read's to find: ``second_opinion``).
-_MARK_ZERO = re.compile(r"[\u2018\u2019\u201a\u201e\u201c\u201d`'\"]+(0(?:[.,]0*)?)")
+#: A quote mark glued before a zero or a sign: a speck — or before a zero a minus, which its
+#: value does not see (a digit read as the mark is the digits-only read's to find:
+#: ``second_opinion``); before a sign no digit stands.
+_MARK_ZERO = re.compile(
+    r"[\u2018\u2019\u201a\u201e\u201c\u201d`'\"]+(0(?:[.,]0*)?|[-\u2212]\d[\d.,]*)")
 #: A raised mark glued after a number (``0°``): a speck; no digit is raised in a matrix.
 _MARK_AFTER = re.compile(r"([-\u2212]?\d[\d.,]*)[\u00b0\u2018\u2019`'\"]+")
 
@@ -725,8 +727,8 @@ def grid_marks(words: list[Word]) -> list[Word]:
     numpy's printouts have no tall brackets to find them by), and a ``)`` no ``(`` opened
     inside a row (``0) 1 0 -3``: a tuple's last number has a separator before it, and the
     next tuple opens) a speck, ``—l`` beside a number the minus one, a colon beside a
-    number's decimal point, a quote mark before a zero (``‘0``, ``„0``) and a raised mark after a
-    number (``0°``) specks; a table's rule read as a number (:func:`_rule_read`) is
+    number's decimal point, a quote mark before a zero or a sign (``‘0``, ``„0``, ``“−1.36``)
+    and a raised mark after a number (``0°``) specks; a table's rule read as a number (:func:`_rule_read`) is
     dropped.  No digit is made up but the zero and the one."""
     # a label zone's words share the box of the ink they cover (_pieces_words): not too wide
     boxes = collections.Counter(w.box for w in words)
