@@ -66,7 +66,7 @@ from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
 from .ocr_fractions import (READ_HEIGHTS, find_fractions, fraction_lines, fraction_words,
-                             part_crops, stand_in, take_stand_ins)
+                             lone_parts, part_crops, stand_in, take_stand_ins)
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
 
 #: Tesseract reads best at about this resolution; scans are resampled to it.
@@ -795,7 +795,7 @@ def vote_rows(reads: list[list[Word]]) -> list[Word]:
                 groups: dict[tuple, list[int]] = {}
                 for k, ws in column.items():
                     groups.setdefault(tuple(_same_text(w.text) for w in ws), []).append(k)
-                agreed = max(groups.values(), key=len)  # of three reads, one pair at most
+                agreed = sorted(max(groups.values(), key=len))  # of three, one pair at most
                 first = column.get(0, [])
                 if len(agreed) < 2:
                     out += first
@@ -917,7 +917,8 @@ def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale:
                     what: str) -> list[Word]:
     """The page's fractions as words (:func:`.ocr_fractions.fraction_words`): their parts read
     at each of the read heights, all in one tesseract run that allows only
-    :data:`_NUMBER_CHARS`."""
+    :data:`_NUMBER_CHARS`; the parts those reads mostly missed (:func:`.ocr_fractions.lone_parts`)
+    read again in a second run, each on an image of its own."""
     if not fractions:
         return []
     crops = part_crops(grey, fractions)
@@ -930,6 +931,15 @@ def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale:
     nowhere = [(0, 0, 0, 0)] * each
     parts = [ws for (found, _), (_, slots) in zip(read, sheets)
              for ws in _region_words(found, slots, nowhere)]
+    lone = lone_parts(fractions, parts)
+    if lone:  # each on an image of its own, at each height, as one line (--psm 7)
+        places = [s * each + i for i in lone for s in range(len(READ_HEIGHTS))]
+        paths = [work / f"part{k}.pgm" for k in range(len(places))]
+        for k, path in zip(places, paths):
+            _save(crops[k], path)
+        for k, (found, _) in zip(places, _tesseract_many(paths, number, 1.0, what, psm=7,
+                                                         allowed=_NUMBER_CHARS)):
+            parts[k] = found
     return fraction_words(fractions, parts, number, scale, MIN_CONFIDENCE)
 
 

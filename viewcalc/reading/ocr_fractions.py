@@ -301,13 +301,33 @@ def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
     return joined
 
 
-#: A stand-in as tesseract reads it: its zero (or O), brackets round it, a separator after it.
-_STAND_IN = re.compile(r"([(\[]*)[0Oo]([)\]]*)([,;.]?)")
+#: A stand-in as tesseract reads it: its ring (a zero, an O, a ``©``, ``O0``), brackets round
+#: it, a separator after it.
+_STAND_IN = re.compile(r"([(\[]*)(?:[0Oo]{1,2}|\u00a9)([)\]]*)([,;.]?)")
 
 
 #: What may stand glued to a stand-in: a number with its brackets and separator, or one mark
 #: (``))`` is a misread ``1)``: the tuple would lose its last entry).
 _BESIDE = re.compile(r"[(\[]?[-\u2212]?\d[\d.]*[)\]]?[,;]?|[()\[\],;]")
+
+
+def _pieces(text: str) -> list[str]:
+    """A word over stand-ins cut at its separators.  A word without a comma or semicolon
+    whose stand-ins end in points (``0.0.0.1)``: a tuple's commas all read small) is cut
+    after each point that follows a stand-in, when two or more do: a fraction has no
+    decimal point (one alone may be a number's, ``0.5``, beside a stand-in tesseract lost)."""
+    pieces = [p for p in re.findall(r"[^,;]*[,;]?", text) if p]
+    if len(pieces) > 1 or "." not in text:
+        return pieces
+    out, rest = [], text
+    while rest:
+        m = re.match(r"[(\[]*(?:[0Oo]{1,2}|\u00a9)[)\]]*\.", rest)
+        if not m:
+            out.append(rest)
+            break
+        out.append(m.group())
+        rest = rest[m.end():]
+    return out if len(out) - (not _STAND_IN.fullmatch(out[-1])) >= 2 else pieces
 
 
 def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word], list[Word]]:
@@ -316,21 +336,31 @@ def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word]
     separators read round their stand-ins (``(0,`` → ``(−5/2,``).
 
     Tesseract glues a stand-in to what follows it in a tuple (``0,1)``, ``0,0`` for two
-    fractions): a word over fractions is cut at its separators, each piece that is a
-    stand-in taken by the fraction under it, in turn, the others kept as words between the
-    fractions.  A word whose stand-ins do not match the fractions under it one for one is
-    dropped and its fractions made doubtful: a stand-in's zero never stays a number."""
-    out, found = [], {id(f): f for f in fractions}
+    fractions): a word over fractions is cut at its separators (:func:`_pieces`), each
+    piece that is a stand-in taken by the fraction under it, in turn, the others kept as
+    words between the fractions.  A word whose stand-ins do not match the fractions under
+    it one for one is dropped and its fractions made doubtful: a stand-in's zero never stays
+    a number.  A word without a stand-in whose box reaches over a fraction that another
+    word's stand-in takes (``(1,`` beside ``0,``: tesseract's box of a comma runs on) is an
+    ordinary word beside it."""
+    found = {id(f): f for f in fractions}
+    plans = []  # per word: the fractions under it, its pieces, the stand-in pieces' places
     for w in words:
         # the fractions whose stand-in (a ring on the box's middle) the word covers
         over = sorted((f for f in fractions if w.box.x0 < _middle_x(f) < w.box.x1
                        and f.box.top < (w.box.top + w.box.bottom) / 2 < f.box.bottom),
                       key=lambda f: f.box.x0)
+        pieces = _pieces(w.text)
+        plans.append((w, over, pieces, [k for k, p in enumerate(pieces)
+                                         if _STAND_IN.fullmatch(p)]))
+    taken = {id(f) for _, over, _, ins in plans if ins and len(ins) == len(over) for f in over}
+    out = []
+    for w, over, pieces, ins in plans:
+        if not ins and over and all(id(f) in taken for f in over):
+            over = []
         if not over:
             out.append(w)
             continue
-        pieces = [p for p in re.findall(r"[^,;]*[,;]?", w.text) if p]
-        ins = [k for k, p in enumerate(pieces) if _STAND_IN.fullmatch(p)]
         others = [p for k, p in enumerate(pieces) if k not in ins]
         if len(ins) != len(over) or any(found[id(f)] is not f for f in over) or \
                 not all(_BESIDE.fullmatch(p) for p in others):
@@ -374,6 +404,18 @@ def part_crops(grey: np.ndarray, fractions: list[Fraction]) -> list[Image.Image]
     turn: [h₀: num₀, den₀, num₁, den₁ …, h₁: num₀ …]."""
     return [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions
             for part in (f.numerator, f.denominator)]
+
+
+def lone_parts(fractions: list[Fraction], reads: list[list[Word]]) -> list[int]:
+    """The parts (``2k`` fraction ``k``'s numerator, ``2k + 1`` its denominator) in which
+    fewer than two of their reads on the stacked sheets (as :func:`fraction_words` gets them)
+    found anything: tesseract drops a lone digit among many now and then (the ``4`` of
+    ``4/5`` read at one height of three), and one read alone never makes a fraction sure.
+    They are read again, each part on an image of its own (not a stray fraction's: never
+    sure)."""
+    n = 2 * len(fractions)
+    return [i for i in range(n) if not fractions[i // 2].stray
+            and sum(bool(reads[s * n + i]) for s in range(len(READ_HEIGHTS))) < 2]
 
 
 def fraction_words(fractions: list[Fraction], reads: list[list[Word]], page: int,
