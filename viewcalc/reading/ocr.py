@@ -1195,10 +1195,12 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
     img = despeckle(img, dpi)
     scale = 72.0 / dpi
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
-        def read(image: Image.Image) -> tuple[list[Word], float, list[Word]]:
+        def read(image: Image.Image) -> tuple[list[Word], float, list[Word], np.ndarray]:
             """The page's words: text and labels, the matrices' rows, the brackets, the
-            fractions (also on their own: read twice already, see :mod:`.ocr_fractions`)."""
+            fractions (also on their own: read twice already, see :mod:`.ocr_fractions`);
+            and the page without its tall brackets."""
             cleaned, brackets = lift_brackets(image, dpi)
+            lifted = cleaned
             fractions = find_fractions(cleaned, dpi)
             in_fractions = _fraction_words(cleaned, fractions, Path(work), number, scale, what)
             cleaned = stand_in(cleaned, fractions)
@@ -1221,19 +1223,20 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words += margin_words(_points(margins, scale), image, words, number, scale)
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
-            return words, sure, in_fractions
+            return words, sure, in_fractions, lifted
 
-        words, sure, fractions = read(img)
+        words, sure, fractions, lifted = read(img)
         if sure < UPRIGHT_SURE:  # garbage, or upside down: read it turned as well
-            words_180, sure_180, fractions_180 = read(img.rotate(180))
+            words_180, sure_180, fractions_180, lifted_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
-                fractions = fractions_180
+                fractions, lifted = fractions_180, lifted_180
         words = minus_by_ink(grid_marks(words), img, scale)
         words = lost_points(doubt_unread_ink(words, img, scale), img, scale)
         read_twice = set(fractions)  # a fraction's second read, digits only, was its own
-        words = second_opinion(img, [w for w in words if w not in read_twice], Path(work),
-                               scale, what) + [w for w in words if w in read_twice]
+        # read without the brackets: a 0 beside one, cut out with it, reads 01
+        words = second_opinion(Image.fromarray(lifted), [w for w in words if w not in read_twice],
+                               Path(work), scale, what) + [w for w in words if w in read_twice]
         words = marks_between_numbers(words)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)

@@ -61,6 +61,8 @@ LEVEL = 1.1
 #: A piece of a part wider than this × the part's height is no digit (as
 #: :data:`.ocr.DIGIT_WIDTH`).
 DIGIT_WIDTH = 0.9
+#: A radical's check mark reaches at least this × the part's height left of its radicand.
+RADICAL_LEAD = 0.3
 #: The sign: a flat stroke whose right end is within this × the parts' height left of the bar.
 SIGN_REACH = 0.9
 #: A minus is at least this × the parts' height long (TeX's: 0.9 × a digit's height).
@@ -143,14 +145,16 @@ def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
 
 def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None
           ) -> tuple | None:
-    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, odd), when
-    they are one line of glyphs within the bar's length with nothing beside them (``odd``:
-    one of them wider than a digit, or more ink just past the part's end); else None.
+    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, odd,
+    joined), when they are one line of glyphs within the bar's length with nothing beside
+    them (``odd``: one of them wider than a digit, or a radical, :func:`_radical`); else None.
 
-    The part's rows are found by the ink over the bar: past the gap to the next blank row.
-    Given its ``height`` (the other part's), it ends at the row of least ink within
-    :data:`OVERHANG` rows of that height instead: the digit of a matrix's next row stacked
-    over or under it touches it through a blurred row or two."""
+    The part's rows are found by the ink over the bar: past the gap to the next blank row,
+    and on past a light row or two with ink again after it (``joined``: a digit's own stroke,
+    a 3's or 7's top, that the scan's blur left apart).  Given its ``height`` (the other
+    part's), it ends at the row of least ink within :data:`OVERHANG` rows of that height
+    instead: the digit of a matrix's next row stacked over or under it touches it through a
+    blurred row or two."""
     x0, top, x1, bottom = bar
     reach, gap = int((MAX_PART_INCH + GAP_INCH) * dpi), int(GAP_INCH * dpi)
     # a row's gap: the bar's blurred edge is no part
@@ -161,21 +165,27 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     if not inked.size or inked[0] > gap:
         return None
     start = int(inked[0])
+    blank = np.nonzero(ink[start:] == 0)[0]
+    whole = start + int(blank[0]) if blank.size else len(ink)  # to the first blank row
+    joined = False
     if height is None:
-        blank = np.nonzero(ink[start:] == 0)[0]
         if not blank.size:
             return None  # taller than a part: a line of text
-        end = start + int(blank[0])
-        # more ink a row or two past it: a digit's own stroke a light row cut off (a 7's top)
-        broken = bool((ink[end + 1:end + 3] > 1).any())
+        end = whole
+        while (ink[end + 1:end + 3] > 1).any():  # more ink a light row or two past it
+            again = end + 1 + int(np.argmax(ink[end + 1:end + 3] > 1))
+            blank = np.nonzero(ink[again:] == 0)[0]
+            if not blank.size:
+                return None
+            end, joined = again + int(blank[0]), True
     else:
         lo, hi = start + height - OVERHANG, min(len(ink), start + height + OVERHANG + 1)
         if lo >= hi:
             return None
         end = lo + int(np.argmin(ink[lo:hi]))
-        broken = False
     y0, y1 = sorted((rows[start], rows[end - 1]))
     y1 += 1
+    w0, w1 = sorted((rows[start], rows[whole - 1]))
     if not MIN_PART_INCH * dpi <= y1 - y0 <= MAX_PART_INCH * dpi:
         return None
     c0 = max(0, x0 - reach)
@@ -196,7 +206,21 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     # a piece wider than a digit: a radical's sign under its bar (2√5 read 429), digits
     # blurred together
     wide = any(p[2] - p[0] > DIGIT_WIDTH * tall for p in near)
-    return box + (wide or broken,)
+    return box + (wide or _radical(dark[min(y0, w0):max(y1, w1 + 1), box[0]:box[2]], tall),
+                  joined)
+
+
+def _radical(dark: np.ndarray, tall: int) -> bool:
+    """Whether a part's ink (its rows to the first blank one: a height cut may have left the
+    radical's bar out) holds a radical: a piece whose columns hold a digit's (half the
+    part's height ``tall`` or more: a blurred 5 falls apart) and that reaches higher, its bar over the digit, and further
+    left, its check mark (:data:`RADICAL_LEAD` × the height or more) — ``9√5``: the ``5``
+    under the bar, read ``95`` when the sign's stroke is left out.  (A blurred digit's
+    pieces share its edges.)"""
+    pieces = [run_box(r) for r in glyph_runs(dark)]  # (top, bottom, x0, x1)
+    return any(p is not q and q[1] - q[0] >= tall / 2 and p[0] < q[0] < p[1]
+               and p[2] + RADICAL_LEAD * tall <= q[2] and q[3] <= p[3]
+               for p in pieces for q in pieces)
 
 
 def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: int
@@ -234,7 +258,7 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
     strokes = _flat_strokes(dark, int(BAR_MIN_INCH * dpi), int(BAR_MAX_INCH * dpi))
     found = []
     for bar in strokes:
-        num, den = _part(dark, bar, True, dpi), _part(dark, bar, False, dpi)
+        num, den = first = _part(dark, bar, True, dpi), _part(dark, bar, False, dpi)
         if num is None and den is None:
             continue
         high, low = (p[3] - p[1] if p else 0 for p in (num, den))
@@ -251,7 +275,13 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
         if not widest - OVERHANG <= bar[2] - bar[0] <= widest + BAR_MARGIN * tall:
             continue  # a rule between two cells of a table, longer than what it divides
         sign, stray = _sign(dark, strokes, bar, min(bar[0], num[0], den[0]), tall)
-        found.append(Fraction(bar, num[:4], den[:4], sign, stray or num[4] or den[4]))
+        # a part joined past a light row is a digit's stroke when that makes it as tall as the
+        # other part; else it may be a stroke of something else, or one lost.  A part odd
+        # before its cut to the other's height stays so: a radical reaches above the digits.
+        heights = sorted((num[3] - num[1], den[3] - den[1]))
+        odd = any(p is not None and (p[4] or p[5] and heights[1] > LEVEL * heights[0])
+                  for p in first + (num, den))
+        found.append(Fraction(bar, num[:4], den[:4], sign, stray or odd))
     return found
 
 
