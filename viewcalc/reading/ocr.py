@@ -171,15 +171,15 @@ class _HocrChars(HTMLParser):
             c = self._char
             if c["text"].strip():
                 word = self.lines[-1][-1]
-                word.append(_doubt_wide_digit(_clip_mark(_Char(c["text"].strip(), *c["box"],
-                                                               c["conf"])),
+                word.append(_doubt_wide_digit(_Char(c["text"].strip(), *c["box"], c["conf"]),
                                               word[-1] if word else None))
             self._char = None
 
 
-def _clip_mark(c: _Char) -> _Char:
-    """A decimal mark or separator boxed over three times as wide as high, cut to half its
-    height (boxed over the bracket after it, the bracket's ink is its own still).
+def _clip_mark(c: _Char, height: int) -> _Char:
+    """A decimal mark or separator boxed over three times as wide as high, or wider than the
+    line's characters are high (``height``: tesseract boxes a comma as high as its line), cut
+    to half that (boxed over the bracket after it, the bracket's ink is its own still).
 
     Tesseract now and then boxes a number's last comma over the rest of its line
     (``(−1.81357,`` 455 px wide, over ``2, −5.46852,``): the word then covers its
@@ -187,8 +187,9 @@ def _clip_mark(c: _Char) -> _Char:
     ink beside it looks read.  A mark is never that wide; what it covered is left to the
     words that read it — or, unread, to :func:`doubt_unread_ink`.
     """
-    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > 3 * (c.bottom - c.top):
-        return _Char(c.text, c.x0, c.top, c.x0 + (c.bottom - c.top) // 2, c.bottom, c.conf)
+    tall = min(c.bottom - c.top, height)
+    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > min(3 * (c.bottom - c.top), height):
+        return _Char(c.text, c.x0, c.top, c.x0 + tall // 2, c.bottom, c.conf)
     return c
 
 
@@ -218,19 +219,21 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
     """Tesseract's words of one line split again at gaps wider than :data:`SPLIT_GAP` × height,
     and after an ``=`` that ends a label (Word's equations set ``P1^{VC}=(0.200,1,…)``
     without a space: the label is read in its zone, the tuple as numbers; a minus read
-    ``=``, ``=1.0000``, stays one word: no number)."""
+    ``=``, ``=1.0000``, stays one word: no number) or that a bracket follows (``=(``
+    before a tuple of fractions: the bracket opens it)."""
     chars = [c for w in words for c in w]
     if not chars:
         return []
     heights = sorted(c.bottom - c.top for c in chars)
     height = heights[len(heights) // 2]
     out = []
-    for w in words:
+    for w in ([_clip_mark(c, height) for c in w] for w in words):
         part = [w[0]] if w else []
         for prev, c in zip(w, w[1:]):
             # a decimal mark binds both sides: a typewriter font's 246.3571 has wide gaps
             if c.x0 - prev.x1 > SPLIT_GAP * height and not {prev.text, c.text} & {".", ","} \
-                    or prev.text == "=" and any(p.text.isalpha() for p in part):
+                    or prev.text == "=" and (any(p.text.isalpha() for p in part)
+                                             or c.text in "(["):
                 out.append(part)
                 part = []
             part.append(c)
