@@ -152,11 +152,23 @@ def test_a_mark_boxed_over_the_rest_of_its_line_is_cut_to_a_mark():
     assert ocr.words_from_hocr(_hocr(chars), 0, 1)[0][0].box.x1 == 72
 
 
+def test_a_comma_boxed_as_high_as_its_line_is_cut_to_a_mark():
+    """Tesseract boxes a comma as high as its line (45 px, digits 30 high) and on over the
+    tuple's next entry: three times its height is no bound then, the line's height is."""
+    chars = [("0", 0, 18, 99), (".", 22, 28, 99), ("5", 32, 50, 99), (",", 54, 132, 99)]
+    line = _hocr(chars).replace("x_bboxes 54 100 132 130", "x_bboxes 54 100 132 145")
+    word = ocr.words_from_hocr(line, 0, 1)[0][0]
+    assert word.text == "0.5," and word.box.x1 == 54 + 15
+
+
 def test_a_word_is_split_after_its_equals_sign():
     # Word's equations: P1^{VC}=(0.2,1) set without a space, read as one word
     text = "P1=(0.2,1,3)"
     chars = [(c, 10 * i, 10 * i + 8, 95) for i, c in enumerate(text)]
     assert [w.text for w in ocr.words_from_hocr(_hocr(chars), 0, 1)[0]] == ["P1=", "(0.2,1,3)"]
+    # an "=" glued to the bracket that opens a tuple of fractions: the bracket opens it
+    chars = [(c, 10 * i, 10 * i + 8, 95) for i, c in enumerate("=(")]
+    assert [w.text for w in ocr.words_from_hocr(_hocr(chars), 0, 1)[0]] == ["=", "("]
     # but not a minus read as "=": −1.0000 read "=1.0000" must not lose its sign
     chars = [(c, 10 * i, 10 * i + 8, 95) for i, c in enumerate("=1.0000")]
     assert [w.text for w in ocr.words_from_hocr(_hocr(chars), 0, 1)[0]] == ["=1.0000"]
@@ -399,6 +411,15 @@ def test_a_word_read_across_two_entries_joins_their_columns():
     assert _voted([first, glued, third]) == [["0", "1", "0", "0"]]
     # agreeing reads give their words the surest confidence any of them had
     assert {w.confidence for w in ocr.vote_rows([third, glued, first])} == {0.99}
+
+
+def test_agreeing_reads_give_the_pages_own_boxes():
+    """All three reads agree, the smaller scale's boxes first from the left (tesseract boxes
+    its 0 over the next column): the words are the page's own read, the first read's."""
+    page = _row(["0", "1"], 100)
+    small = [Word(Box(0, -5, 100, 60, 120), "0", 0.99, "ocr"), _row(["1"], 100, x=50)[0]]
+    voted = ocr.vote_rows([page, small, _row(["0", "1"], 100)])
+    assert [w.box for w in voted] == [w.box for w in page]
 
 
 def test_rows_are_voted_each_at_its_own_height():

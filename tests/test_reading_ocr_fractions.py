@@ -11,7 +11,8 @@ from scan_support import needs_latex, needs_tesseract, scan_image
 from viewcalc.reading import ocr
 from viewcalc.reading.model import Box, Word
 from viewcalc.reading.ocr_fractions import (READ_HEIGHTS, SURE, Fraction, find_fractions,
-                                            fraction_words, stand_in, take_stand_ins)
+                                            fraction_words, lone_parts, stand_in,
+                                            take_stand_ins)
 
 FRACTIONS_TEX = r"""\documentclass[a4paper,12pt]{article}
 \usepackage{amsmath}
@@ -197,3 +198,95 @@ def test_a_point_after_a_stand_in_is_its_comma():
     """A fraction has no decimal point: ``0.`` after it is the tuple's comma read small."""
     _, (taken,) = take_stand_ins([_word("0.", 95, 145)], [_word("38/39", 100, 140, 40, 120)])
     assert taken.text == "38/39," and taken.confidence == 0.97
+
+
+RADICALS_TEX = r"""\documentclass[a4paper,12pt]{article}
+\usepackage{amsmath}
+\pagestyle{empty}
+\begin{document}
+\[ P = \left(2, -\frac{3\sqrt{5}}{5}, -\frac{9\sqrt{5}}{5}, 1\right) \]
+\[ Q = \left(6, -\frac{9\sqrt{5}}{5}, -1.4160, \frac{9\sqrt{5}}{5}\right) \]
+\[ R = \begin{bmatrix} 1 & 0 & 0\\ 0 & \frac{2\sqrt{5}}{5} & -\frac{\sqrt{5}}{5}\\
+   0 & \frac{\sqrt{5}}{5} & \frac{2\sqrt{5}}{5} \end{bmatrix} \qquad
+   S = \left(\frac{3}{7}, \frac{6}{35}, \frac{1640}{7}\right) \]
+\end{document}
+"""
+
+
+@needs_latex
+@pytest.mark.parametrize("dpi", [200, 300])
+def test_a_fraction_over_a_radical_is_never_sure(tmp_path, dpi):
+    """Every fraction whose numerator holds a radical (its bar over the digit, its check mark
+    left of it, taller than the digits beside it) is stray, whatever the scan's resolution;
+    the plain fractions beside them are not (a radical in the matrix's tight rows may be
+    found as no fraction at all: then tesseract's read of it is doubted as any other)."""
+    tex = tmp_path / "radicals.tex"
+    tex.write_text(RADICALS_TEX)
+    img, page_dpi, _ = ocr.prepare(scan_image(pdflatex(tex), dpi), dpi)
+    cleaned, _ = ocr.lift_brackets(ocr.despeckle(img, page_dpi), page_dpi)
+    found = find_fractions(cleaned, page_dpi)
+    plain = [f for f in found if not f.stray]
+    assert len(found) - len(plain) == 8  # the eight radicals
+    # of 3/7, 6/35, 1640/7 right of the matrix, on its middle row, two at least
+    assert 2 <= len(plain) <= 3
+    row = [g for g in found if abs(g.bar[1] - plain[0].bar[1]) < 10]
+    assert all(f.bar[0] > max(g.bar[2] for g in row if g.stray) for f in plain)
+
+
+def test_a_digit_broken_by_a_light_row_is_joined():
+    """The top of a numerator's digit the scan's blur left apart (a blank row through it) is
+    the digit's: the part reaches up to it and, as tall as the denominator, is sure."""
+    grey = _drawn()
+    grey = grey.copy()
+    grey[56, :] = 255  # a light row through the numerator's box
+    (f,) = find_fractions(grey, 300)
+    assert f.numerator[1] == 50 and not f.stray
+    grey[56:60, :] = 255  # four rows: two things, not one digit
+    assert all(f.stray or f.numerator[1] > 56 for f in find_fractions(grey, 300))
+
+
+def test_a_part_read_once_is_read_again():
+    """A part two of whose three reads found nothing is read again on its own; one read a
+    part never found at all, of a stray fraction, is not (never sure anyway)."""
+    reads = _reads(["5", "2", "", "2", "", "2"])
+    assert lone_parts([_fraction()], reads) == [0]
+    assert lone_parts([_fraction(stray=True)], reads) == []
+    assert lone_parts([_fraction()], _reads(["5", "2", "5", "", "", "2"])) == []
+
+
+@pytest.mark.parametrize("text, taken, kept", [
+    # a tuple's commas all read as points after the stand-ins: a fraction has no point
+    ("0.0.0.1)", ["\u221225/26,", "35/52,", "677/247,"], ["1)"]),
+    # a stand-in's ring read as a copyright sign, or as two round marks
+    ("\u00a9,0,0,1)", ["\u221225/26,", "35/52,", "677/247,"], ["1)"]),
+    ("O0,0,0,1)", ["\u221225/26,", "35/52,", "677/247,"], ["1)"]),
+])
+def test_a_stand_in_read_otherwise_is_still_its_fractions(text, taken, kept):
+    fractions = [_word("\u221225/26", 100, 140, 40, 120), _word("35/52", 150, 190, 40, 120),
+                 _word("677/247", 200, 250, 40, 120)]
+    out, got = take_stand_ins([_word(text, 105, 280)], fractions)
+    assert [w.text for w in got] == taken and all(w.confidence == 0.97 for w in got)
+    assert [w.text for w in out] == kept
+
+
+@pytest.mark.parametrize("text", ["0.5", "0.0.5.0"])
+def test_a_point_that_may_be_a_numbers_is_no_separator(text):
+    """``0.5`` beside a fraction whose stand-in tesseract lost, or ``0.0.5.0`` over two (a
+    tuple's ``0.5`` between them): the point may be the number's, so the word does not match
+    the fractions under it."""
+    fractions = [_word("3/7", 100, 140, 40, 120), _word("6/35", 150, 190, 40, 120)]
+    _, got = take_stand_ins([_word(text, 105, 200)], fractions)
+    assert all(w.confidence == 0.0 for w in got)
+
+
+def test_a_commas_long_box_over_a_stand_in_leaves_it_to_its_own_word():
+    """``(1,`` whose comma tesseract boxed on over the next fraction's ring, which ``0,``
+    reads: ``(1,`` is a word beside the fraction, the fraction its stand-in's; a word with
+    no stand-in over a fraction nobody's stand-in takes still makes it doubtful."""
+    fraction = _word("\u22121/5", 120, 140, 40, 120)
+    words = [_word("(1,", 90, 138), _word("0,", 124, 150)]
+    kept, (taken,) = take_stand_ins(words, [fraction])
+    assert [w.text for w in kept] == ["(1,"] and taken.text == "\u22121/5,"
+    assert taken.confidence == 0.97
+    kept, (taken,) = take_stand_ins(words[:1], [fraction])
+    assert kept == [] and taken.confidence == 0.0

@@ -344,8 +344,9 @@ _BESIDE = re.compile(r"[(\[]?[-\u2212]?\d[\d.]*[)\]]?[,;]?|[()\[\],;]")
 def _pieces(text: str) -> list[str]:
     """A word over stand-ins cut at its separators.  A word without a comma or semicolon
     whose stand-ins end in points (``0.0.0.1)``: a tuple's commas all read small) is cut
-    after each point that follows a stand-in, when two or more do: a fraction has no
-    decimal point (one alone may be a number's, ``0.5``, beside a stand-in tesseract lost)."""
+    after each point that follows a stand-in, when two or more do and none is left after
+    them: a fraction has no decimal point (one alone may be a number's, ``0.5``, beside a
+    stand-in tesseract lost, and so may one after them)."""
     pieces = [p for p in re.findall(r"[^,;]*[,;]?", text) if p]
     if len(pieces) > 1 or "." not in text:
         return pieces
@@ -353,6 +354,8 @@ def _pieces(text: str) -> list[str]:
     while rest:
         m = re.match(r"[(\[]*(?:[0Oo]{1,2}|\u00a9)[)\]]*\.", rest)
         if not m:
+            if "." in rest:  # a point in what follows: a number's (0.5 set between them)
+                return pieces
             out.append(rest)
             break
         out.append(m.group())
