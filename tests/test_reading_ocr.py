@@ -389,6 +389,8 @@ def _voted(reads):
     ([["(0)", "1.,"], ["0", "1."], ["0", "1.],"]], [["0", "1.,"]]),
     # but a changed digit inside them is no agreement
     ([["(6)"], ["0"], ["(6)"]], [["(6)"]]),
+    # a first read with a mark no number has is no sure read: two others outvote it
+    ([["-!1"], ["-1"], ["-1"]], [["-1"]]),
 ])
 def test_matrix_rows_are_voted_entry_by_entry(reads, expected):
     assert _voted([_row(r, 100) for r in reads]) == expected

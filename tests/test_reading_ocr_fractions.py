@@ -2,6 +2,8 @@
 table's rule or an underline), read as one word ``num/den``, doubtful when their reads are."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 from PIL import Image, ImageDraw
@@ -290,3 +292,19 @@ def test_a_commas_long_box_over_a_stand_in_leaves_it_to_its_own_word():
     assert taken.confidence == 0.97
     kept, (taken,) = take_stand_ins(words[:1], [fraction])
     assert kept == [] and taken.confidence == 0.0
+
+
+def test_a_radical_cut_to_the_denominators_height_is_still_a_radical():
+    """The corpus's scan of ``\\frac{9\\sqrt5}{5}`` at 200 dpi: the radical, taller than the 5
+    under the bar, made the numerator be cut to the denominator's height, which left the
+    sign's bar out (read ``95/5``, sure at one height).  Every fraction on the page has a
+    radical over its numerator but ``−2/5``: all are stray, that one is not."""
+    from pypdf import PdfReader
+    pdf = Path(__file__).parent / "corpus" / "scans" / "08-latex-frac-200dpi.pdf"
+    page = PdfReader(str(pdf)).pages[2]
+    img, dpi = ocr._scanned_image(page, float(page.mediabox.width), float(page.mediabox.height))
+    img, dpi, _ = ocr.prepare(img, dpi)
+    cleaned, _ = ocr.lift_brackets(ocr.despeckle(img, dpi), dpi)
+    found = find_fractions(cleaned, dpi)
+    assert len(found) == 6
+    assert sorted(f.stray for f in found) == [False] + [True] * 5

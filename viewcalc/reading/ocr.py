@@ -757,9 +757,11 @@ def _columns(row_reads: dict[int, list[Word]]) -> list[dict[int, list[Word]]]:
 
 
 def _sure(words: list[Word]) -> bool:
-    """Numbers all, each read sure (a number that lost its point, :data:`_LOST_POINT`, is not)."""
+    """Numbers all, each read sure (a number that lost its point, :data:`_LOST_POINT`, is not,
+    nor one with a character no number is written with: ``-!1``)."""
     return bool(words) and all(w.confidence >= MIN_CONFIDENCE and _is_number(w.text)
-                               and not _LOST_POINT.fullmatch(w.text) for w in words)
+                               and not _LOST_POINT.fullmatch(w.text)
+                               and set(w.text) <= set(_NUMBER_CHARS + "[]") for w in words)
 
 
 def vote_rows(reads: list[list[Word]]) -> list[Word]:
