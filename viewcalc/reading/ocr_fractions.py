@@ -17,8 +17,11 @@ Each part is read on paper of its own at three heights (:data:`READ_HEIGHTS`), d
 (:func:`part_crops`, :func:`fraction_words`); the word is sure (:data:`SURE`) only when two
 reads of each part give the same digits, sure, and none gives others, no ink the sign does
 not account for stands just left of the bar (a minus the sign test missed would drop the
-sign: a misread) and no part holds a piece wider than a digit (a radical); otherwise it is a
-word of confidence 0, withheld, never guessed.  Before tesseract reads the page and its
+sign: a misread) and no part holds a piece wider than a digit or a radical (:func:`_radical`:
+its bar over a digit, its check mark left of it); otherwise it is a word of confidence 0,
+withheld, never guessed.  A part tesseract left out on two of the three sheets (a lone
+``1``) is read again on an image of its own (:func:`lone_parts`); a digit the blur broke
+by a light row is joined again.  Before tesseract reads the page and its
 matrices each fraction is replaced by a stand-in, a ring the size of a digit
 (:func:`stand_in`): the rows of a matrix and a tuple's commas and brackets read as they would
 around a number, and :func:`take_stand_ins` puts the fraction back in the stand-in's word.
@@ -213,10 +216,10 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
 def _radical(dark: np.ndarray, tall: int) -> bool:
     """Whether a part's ink (its rows to the first blank one: a height cut may have left the
     radical's bar out) holds a radical: a piece whose columns hold a digit's (half the
-    part's height ``tall`` or more: a blurred 5 falls apart) and that reaches higher, its bar over the digit, and further
-    left, its check mark (:data:`RADICAL_LEAD` × the height or more) — ``9√5``: the ``5``
-    under the bar, read ``95`` when the sign's stroke is left out.  (A blurred digit's
-    pieces share its edges.)"""
+    part's height ``tall`` or more: a blurred 5 falls apart) and that reaches higher, its
+    bar over the digit, and further left, its check mark (:data:`RADICAL_LEAD` × the height
+    or more) — ``9√5``: the ``5`` under the bar, read ``95`` when the sign's stroke is left
+    out.  (A blurred digit's pieces share its edges.)"""
     pieces = [run_box(r) for r in glyph_runs(dark)]  # (top, bottom, x0, x1)
     return any(p is not q and q[1] - q[0] >= tall / 2 and p[0] < q[0] < p[1]
                and p[2] + RADICAL_LEAD * tall <= q[2] and q[3] <= p[3]
@@ -352,8 +355,8 @@ def _pieces(text: str) -> list[str]:
         return pieces
     out, rest = [], text
     while rest:
-        m = re.match(r"[(\[]*(?:[0Oo]{1,2}|\u00a9)[)\]]*\.", rest)
-        if not m:
+        m = _STAND_IN.match(rest)
+        if not m or m.group(3) != ".":
             if "." in rest:  # a point in what follows: a number's (0.5 set between them)
                 return pieces
             out.append(rest)
