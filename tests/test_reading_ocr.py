@@ -154,11 +154,14 @@ def test_a_mark_boxed_over_the_rest_of_its_line_is_cut_to_a_mark():
 
 def test_a_comma_boxed_as_high_as_its_line_is_cut_to_a_mark():
     """Tesseract boxes a comma as high as its line (45 px, digits 30 high) and on over the
-    tuple's next entry: three times its height is no bound then, the line's height is."""
+    tuple's next entry: three times its height is no bound then, twice the line's height is
+    (a comma's box a little wider than a character is left alone: its ink may fill it)."""
     chars = [("0", 0, 18, 99), (".", 22, 28, 99), ("5", 32, 50, 99), (",", 54, 132, 99)]
     line = _hocr(chars).replace("x_bboxes 54 100 132 130", "x_bboxes 54 100 132 145")
     word = ocr.words_from_hocr(line, 0, 1)[0][0]
-    assert word.text == "0.5," and word.box.x1 == 54 + 15
+    assert word.text == "0.5," and word.box.x1 == 54 + 30
+    wide = line.replace("x_bboxes 54 100 132 145", "x_bboxes 54 100 94 145")
+    assert ocr.words_from_hocr(wide, 0, 1)[0][0].box.x1 == 94
 
 
 def test_a_word_is_split_after_its_equals_sign():

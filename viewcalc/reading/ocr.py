@@ -177,9 +177,10 @@ class _HocrChars(HTMLParser):
 
 
 def _clip_mark(c: _Char, height: int) -> _Char:
-    """A decimal mark or separator boxed over three times as wide as high, or wider than the
-    line's characters are high (``height``: tesseract boxes a comma as high as its line), cut
-    to half that (boxed over the bracket after it, the bracket's ink is its own still).
+    """A decimal mark or separator boxed over three times as wide as high, cut to half its
+    height (boxed over the bracket after it, the bracket's ink is its own still); or over
+    twice as wide as the line's characters are high (``height``: tesseract boxes a comma as
+    high as its line), cut to that height.
 
     Tesseract now and then boxes a number's last comma over the rest of its line
     (``(−1.81357,`` 455 px wide, over ``2, −5.46852,``): the word then covers its
@@ -187,9 +188,12 @@ def _clip_mark(c: _Char, height: int) -> _Char:
     ink beside it looks read.  A mark is never that wide; what it covered is left to the
     words that read it — or, unread, to :func:`doubt_unread_ink`.
     """
-    tall = min(c.bottom - c.top, height)
-    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > min(3 * (c.bottom - c.top), height):
-        return _Char(c.text, c.x0, c.top, c.x0 + tall // 2, c.bottom, c.conf)
+    if c.text not in (".", ",", ";", ":"):
+        return c
+    if c.x1 - c.x0 > 3 * (c.bottom - c.top):
+        return _Char(c.text, c.x0, c.top, c.x0 + (c.bottom - c.top) // 2, c.bottom, c.conf)
+    if c.x1 - c.x0 > 2 * height:
+        return _Char(c.text, c.x0, c.top, c.x0 + height, c.bottom, c.conf)
     return c
 
 
