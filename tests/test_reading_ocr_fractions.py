@@ -2,6 +2,7 @@
 table's rule or an underline), read as one word ``num/den``, doubtful when their reads are."""
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -217,18 +218,23 @@ RADICALS_TEX = r"""\documentclass[a4paper,12pt]{article}
 
 @needs_latex
 @pytest.mark.parametrize("dpi", [200, 300])
-def test_a_fraction_over_a_radical_is_never_sure(tmp_path, dpi):
+def test_a_fraction_over_a_radical_is_read_as_one_or_never_sure(tmp_path, dpi):
     """Every fraction whose numerator holds a radical (its bar over the digit, its check mark
-    left of it, taller than the digits beside it) is stray, whatever the scan's resolution;
-    the plain fractions beside them are not (a radical in the matrix's tight rows may be
-    found as no fraction at all: then tesseract's read of it is doubted as any other)."""
+    left of it, taller than the digits beside it) is read as a radical (its coefficient and
+    radicand apart) or stray, whatever the scan's resolution; the plain fractions beside them
+    are neither (a radical in the matrix's tight rows may be found as no fraction at all:
+    then tesseract's read of it is doubted as any other)."""
     tex = tmp_path / "radicals.tex"
     tex.write_text(RADICALS_TEX)
     img, page_dpi, _ = ocr.prepare(scan_image(pdflatex(tex), dpi), dpi)
     cleaned, _ = ocr.lift_brackets(ocr.despeckle(img, page_dpi), page_dpi)
     found = find_fractions(cleaned, page_dpi)
-    plain = [f for f in found if not f.stray]
+    plain = [f for f in found if not f.stray and f.radical is None]
     assert len(found) - len(plain) == 8  # the eight radicals
+    # the displayed ones (the two tuples, a coefficient each) are read
+    displayed = [f for f in found if f.bar[1] < 900]
+    assert len(displayed) == 4
+    assert all(f.radical and f.radical[0] and not f.stray for f in displayed)
     # of 3/7, 6/35, 1640/7 right of the matrix, on its middle row, two at least
     assert 2 <= len(plain) <= 3
     row = [g for g in found if abs(g.bar[1] - plain[0].bar[1]) < 10]
@@ -259,9 +265,10 @@ def test_a_part_read_once_is_read_again():
 @pytest.mark.parametrize("text, taken, kept", [
     # a tuple's commas all read as points after the stand-ins: a fraction has no point
     ("0.0.0.1)", ["\u221225/26,", "35/52,", "677/247,"], ["1)"]),
-    # a stand-in's ring read as a copyright sign, or as two round marks
+    # a stand-in's ring read as a copyright sign, a Q (a big one), or as two round marks
     ("\u00a9,0,0,1)", ["\u221225/26,", "35/52,", "677/247,"], ["1)"]),
     ("O0,0,0,1)", ["\u221225/26,", "35/52,", "677/247,"], ["1)"]),
+    ("Q,0,0,1)", ["\u221225/26,", "35/52,", "677/247,"], ["1)"]),
 ])
 def test_a_stand_in_read_otherwise_is_still_its_fractions(text, taken, kept):
     fractions = [_word("\u221225/26", 100, 140, 40, 120), _word("35/52", 150, 190, 40, 120),
@@ -294,17 +301,51 @@ def test_a_commas_long_box_over_a_stand_in_leaves_it_to_its_own_word():
     assert kept == [] and taken.confidence == 0.0
 
 
-def test_a_radical_cut_to_the_denominators_height_is_still_a_radical():
-    """The corpus's scan of ``\\frac{9\\sqrt5}{5}`` at 200 dpi: the radical, taller than the 5
-    under the bar, made the numerator be cut to the denominator's height, which left the
-    sign's bar out (read ``95/5``, sure at one height).  Every fraction on the page has a
-    radical over its numerator but ``−2/5``: all are stray, that one is not."""
+def _corpus_page(name, number):
+    """A page of the corpus's scan, as ocr.py reads it (straightened, brackets lifted)."""
     from pypdf import PdfReader
-    pdf = Path(__file__).parent / "corpus" / "scans" / "08-latex-frac-200dpi.pdf"
-    page = PdfReader(str(pdf)).pages[2]
+    page = PdfReader(str(Path(__file__).parent / "corpus" / "scans" / name)).pages[number]
     img, dpi = ocr._scanned_image(page, float(page.mediabox.width), float(page.mediabox.height))
     img, dpi, _ = ocr.prepare(img, dpi)
-    cleaned, _ = ocr.lift_brackets(ocr.despeckle(img, dpi), dpi)
-    found = find_fractions(cleaned, dpi)
-    assert len(found) == 6
-    assert sorted(f.stray for f in found) == [False] + [True] * 5
+    return ocr.lift_brackets(ocr.despeckle(img, dpi), dpi)[0], dpi
+
+
+def test_a_radical_is_read_in_its_place_or_not_at_all():
+    """The corpus's scan of ``\\frac{9\\sqrt5}{5}`` and its kin at 200 dpi: the radical, taller
+    than the 5 under the bar, once made the numerator be cut to the denominator's height,
+    which left the sign's bar out (read ``95/5``, sure at one height).  Each radical is now
+    read as its coefficient and radicand apart, its sign as any fraction's; with its
+    coefficient's digit touching its check mark (one piece: the coefficient may be lost) it
+    is stray."""
+    cleaned, dpi = _corpus_page("08-latex-frac-200dpi.pdf", 2)
+    found = sorted(find_fractions(cleaned, dpi), key=lambda f: (f.bar[1] // 30, f.bar[0]))
+    # −3√5/5, −9√5/5; −9√5/5, 9√5/5; 2√5/3; −2/5
+    assert [(f.radical is not None, f.sign is not None, f.stray) for f in found] == [
+        (True, True, False), (True, True, False), (True, True, False), (True, False, False),
+        (True, False, False), (False, True, False)]
+    for f in found[:5]:
+        (cx0, _, cx1, _), (rx0, rtop, rx1, rbottom) = f.radical
+        assert f.numerator[0] <= cx0 < cx1 < rx0 < rx1 <= f.numerator[2]  # coefficient, √, r
+        assert f.numerator[1] < rtop and rbottom <= f.numerator[3]  # the bar over the radicand
+        assert f.parts == [f.radical[0], f.radical[1], f.denominator]
+    f = found[3]
+    touched = cleaned.copy()
+    (cx0, ctop, cx1, cbottom), (rx0, _, _, _) = f.radical
+    touched[ctop + 10:cbottom - 10, cx1 - 1:rx0 - 20] = 0  # the 9 run into the check mark
+    (again,) = [g for g in find_fractions(touched, dpi) if g.bar == f.bar]
+    assert again.radical is None and again.stray
+
+
+def test_a_radicals_parts_make_one_word():
+    """Coefficient, radicand and denominator read as any parts (two reads agreeing, sure):
+    ``−9√5/5``; without a coefficient ``√5/5``; a doubtful radicand makes it doubtful."""
+    nine = Fraction((80, 80, 160, 83), (82, 30, 158, 75), (110, 89, 125, 114),
+                    (50, 80, 70, 83), False, ((82, 42, 100, 75), (140, 42, 158, 75)))
+    alone = replace(nine, sign=None, radical=(None, (140, 42, 158, 75)))
+    reads = _reads(["9", "5", "5", "5", "3"] * len(READ_HEIGHTS))  # nine's 3 parts, alone's 2
+    words = fraction_words([nine, alone], reads, 0, 1.0, 0.8)
+    assert [(w.text, w.confidence) for w in words] == [("\u22129\u221a5/5", SURE),
+                                                       ("\u221a5/3", SURE)]
+    texts = ["9", "5", "5", "5", "3", "9", "6", "5", "5", "3", "9", "", "5", "5", "3"]
+    assert [w.confidence for w in fraction_words([nine, alone], _reads(texts), 0, 1.0, 0.8)
+            ] == [0.0, SURE]

@@ -19,7 +19,8 @@ reads of each part give the same digits, sure, and none gives others, no ink the
 not account for stands just left of the bar (a minus the sign test missed would drop the
 sign: a misread) and no part holds a piece wider than a digit or a radical (:func:`_radical`:
 its bar over a digit, its check mark left of it); otherwise it is a word of confidence 0,
-withheld, never guessed.  A part tesseract left out on two of the three sheets (a lone
+withheld, never guessed.  A radical whose ink leaves no doubt (:func:`_radical_parts`) is
+read in its place: its coefficient and radicand as parts of their own, the word ``k√r/d``.  A part tesseract left out on two of the three sheets (a lone
 ``1``) is read again on an image of its own (:func:`lone_parts`); a digit the blur broke
 by a light row is joined again.  Before tesseract reads the page and its
 matrices each fraction is replaced by a stand-in, a ring the size of a digit
@@ -92,6 +93,24 @@ class Fraction:
     denominator: tuple[int, int, int, int]
     sign: tuple[int, int, int, int] | None
     stray: bool
+    #: a numerator ``k√r`` (:func:`_radical_parts`): the boxes of its coefficient (None: 1)
+    #: and its radicand, read in its place
+    radical: tuple[tuple | None, tuple] | None = None
+
+    @property
+    def parts(self) -> list[tuple[int, int, int, int]]:
+        """The boxes read, in order: the numerator (or its coefficient and radicand), the
+        denominator."""
+        if self.radical is None:
+            return [self.numerator, self.denominator]
+        coefficient, radicand = self.radical
+        return [coefficient] * (coefficient is not None) + [radicand, self.denominator]
+
+    @property
+    def digit_height(self) -> int:
+        """The height of its digits (px): its taller part's, its radicand's with a radical
+        (whose sign reaches above and below them)."""
+        return max(p[3] - p[1] for p in self.parts[-2:])
 
     @property
     def box(self) -> tuple[int, int, int, int]:
@@ -146,8 +165,8 @@ def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
     return out
 
 
-def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None
-          ) -> tuple | None:
+def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None,
+          tallest: float = MAX_PART_INCH) -> tuple | None:
     """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, odd,
     joined), when they are one line of glyphs within the bar's length with nothing beside
     them (``odd``: one of them wider than a digit, or a radical, :func:`_radical`); else None.
@@ -157,9 +176,9 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     a 3's or 7's top, that the scan's blur left apart).  Given its ``height`` (the other
     part's), it ends at the row of least ink within :data:`OVERHANG` rows of that height
     instead: the digit of a matrix's next row stacked over or under it touches it through a
-    blurred row or two."""
+    blurred row or two.  A part is at most ``tallest`` inches high."""
     x0, top, x1, bottom = bar
-    reach, gap = int((MAX_PART_INCH + GAP_INCH) * dpi), int(GAP_INCH * dpi)
+    reach, gap = int((tallest + GAP_INCH) * dpi), int(GAP_INCH * dpi)
     # a row's gap: the bar's blurred edge is no part
     rows = range(top - 2, max(-1, top - 2 - reach), -1) if above else \
         range(bottom + 1, min(dark.shape[0], bottom + 1 + reach))
@@ -189,7 +208,7 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     y0, y1 = sorted((rows[start], rows[end - 1]))
     y1 += 1
     w0, w1 = sorted((rows[start], rows[whole - 1]))
-    if not MIN_PART_INCH * dpi <= y1 - y0 <= MAX_PART_INCH * dpi:
+    if not MIN_PART_INCH * dpi <= y1 - y0 <= tallest * dpi:
         return None
     c0 = max(0, x0 - reach)
     pieces = [run_box(r) for r in glyph_runs(dark[y0:y1, c0:x1 + reach])]
@@ -224,6 +243,58 @@ def _radical(dark: np.ndarray, tall: int) -> bool:
     return any(p is not q and q[1] - q[0] >= tall / 2 and p[0] < q[0] < p[1]
                and p[2] + RADICAL_LEAD * tall <= q[2] and q[3] <= p[3]
                for p in pieces for q in pieces)
+
+
+#: A radical read in its place: its check mark reaches this many × the radicand's height
+#: left of it (TeX's: 1.1–1.2), its left tick this × that height high at most (a digit
+#: touching it would be as high as the radicand).
+CHECK_WIDTH, TICK = (0.8, 1.4), 0.75
+#: A numerator with a radical is at most this high (inches: its sign reaches some 1.5 × a
+#: digit's height, above and below the digits).
+RADICAL_INCH = 0.24
+
+
+def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
+                   ) -> tuple[tuple | None, tuple] | None:
+    """A numerator ``k√r`` over a plain denominator, as the boxes (x0, top, x1, bottom) of
+    its coefficient (None when it has none: ``√5``) and its radicand; None when the parts
+    are anything else, or anything about them is in doubt.
+
+    The numerator (as found before any cut to the denominator's height) is one radical's
+    sign — a piece reaching the part's top, its bar over the radicand's digits, its check
+    mark :data:`CHECK_WIDTH` × their height left of them, its left tick no higher than
+    :data:`TICK` × that — the radicand under its bar, the coefficient's digits left of it,
+    each piece as high as a digit and no wider, and nothing else; the denominator is as
+    high as the radicand (within :data:`LEVEL`) and holds no odd piece."""
+    if num is None or den is None or den[4] or den[5] or num[5]:
+        return None
+    x0, top, x1, bottom = num[:4]
+    window = dark[top:bottom, x0:x1]
+    pieces = [run_box(r) for r in glyph_runs(window)]  # (top, bottom, x0, x1)
+    sign = max(pieces, key=lambda p: (p[1] - p[0]) * (p[3] - p[2]))
+    under = [p for p in pieces if p is not sign and sign[2] < p[2] and p[3] <= sign[3]]
+    left = [p for p in pieces if p[3] <= sign[2]]
+    if sign[0] != 0 or not under or len(under) + len(left) + 1 != len(pieces):
+        return None
+    radicand = (min(p[2] for p in under), min(p[0] for p in under),
+                max(p[3] for p in under), max(p[1] for p in under))  # (x0, top, x1, bottom)
+    high = radicand[3] - radicand[1]
+    tick = np.nonzero(window[:, sign[2]:sign[2] + max(1, int(0.3 * high))].any(axis=1))[0]
+    if radicand[1] <= sign[0] or sign[1] < radicand[3] or \
+            not CHECK_WIDTH[0] * high <= radicand[0] - sign[2] <= CHECK_WIDTH[1] * high or \
+            tick[-1] - tick[0] + 1 > TICK * high or \
+            max(high, den[3] - den[1]) > LEVEL * min(high, den[3] - den[1]):
+        return None
+    coefficient = None
+    if left:
+        coefficient = (min(p[2] for p in left), min(p[0] for p in left),
+                       max(p[3] for p in left), max(p[1] for p in left))
+        if not high / LEVEL <= coefficient[3] - coefficient[1] <= LEVEL * high:
+            return None
+    if any(p[3] - p[2] > DIGIT_WIDTH * high for p in under + left):
+        return None
+    return tuple(None if b is None else (b[0] + x0, b[1] + top, b[2] + x0, b[3] + top)
+                 for b in (coefficient, radicand))
 
 
 def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: int
@@ -264,6 +335,17 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
         num, den = first = _part(dark, bar, True, dpi), _part(dark, bar, False, dpi)
         if num is None and den is None:
             continue
+        high = _part(dark, bar, True, dpi, tallest=RADICAL_INCH) if num is None or num[4] \
+            else None  # a radical's sign reaches above the digits
+        radical = _radical_parts(dark, high, den)
+        if radical is not None:  # read in its place: its sign as any fraction's
+            num = high
+            digit = radical[1][3] - radical[1][1]
+            widest = max(num[2], den[2]) - min(num[0], den[0])
+            if widest - OVERHANG <= bar[2] - bar[0] <= widest + BAR_MARGIN * digit:
+                sign, stray = _sign(dark, strokes, bar, min(bar[0], num[0], den[0]), digit)
+                found.append(Fraction(bar, num[:4], den[:4], sign, stray, radical))
+            continue
         high, low = (p[3] - p[1] if p else 0 for p in (num, den))
         # a stacked row's digit touches one part (or the minus beside that digit): that part
         # cut to the other's height
@@ -301,7 +383,7 @@ def stand_in(grey: np.ndarray, fractions: list[Fraction]) -> np.ndarray:
     for f in fractions:
         x0, top, x1, bottom = f.box
         draw.rectangle((x0 - 2, top - 2, x1 + 1, bottom + 1), fill=255)
-        tall = max(f.numerator[3] - f.numerator[1], f.denominator[3] - f.denominator[1])
+        tall = f.digit_height
         cx, cy = (x0 + x1) / 2, (f.bar[1] + f.bar[3]) / 2
         draw.ellipse((cx - 0.3 * tall, cy - 0.5 * tall, cx + 0.3 * tall, cy + 0.5 * tall),
                      outline=0, width=max(2, round(tall / 10)))
@@ -322,8 +404,7 @@ def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
                for r in regions):
             continue
         middle = (f.bar[1] + f.bar[3]) / 2
-        reach = LINE_REACH * max(f.numerator[3] - f.numerator[1],
-                                 f.denominator[3] - f.denominator[1])
+        reach = LINE_REACH * f.digit_height
         bands.append((max(0, int(middle - reach)), int(middle + reach)))
     joined: list[tuple[int, int]] = []
     for top, bottom in sorted(bands):
@@ -334,9 +415,9 @@ def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
     return joined
 
 
-#: A stand-in as tesseract reads it: its ring (a zero, an O, a ``©``, ``O0``), brackets round
-#: it, a separator after it.
-_STAND_IN = re.compile(r"([(\[]*)(?:[0Oo]{1,2}|\u00a9)([)\]]*)([,;.]?)")
+#: A stand-in as tesseract reads it: its ring (a zero, an O, a ``Q``, a ``©``, ``O0``),
+#: brackets round it, a separator after it.
+_STAND_IN = re.compile(r"([(\[]*)(?:[0Oo]{1,2}|[Q\u00a9])([)\]]*)([,;.]?)")
 
 
 #: What may stand glued to a stand-in: a number with its brackets and separator, or one mark
@@ -436,21 +517,21 @@ def _crop(grey: np.ndarray, box: tuple, height: int) -> Image.Image:
 
 
 def part_crops(grey: np.ndarray, fractions: list[Fraction]) -> list[Image.Image]:
-    """Every fraction's numerator and denominator, scaled to each of :data:`READ_HEIGHTS` in
-    turn: [h₀: num₀, den₀, num₁, den₁ …, h₁: num₀ …]."""
-    return [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions
-            for part in (f.numerator, f.denominator)]
+    """Every fraction's parts (:attr:`Fraction.parts`), scaled to each of
+    :data:`READ_HEIGHTS` in turn: [h₀: num₀, den₀, num₁, den₁ …, h₁: num₀ …]."""
+    return [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions for part in f.parts]
 
 
 def lone_parts(fractions: list[Fraction], reads: list[list[Word]]) -> list[int]:
-    """The parts (``2k`` fraction ``k``'s numerator, ``2k + 1`` its denominator) in which
-    fewer than two of their reads on the stacked sheets (as :func:`fraction_words` gets them)
+    """The parts (numbered as :func:`part_crops` gives them at one height) in which fewer
+    than two of their reads on the stacked sheets (as :func:`fraction_words` gets them)
     found anything: tesseract drops a lone digit among many now and then (the ``4`` of
     ``4/5`` read at one height of three), and one read alone never makes a fraction sure.
     They are read again, each part on an image of its own (not a stray fraction's: never
     sure)."""
-    n = 2 * len(fractions)
-    return [i for i in range(n) if not fractions[i // 2].stray
+    owners = [f for f in fractions for _ in f.parts]
+    n = len(owners)
+    return [i for i in range(n) if not owners[i].stray
             and sum(bool(reads[s * n + i]) for s in range(len(READ_HEIGHTS))) < 2]
 
 
@@ -464,17 +545,21 @@ def fraction_words(fractions: list[Fraction], reads: list[list[Word]], page: int
     would; else its confidence is 0."""
     texts = ["".join(w.text for w in sorted(ws, key=lambda w: w.box.x0)) for ws in reads]
     confident = [bool(ws) and min(w.confidence for w in ws) >= sure for ws in reads]
-    n = 2 * len(fractions)
-    out = []
-    for k, f in enumerate(fractions):
+    n = sum(len(f.parts) for f in fractions)
+    out, first = [], 0
+    for f in fractions:
         parts, agreed = [], not f.stray
-        for j in (0, 1):
-            mine = [s * n + 2 * k + j for s in range(len(READ_HEIGHTS))]
+        for j in range(len(f.parts)):
+            mine = [s * n + first + j for s in range(len(READ_HEIGHTS))]
             said = [i for i in mine if texts[i]]
             parts.append(texts[said[0]] if said else "")
             agreed = agreed and len(said) >= 2 and all(
                 texts[i] == parts[-1] and confident[i] for i in said) and \
                 bool(_DIGITS.fullmatch(parts[-1]))
+        first += len(f.parts)
+        if f.radical is not None:  # [coefficient,] radicand, denominator
+            parts = ["\u221a".join(parts[:-1]) if f.radical[0] else "\u221a" + parts[0],
+                     parts[-1]]
         x0, top, x1, bottom = f.box
         out.append(Word(Box(page, x0 * scale, top * scale, x1 * scale, bottom * scale),
                         ("\u2212" if f.sign else "") + "/".join(parts), SURE if agreed else 0.0,
