@@ -349,3 +349,25 @@ def test_a_radicals_parts_make_one_word():
     texts = ["9", "5", "5", "5", "3", "9", "6", "5", "5", "3", "9", "", "5", "5", "3"]
     assert [w.confidence for w in fraction_words([nine, alone], _reads(texts), 0, 1.0, 0.8)
             ] == [0.0, SURE]
+
+
+@needs_latex
+def test_a_radicals_bar_past_its_radicand_or_a_gap_in_it_is_doubted(tmp_path):
+    """A radical's bar that runs on a digit's width past its radicand (a last digit run into
+    the bar reads so), or a gap a digit wide inside the radicand: the radical is stray, never
+    read short (``√1`` for ``√15``); the same radical set plainly is read."""
+    tex = tmp_path / "long.tex"
+    tex.write_text(r"""\\documentclass[a4paper,12pt]{article}
+\\pagestyle{empty}
+\\begin{document}
+\\[ \\left(\\frac{2\\sqrt{5\\hphantom{1}}}{5}, \\frac{2\\sqrt{1\\hphantom{1}5}}{5},
+   \\frac{2\\sqrt{15}}{5}\\right) \\]
+\\end{document}
+""".replace("\\\\", "\\"))
+    img, dpi, _ = ocr.prepare(scan_image(pdflatex(tex), 200), 200)
+    cleaned, _ = ocr.lift_brackets(ocr.despeckle(img, dpi), dpi)
+    found = sorted(find_fractions(cleaned, dpi), key=lambda f: f.bar[0])
+    *odd, plain = found
+    assert plain.radical is not None and not plain.stray  # 2√15/5, its radicand's two digits
+    assert plain.radical[1][2] - plain.radical[1][0] > 1.2 * plain.digit_height
+    assert odd and all(f.stray and f.radical is None for f in odd)  # or found as no fraction

@@ -252,6 +252,9 @@ CHECK_WIDTH, TICK = (0.8, 1.4), 0.75
 #: A numerator with a radical is at most this high (inches: its sign reaches some 1.5 × a
 #: digit's height, above and below the digits).
 RADICAL_INCH = 0.24
+#: The digits of one number stand closer than this × their height; the radical's bar ends
+#: as close past its radicand.
+GAP_IN_NUMBER = 0.35
 
 
 def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
@@ -263,8 +266,9 @@ def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
     The numerator (as found before any cut to the denominator's height) is one radical's
     sign — a piece reaching the part's top, its bar over the radicand's digits, its check
     mark :data:`CHECK_WIDTH` × their height left of them, its left tick no higher than
-    :data:`TICK` × that — the radicand under its bar, the coefficient's digits left of it,
-    each piece as high as a digit and no wider, and nothing else; the denominator is as
+    :data:`TICK` × that, its bar ending just past them — the radicand under its bar, the
+    coefficient's digits left of it, each piece as high as a digit and no wider, the digits
+    of each close together (:data:`GAP_IN_NUMBER`: none hides in the sign), and nothing else; the denominator is as
     high as the radicand (within :data:`LEVEL`) and holds no odd piece."""
     if num is None or den is None or den[4] or den[5] or num[5]:
         return None
@@ -291,10 +295,19 @@ def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
                        max(p[3] for p in left), max(p[1] for p in left))
         if not high / LEVEL <= coefficient[3] - coefficient[1] <= LEVEL * high:
             return None
-    if any(p[3] - p[2] > DIGIT_WIDTH * high for p in under + left):
-        return None
+    if any(p[3] - p[2] > DIGIT_WIDTH * high for p in under + left) or \
+            sign[3] - radicand[2] > GAP_IN_NUMBER * high or \
+            any(_gaps(group, GAP_IN_NUMBER * high) for group in (under, left)):
+        return None  # a digit may have run into the sign's bar, or hide between others
     return tuple(None if b is None else (b[0] + x0, b[1] + top, b[2] + x0, b[3] + top)
                  for b in (coefficient, radicand))
+
+
+def _gaps(pieces: list[tuple], widest: float) -> bool:
+    """Whether two pieces (top, bottom, x0, x1) next to each other leave a gap wider than
+    ``widest`` between them."""
+    spans = sorted(p[2:] for p in pieces)
+    return any(b[0] - a[1] > widest for a, b in zip(spans, spans[1:]))
 
 
 def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: int
