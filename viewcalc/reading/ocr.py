@@ -68,7 +68,7 @@ from .labels import meaning, without_ocr_marks
 from ..grading.items import ITEMS
 from .model import Box, OcrError, OcrMissing, Page, Reading, ReportReading, Unplaced, Word
 from .ocr_fractions import (READ_HEIGHTS, find_fractions, fraction_lines, fraction_words,
-                             part_crops, stand_in, take_stand_ins)
+                             lone_parts, part_crops, stand_in, take_stand_ins)
 from .ocr_labels import flatten, glyph_runs, label_zone, run_box
 from .ocr_monospace import read_by_cells
 
@@ -175,15 +175,16 @@ class _HocrChars(HTMLParser):
             c = self._char
             if c["text"].strip():
                 word = self.lines[-1][-1]
-                word.append(_doubt_wide_digit(_clip_mark(_Char(c["text"].strip(), *c["box"],
-                                                               c["conf"])),
+                word.append(_doubt_wide_digit(_Char(c["text"].strip(), *c["box"], c["conf"]),
                                               word[-1] if word else None, self.ink))
             self._char = None
 
 
-def _clip_mark(c: _Char) -> _Char:
+def _clip_mark(c: _Char, height: int) -> _Char:
     """A decimal mark or separator boxed over three times as wide as high, cut to half its
-    height (boxed over the bracket after it, the bracket's ink is its own still).
+    height (boxed over the bracket after it, the bracket's ink is its own still); or over
+    twice as wide as the line's characters are high (``height``: tesseract boxes a comma as
+    high as its line), cut to that height.
 
     Tesseract now and then boxes a number's last comma over the rest of its line
     (``(−1.81357,`` 455 px wide, over ``2, −5.46852,``): the word then covers its
@@ -191,8 +192,12 @@ def _clip_mark(c: _Char) -> _Char:
     ink beside it looks read.  A mark is never that wide; what it covered is left to the
     words that read it — or, unread, to :func:`doubt_unread_ink`.
     """
-    if c.text in (".", ",", ";", ":") and c.x1 - c.x0 > 3 * (c.bottom - c.top):
+    if c.text not in (".", ",", ";", ":"):
+        return c
+    if c.x1 - c.x0 > 3 * (c.bottom - c.top):
         return _Char(c.text, c.x0, c.top, c.x0 + (c.bottom - c.top) // 2, c.bottom, c.conf)
+    if c.x1 - c.x0 > 2 * height:
+        return _Char(c.text, c.x0, c.top, c.x0 + height, c.bottom, c.conf)
     return c
 
 
@@ -251,19 +256,21 @@ def _words_of_line(words: list[list[_Char]]) -> list[list[_Char]]:
     """Tesseract's words of one line split again at gaps wider than :data:`SPLIT_GAP` × height,
     and after an ``=`` that ends a label (Word's equations set ``P1^{VC}=(0.200,1,…)``
     without a space: the label is read in its zone, the tuple as numbers; a minus read
-    ``=``, ``=1.0000``, stays one word: no number)."""
+    ``=``, ``=1.0000``, stays one word: no number) or that a bracket follows (``=(``
+    before a tuple of fractions: the bracket opens it)."""
     chars = [c for w in words for c in w]
     if not chars:
         return []
     heights = sorted(c.bottom - c.top for c in chars)
     height = heights[len(heights) // 2]
     out = []
-    for w in words:
+    for w in ([_clip_mark(c, height) for c in w] for w in words):
         part = [w[0]] if w else []
         for prev, c in zip(w, w[1:]):
             # a decimal mark binds both sides: a typewriter font's 246.3571 has wide gaps
             if c.x0 - prev.x1 > SPLIT_GAP * height and not {prev.text, c.text} & {".", ","} \
-                    or prev.text == "=" and any(p.text.isalpha() for p in part):
+                    or prev.text == "=" and (any(p.text.isalpha() for p in part)
+                                             or c.text in "(["):
                 out.append(part)
                 part = []
             part.append(c)
@@ -812,9 +819,11 @@ def _columns(row_reads: dict[int, list[Word]]) -> list[dict[int, list[Word]]]:
 
 
 def _sure(words: list[Word]) -> bool:
-    """Numbers all, each read sure (a number that lost its point, :data:`_LOST_POINT`, is not)."""
+    """Numbers all, each read sure (a number that lost its point, :data:`_LOST_POINT`, is not,
+    nor one with a character no number is written with: ``-!1``)."""
     return bool(words) and all(w.confidence >= MIN_CONFIDENCE and _is_number(w.text)
-                               and not _LOST_POINT.fullmatch(w.text) for w in words)
+                               and not _LOST_POINT.fullmatch(w.text)
+                               and set(w.text) <= set(_NUMBER_CHARS + "[]") for w in words)
 
 
 def vote_rows(reads: list[list[Word]]) -> list[Word]:
@@ -853,7 +862,7 @@ def vote_rows(reads: list[list[Word]]) -> list[Word]:
                 groups: dict[tuple, list[int]] = {}
                 for k, ws in column.items():
                     groups.setdefault(tuple(_same_text(w.text) for w in ws), []).append(k)
-                agreed = max(groups.values(), key=len)  # of three reads, one pair at most
+                agreed = sorted(max(groups.values(), key=len))  # of three, one pair at most
                 first = column.get(0, [])
                 if len(agreed) < 2:
                     out += first
@@ -978,7 +987,8 @@ def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale:
                     what: str) -> list[Word]:
     """The page's fractions as words (:func:`.ocr_fractions.fraction_words`): their parts read
     at each of the read heights, all in one tesseract run that allows only
-    :data:`_NUMBER_CHARS`."""
+    :data:`_NUMBER_CHARS`; the parts those reads mostly missed (:func:`.ocr_fractions.lone_parts`)
+    read again in a second run, each on an image of its own."""
     if not fractions:
         return []
     crops = part_crops(grey, fractions)
@@ -991,6 +1001,15 @@ def _fraction_words(grey: np.ndarray, fractions, work: Path, number: int, scale:
     nowhere = [(0, 0, 0, 0)] * each
     parts = [ws for (found, _), (_, slots) in zip(read, sheets)
              for ws in _region_words(found, slots, nowhere)]
+    lone = lone_parts(fractions, parts)
+    if lone:  # each on an image of its own, at each height, as one line (--psm 7)
+        places = [s * each + i for i in lone for s in range(len(READ_HEIGHTS))]
+        paths = [work / f"part{k}.pgm" for k in range(len(places))]
+        for k, path in zip(places, paths):
+            _save(crops[k], path)
+        for k, (found, _) in zip(places, _tesseract_many(paths, number, 1.0, what, psm=7,
+                                                         allowed=_NUMBER_CHARS)):
+            parts[k] = found
     return fraction_words(fractions, parts, number, scale, MIN_CONFIDENCE)
 
 
@@ -1274,10 +1293,12 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
     img = despeckle(img, dpi)
     scale = 72.0 / dpi
     with tempfile.TemporaryDirectory(prefix="viewcalc-ocr-") as work:
-        def read(image: Image.Image) -> tuple[list[Word], float, list[Word]]:
+        def read(image: Image.Image) -> tuple[list[Word], float, list[Word], np.ndarray]:
             """The page's words: text and labels, the matrices' rows, the brackets, the
-            fractions (also on their own: read twice already, see :mod:`.ocr_fractions`)."""
+            fractions (also on their own: read twice already, see :mod:`.ocr_fractions`);
+            and the page without its tall brackets."""
             cleaned, brackets = lift_brackets(image, dpi)
+            lifted = cleaned
             fractions = find_fractions(cleaned, dpi)
             in_fractions = _fraction_words(cleaned, fractions, Path(work), number, scale, what)
             cleaned = stand_in(cleaned, fractions)
@@ -1300,19 +1321,20 @@ def ocr_page_image(img: Image.Image, dpi: float, number: int, what: str) -> Page
             words += margin_words(_points(margins, scale), image, words, number, scale)
             words += [Word(Box(number, x0 * scale, top * scale, x1 * scale, bottom * scale),
                            side, 0.99, "ocr") for side, x0, top, x1, bottom in brackets]
-            return words, sure, in_fractions
+            return words, sure, in_fractions, lifted
 
-        words, sure, fractions = read(img)
+        words, sure, fractions, lifted = read(img)
         if sure < UPRIGHT_SURE:  # garbage, or upside down: read it turned as well
-            words_180, sure_180, fractions_180 = read(img.rotate(180))
+            words_180, sure_180, fractions_180, lifted_180 = read(img.rotate(180))
             if sure_180 > sure:
                 words, turned, img = words_180, turned + 180, img.rotate(180)
-                fractions = fractions_180
+                fractions, lifted = fractions_180, lifted_180
         words = minus_by_ink(grid_marks(read_by_cells(words, img, scale)), img, scale)
         words = lost_points(doubt_unread_ink(words, img, scale), img, scale)
         read_twice = set(fractions)  # a fraction's second read, digits only, was its own
-        words = second_opinion(img, [w for w in words if w not in read_twice], Path(work),
-                               scale, what) + [w for w in words if w in read_twice]
+        # read without the brackets: a 0 beside one, cut out with it, reads 01
+        words = second_opinion(Image.fromarray(lifted), [w for w in words if w not in read_twice],
+                               Path(work), scale, what) + [w for w in words if w in read_twice]
         words = marks_between_numbers(words)
     return Page(number, img.width * scale, img.height * scale, tuple(words), ocr=True,
                 rotation=(turned + 180) % 360 - 180)

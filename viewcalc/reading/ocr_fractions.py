@@ -17,8 +17,12 @@ Each part is read on paper of its own at three heights (:data:`READ_HEIGHTS`), d
 (:func:`part_crops`, :func:`fraction_words`); the word is sure (:data:`SURE`) only when two
 reads of each part give the same digits, sure, and none gives others, no ink the sign does
 not account for stands just left of the bar (a minus the sign test missed would drop the
-sign: a misread) and no part holds a piece wider than a digit (a radical); otherwise it is a
-word of confidence 0, withheld, never guessed.  Before tesseract reads the page and its
+sign: a misread) and no part holds a piece wider than a digit or a radical (:func:`_radical`:
+its bar over a digit, its check mark left of it); otherwise it is a word of confidence 0,
+withheld, never guessed.  A radical whose ink leaves no doubt (:func:`_radical_parts`) is
+read in its place: its coefficient and radicand as parts of their own, the word ``k√r/d``.  A part tesseract left out on two of the three sheets (a lone
+``1``) is read again on an image of its own (:func:`lone_parts`); a digit the blur broke
+by a light row is joined again.  Before tesseract reads the page and its
 matrices each fraction is replaced by a stand-in, a ring the size of a digit
 (:func:`stand_in`): the rows of a matrix and a tuple's commas and brackets read as they would
 around a number, and :func:`take_stand_ins` puts the fraction back in the stand-in's word.
@@ -61,6 +65,8 @@ LEVEL = 1.1
 #: A piece of a part wider than this × the part's height is no digit (as
 #: :data:`.ocr.DIGIT_WIDTH`).
 DIGIT_WIDTH = 0.9
+#: A radical's check mark reaches at least this × the part's height left of its radicand.
+RADICAL_LEAD = 0.3
 #: The sign: a flat stroke whose right end is within this × the parts' height left of the bar.
 SIGN_REACH = 0.9
 #: A minus is at least this × the parts' height long (TeX's: 0.9 × a digit's height).
@@ -87,6 +93,24 @@ class Fraction:
     denominator: tuple[int, int, int, int]
     sign: tuple[int, int, int, int] | None
     stray: bool
+    #: a numerator ``k√r`` (:func:`_radical_parts`): the boxes of its coefficient (None: 1)
+    #: and its radicand, read in its place
+    radical: tuple[tuple | None, tuple] | None = None
+
+    @property
+    def parts(self) -> list[tuple[int, int, int, int]]:
+        """The boxes read, in order: the numerator (or its coefficient and radicand), the
+        denominator."""
+        if self.radical is None:
+            return [self.numerator, self.denominator]
+        coefficient, radicand = self.radical
+        return [coefficient] * (coefficient is not None) + [radicand, self.denominator]
+
+    @property
+    def digit_height(self) -> int:
+        """The height of its digits (px): its taller part's, its radicand's with a radical
+        (whose sign reaches above and below them)."""
+        return max(p[3] - p[1] for p in self.parts[-2:])
 
     @property
     def box(self) -> tuple[int, int, int, int]:
@@ -141,18 +165,20 @@ def _flat_strokes(dark: np.ndarray, shortest: int, longest: int) -> list[tuple]:
     return out
 
 
-def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None
-          ) -> tuple | None:
-    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, odd), when
-    they are one line of glyphs within the bar's length with nothing beside them (``odd``:
-    one of them wider than a digit, or more ink just past the part's end); else None.
+def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | None = None,
+          tallest: float = MAX_PART_INCH) -> tuple | None:
+    """The glyphs right above (or below) ``bar`` as one box (x0, top, x1, bottom, odd,
+    joined), when they are one line of glyphs within the bar's length with nothing beside
+    them (``odd``: one of them wider than a digit, or a radical, :func:`_radical`); else None.
 
-    The part's rows are found by the ink over the bar: past the gap to the next blank row.
-    Given its ``height`` (the other part's), it ends at the row of least ink within
-    :data:`OVERHANG` rows of that height instead: the digit of a matrix's next row stacked
-    over or under it touches it through a blurred row or two."""
+    The part's rows are found by the ink over the bar: past the gap to the next blank row,
+    and on past a light row or two with ink again after it (``joined``: a digit's own stroke,
+    a 3's or 7's top, that the scan's blur left apart).  Given its ``height`` (the other
+    part's), it ends at the row of least ink within :data:`OVERHANG` rows of that height
+    instead: the digit of a matrix's next row stacked over or under it touches it through a
+    blurred row or two.  A part is at most ``tallest`` inches high."""
     x0, top, x1, bottom = bar
-    reach, gap = int((MAX_PART_INCH + GAP_INCH) * dpi), int(GAP_INCH * dpi)
+    reach, gap = int((tallest + GAP_INCH) * dpi), int(GAP_INCH * dpi)
     # a row's gap: the bar's blurred edge is no part
     rows = range(top - 2, max(-1, top - 2 - reach), -1) if above else \
         range(bottom + 1, min(dark.shape[0], bottom + 1 + reach))
@@ -161,22 +187,28 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     if not inked.size or inked[0] > gap:
         return None
     start = int(inked[0])
+    blank = np.nonzero(ink[start:] == 0)[0]
+    whole = start + int(blank[0]) if blank.size else len(ink)  # to the first blank row
+    joined = False
     if height is None:
-        blank = np.nonzero(ink[start:] == 0)[0]
         if not blank.size:
             return None  # taller than a part: a line of text
-        end = start + int(blank[0])
-        # more ink a row or two past it: a digit's own stroke a light row cut off (a 7's top)
-        broken = bool((ink[end + 1:end + 3] > 1).any())
+        end = whole
+        while (ink[end + 1:end + 3] > 1).any():  # more ink a light row or two past it
+            again = end + 1 + int(np.argmax(ink[end + 1:end + 3] > 1))
+            blank = np.nonzero(ink[again:] == 0)[0]
+            if not blank.size:
+                return None
+            end, joined = again + int(blank[0]), True
     else:
         lo, hi = start + height - OVERHANG, min(len(ink), start + height + OVERHANG + 1)
         if lo >= hi:
             return None
         end = lo + int(np.argmin(ink[lo:hi]))
-        broken = False
     y0, y1 = sorted((rows[start], rows[end - 1]))
     y1 += 1
-    if not MIN_PART_INCH * dpi <= y1 - y0 <= MAX_PART_INCH * dpi:
+    w0, w1 = sorted((rows[start], rows[whole - 1]))
+    if not MIN_PART_INCH * dpi <= y1 - y0 <= tallest * dpi:
         return None
     c0 = max(0, x0 - reach)
     pieces = [run_box(r) for r in glyph_runs(dark[y0:y1, c0:x1 + reach])]
@@ -196,7 +228,86 @@ def _part(dark: np.ndarray, bar: tuple, above: bool, dpi: float, height: int | N
     # a piece wider than a digit: a radical's sign under its bar (2√5 read 429), digits
     # blurred together
     wide = any(p[2] - p[0] > DIGIT_WIDTH * tall for p in near)
-    return box + (wide or broken,)
+    return box + (wide or _radical(dark[min(y0, w0):max(y1, w1 + 1), box[0]:box[2]], tall),
+                  joined)
+
+
+def _radical(dark: np.ndarray, tall: int) -> bool:
+    """Whether a part's ink (its rows to the first blank one: a height cut may have left the
+    radical's bar out) holds a radical: a piece whose columns hold a digit's (half the
+    part's height ``tall`` or more: a blurred 5 falls apart) and that reaches higher, its
+    bar over the digit, and further left, its check mark (:data:`RADICAL_LEAD` × the height
+    or more) — ``9√5``: the ``5`` under the bar, read ``95`` when the sign's stroke is left
+    out.  (A blurred digit's pieces share its edges.)"""
+    pieces = [run_box(r) for r in glyph_runs(dark)]  # (top, bottom, x0, x1)
+    return any(p is not q and q[1] - q[0] >= tall / 2 and p[0] < q[0] < p[1]
+               and p[2] + RADICAL_LEAD * tall <= q[2] and q[3] <= p[3]
+               for p in pieces for q in pieces)
+
+
+#: A radical read in its place: its check mark reaches this many × the radicand's height
+#: left of it (TeX's: 1.1–1.2), its left tick this × that height high at most (a digit
+#: touching it would be as high as the radicand).
+CHECK_WIDTH, TICK = (0.8, 1.4), 0.75
+#: A numerator with a radical is at most this high (inches: its sign reaches some 1.5 × a
+#: digit's height, above and below the digits).
+RADICAL_INCH = 0.24
+#: The digits of one number stand closer than this × their height; the radical's bar ends
+#: as close past its radicand.
+GAP_IN_NUMBER = 0.35
+
+
+def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
+                   ) -> tuple[tuple | None, tuple] | None:
+    """A numerator ``k√r`` over a plain denominator, as the boxes (x0, top, x1, bottom) of
+    its coefficient (None when it has none: ``√5``) and its radicand; None when the parts
+    are anything else, or anything about them is in doubt.
+
+    The numerator (as found before any cut to the denominator's height) is one radical's
+    sign — a piece reaching the part's top, its bar over the radicand's digits, its check
+    mark :data:`CHECK_WIDTH` × their height left of them, its left tick no higher than
+    :data:`TICK` × that, its bar ending just past them — the radicand under its bar, the
+    coefficient's digits left of it, each piece as high as a digit and no wider, the digits
+    of each close together (:data:`GAP_IN_NUMBER`: none hides in the sign), and nothing else; the denominator is as
+    high as the radicand (within :data:`LEVEL`) and holds no odd piece."""
+    if num is None or den is None or den[4] or den[5] or num[5]:
+        return None
+    x0, top, x1, bottom = num[:4]
+    window = dark[top:bottom, x0:x1]
+    pieces = [run_box(r) for r in glyph_runs(window)]  # (top, bottom, x0, x1)
+    sign = max(pieces, key=lambda p: (p[1] - p[0]) * (p[3] - p[2]))
+    under = [p for p in pieces if p is not sign and sign[2] < p[2] and p[3] <= sign[3]]
+    left = [p for p in pieces if p[3] <= sign[2]]
+    if sign[0] != 0 or not under or len(under) + len(left) + 1 != len(pieces):
+        return None
+    radicand = (min(p[2] for p in under), min(p[0] for p in under),
+                max(p[3] for p in under), max(p[1] for p in under))  # (x0, top, x1, bottom)
+    high = radicand[3] - radicand[1]
+    tick = np.nonzero(window[:, sign[2]:sign[2] + max(1, int(0.3 * high))].any(axis=1))[0]
+    if radicand[1] <= sign[0] or sign[1] < radicand[3] or \
+            not CHECK_WIDTH[0] * high <= radicand[0] - sign[2] <= CHECK_WIDTH[1] * high or \
+            tick[-1] - tick[0] + 1 > TICK * high or \
+            max(high, den[3] - den[1]) > LEVEL * min(high, den[3] - den[1]):
+        return None
+    coefficient = None
+    if left:
+        coefficient = (min(p[2] for p in left), min(p[0] for p in left),
+                       max(p[3] for p in left), max(p[1] for p in left))
+        if not high / LEVEL <= coefficient[3] - coefficient[1] <= LEVEL * high:
+            return None
+    if any(p[3] - p[2] > DIGIT_WIDTH * high for p in under + left) or \
+            sign[3] - radicand[2] > GAP_IN_NUMBER * high or \
+            any(_gaps(group, GAP_IN_NUMBER * high) for group in (under, left)):
+        return None  # a digit may have run into the sign's bar, or hide between others
+    return tuple(None if b is None else (b[0] + x0, b[1] + top, b[2] + x0, b[3] + top)
+                 for b in (coefficient, radicand))
+
+
+def _gaps(pieces: list[tuple], widest: float) -> bool:
+    """Whether two pieces (top, bottom, x0, x1) next to each other leave a gap wider than
+    ``widest`` between them."""
+    spans = sorted(p[2:] for p in pieces)
+    return any(b[0] - a[1] > widest for a, b in zip(spans, spans[1:]))
 
 
 def _sign(dark: np.ndarray, strokes: list[tuple], bar: tuple, left: int, tall: int
@@ -234,8 +345,19 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
     strokes = _flat_strokes(dark, int(BAR_MIN_INCH * dpi), int(BAR_MAX_INCH * dpi))
     found = []
     for bar in strokes:
-        num, den = _part(dark, bar, True, dpi), _part(dark, bar, False, dpi)
+        num, den = first = _part(dark, bar, True, dpi), _part(dark, bar, False, dpi)
         if num is None and den is None:
+            continue
+        high = _part(dark, bar, True, dpi, tallest=RADICAL_INCH) if num is None or num[4] \
+            else None  # a radical's sign reaches above the digits
+        radical = _radical_parts(dark, high, den)
+        if radical is not None:  # read in its place: its sign as any fraction's
+            num = high
+            digit = radical[1][3] - radical[1][1]
+            widest = max(num[2], den[2]) - min(num[0], den[0])
+            if widest - OVERHANG <= bar[2] - bar[0] <= widest + BAR_MARGIN * digit:
+                sign, stray = _sign(dark, strokes, bar, min(bar[0], num[0], den[0]), digit)
+                found.append(Fraction(bar, num[:4], den[:4], sign, stray, radical))
             continue
         high, low = (p[3] - p[1] if p else 0 for p in (num, den))
         # a stacked row's digit touches one part (or the minus beside that digit): that part
@@ -251,7 +373,13 @@ def find_fractions(grey: np.ndarray, dpi: float) -> list[Fraction]:
         if not widest - OVERHANG <= bar[2] - bar[0] <= widest + BAR_MARGIN * tall:
             continue  # a rule between two cells of a table, longer than what it divides
         sign, stray = _sign(dark, strokes, bar, min(bar[0], num[0], den[0]), tall)
-        found.append(Fraction(bar, num[:4], den[:4], sign, stray or num[4] or den[4]))
+        # a part joined past a light row is a digit's stroke when that makes it as tall as the
+        # other part; else it may be a stroke of something else, or one lost.  A part odd
+        # before its cut to the other's height stays so: a radical reaches above the digits.
+        heights = sorted((num[3] - num[1], den[3] - den[1]))
+        odd = any(p is not None and (p[4] or p[5] and heights[1] > LEVEL * heights[0])
+                  for p in first + (num, den))
+        found.append(Fraction(bar, num[:4], den[:4], sign, stray or odd))
     return found
 
 
@@ -268,7 +396,7 @@ def stand_in(grey: np.ndarray, fractions: list[Fraction]) -> np.ndarray:
     for f in fractions:
         x0, top, x1, bottom = f.box
         draw.rectangle((x0 - 2, top - 2, x1 + 1, bottom + 1), fill=255)
-        tall = max(f.numerator[3] - f.numerator[1], f.denominator[3] - f.denominator[1])
+        tall = f.digit_height
         cx, cy = (x0 + x1) / 2, (f.bar[1] + f.bar[3]) / 2
         draw.ellipse((cx - 0.3 * tall, cy - 0.5 * tall, cx + 0.3 * tall, cy + 0.5 * tall),
                      outline=0, width=max(2, round(tall / 10)))
@@ -289,8 +417,7 @@ def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
                for r in regions):
             continue
         middle = (f.bar[1] + f.bar[3]) / 2
-        reach = LINE_REACH * max(f.numerator[3] - f.numerator[1],
-                                 f.denominator[3] - f.denominator[1])
+        reach = LINE_REACH * f.digit_height
         bands.append((max(0, int(middle - reach)), int(middle + reach)))
     joined: list[tuple[int, int]] = []
     for top, bottom in sorted(bands):
@@ -301,13 +428,36 @@ def fraction_lines(fractions: list[Fraction], regions) -> list[tuple[int, int]]:
     return joined
 
 
-#: A stand-in as tesseract reads it: its zero (or O), brackets round it, a separator after it.
-_STAND_IN = re.compile(r"([(\[]*)[0Oo]([)\]]*)([,;.]?)")
+#: A stand-in as tesseract reads it: its ring (a zero, an O, a ``Q``, a ``©``, ``O0``),
+#: brackets round it, a separator after it.
+_STAND_IN = re.compile(r"([(\[]*)(?:[0Oo]{1,2}|[Q\u00a9])([)\]]*)([,;.]?)")
 
 
 #: What may stand glued to a stand-in: a number with its brackets and separator, or one mark
 #: (``))`` is a misread ``1)``: the tuple would lose its last entry).
 _BESIDE = re.compile(r"[(\[]?[-\u2212]?\d[\d.]*[)\]]?[,;]?|[()\[\],;]")
+
+
+def _pieces(text: str) -> list[str]:
+    """A word over stand-ins cut at its separators.  A word without a comma or semicolon
+    whose stand-ins end in points (``0.0.0.1)``: a tuple's commas all read small) is cut
+    after each point that follows a stand-in, when two or more do and none is left after
+    them: a fraction has no decimal point (one alone may be a number's, ``0.5``, beside a
+    stand-in tesseract lost, and so may one after them)."""
+    pieces = [p for p in re.findall(r"[^,;]*[,;]?", text) if p]
+    if len(pieces) > 1 or "." not in text:
+        return pieces
+    out, rest = [], text
+    while rest:
+        m = _STAND_IN.match(rest)
+        if not m or m.group(3) != ".":
+            if "." in rest:  # a point in what follows: a number's (0.5 set between them)
+                return pieces
+            out.append(rest)
+            break
+        out.append(m.group())
+        rest = rest[m.end():]
+    return out if len(out) - (not _STAND_IN.fullmatch(out[-1])) >= 2 else pieces
 
 
 def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word], list[Word]]:
@@ -316,21 +466,31 @@ def take_stand_ins(words: list[Word], fractions: list[Word]) -> tuple[list[Word]
     separators read round their stand-ins (``(0,`` → ``(−5/2,``).
 
     Tesseract glues a stand-in to what follows it in a tuple (``0,1)``, ``0,0`` for two
-    fractions): a word over fractions is cut at its separators, each piece that is a
-    stand-in taken by the fraction under it, in turn, the others kept as words between the
-    fractions.  A word whose stand-ins do not match the fractions under it one for one is
-    dropped and its fractions made doubtful: a stand-in's zero never stays a number."""
-    out, found = [], {id(f): f for f in fractions}
+    fractions): a word over fractions is cut at its separators (:func:`_pieces`), each
+    piece that is a stand-in taken by the fraction under it, in turn, the others kept as
+    words between the fractions.  A word whose stand-ins do not match the fractions under
+    it one for one is dropped and its fractions made doubtful: a stand-in's zero never stays
+    a number.  A word without a stand-in whose box reaches over a fraction that another
+    word's stand-in takes (``(1,`` beside ``0,``: tesseract's box of a comma runs on) is an
+    ordinary word beside it."""
+    found = {id(f): f for f in fractions}
+    plans = []  # per word: the fractions under it, its pieces, the stand-in pieces' places
     for w in words:
         # the fractions whose stand-in (a ring on the box's middle) the word covers
         over = sorted((f for f in fractions if w.box.x0 < _middle_x(f) < w.box.x1
                        and f.box.top < (w.box.top + w.box.bottom) / 2 < f.box.bottom),
                       key=lambda f: f.box.x0)
+        pieces = _pieces(w.text)
+        plans.append((w, over, pieces, [k for k, p in enumerate(pieces)
+                                         if _STAND_IN.fullmatch(p)]))
+    taken = {id(f) for _, over, _, ins in plans if ins and len(ins) == len(over) for f in over}
+    out = []
+    for w, over, pieces, ins in plans:
+        if not ins and over and all(id(f) in taken for f in over):
+            over = []
         if not over:
             out.append(w)
             continue
-        pieces = [p for p in re.findall(r"[^,;]*[,;]?", w.text) if p]
-        ins = [k for k, p in enumerate(pieces) if _STAND_IN.fullmatch(p)]
         others = [p for k, p in enumerate(pieces) if k not in ins]
         if len(ins) != len(over) or any(found[id(f)] is not f for f in over) or \
                 not all(_BESIDE.fullmatch(p) for p in others):
@@ -370,10 +530,22 @@ def _crop(grey: np.ndarray, box: tuple, height: int) -> Image.Image:
 
 
 def part_crops(grey: np.ndarray, fractions: list[Fraction]) -> list[Image.Image]:
-    """Every fraction's numerator and denominator, scaled to each of :data:`READ_HEIGHTS` in
-    turn: [h₀: num₀, den₀, num₁, den₁ …, h₁: num₀ …]."""
-    return [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions
-            for part in (f.numerator, f.denominator)]
+    """Every fraction's parts (:attr:`Fraction.parts`), scaled to each of
+    :data:`READ_HEIGHTS` in turn: [h₀: num₀, den₀, num₁, den₁ …, h₁: num₀ …]."""
+    return [_crop(grey, part, h) for h in READ_HEIGHTS for f in fractions for part in f.parts]
+
+
+def lone_parts(fractions: list[Fraction], reads: list[list[Word]]) -> list[int]:
+    """The parts (numbered as :func:`part_crops` gives them at one height) in which fewer
+    than two of their reads on the stacked sheets (as :func:`fraction_words` gets them)
+    found anything: tesseract drops a lone digit among many now and then (the ``4`` of
+    ``4/5`` read at one height of three), and one read alone never makes a fraction sure.
+    They are read again, each part on an image of its own (not a stray fraction's: never
+    sure)."""
+    owners = [f for f in fractions for _ in f.parts]
+    n = len(owners)
+    return [i for i in range(n) if not owners[i].stray
+            and sum(bool(reads[s * n + i]) for s in range(len(READ_HEIGHTS))) < 2]
 
 
 def fraction_words(fractions: list[Fraction], reads: list[list[Word]], page: int,
@@ -386,17 +558,21 @@ def fraction_words(fractions: list[Fraction], reads: list[list[Word]], page: int
     would; else its confidence is 0."""
     texts = ["".join(w.text for w in sorted(ws, key=lambda w: w.box.x0)) for ws in reads]
     confident = [bool(ws) and min(w.confidence for w in ws) >= sure for ws in reads]
-    n = 2 * len(fractions)
-    out = []
-    for k, f in enumerate(fractions):
+    n = sum(len(f.parts) for f in fractions)
+    out, first = [], 0
+    for f in fractions:
         parts, agreed = [], not f.stray
-        for j in (0, 1):
-            mine = [s * n + 2 * k + j for s in range(len(READ_HEIGHTS))]
+        for j in range(len(f.parts)):
+            mine = [s * n + first + j for s in range(len(READ_HEIGHTS))]
             said = [i for i in mine if texts[i]]
             parts.append(texts[said[0]] if said else "")
             agreed = agreed and len(said) >= 2 and all(
                 texts[i] == parts[-1] and confident[i] for i in said) and \
                 bool(_DIGITS.fullmatch(parts[-1]))
+        first += len(f.parts)
+        if f.radical is not None:  # [coefficient,] radicand, denominator
+            parts = ["\u221a".join(parts[:-1]) if f.radical[0] else "\u221a" + parts[0],
+                     parts[-1]]
         x0, top, x1, bottom = f.box
         out.append(Word(Box(page, x0 * scale, top * scale, x1 * scale, bottom * scale),
                         ("\u2212" if f.sign else "") + "/".join(parts), SURE if agreed else 0.0,
