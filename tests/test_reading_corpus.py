@@ -30,7 +30,8 @@ TYPED_SUBSET = ["01-latex-bmatrix", "07-latex-table", "08-latex-frac", "10-latex
                 "11-latex-enline", "13-latex-english", "03-docx-above", "06-docx-caption",
                 "12-docx-tabs", "15-docx-omml", "09-odt-odt", "18-octave-short", "20-octave-long",
                 "22-numpy-print", "24-numpy-jupyter"]
-SCAN_SUBSET = ["01-latex-bmatrix-200dpi", "03-docx-above-200dpi"]
+SCAN_SUBSET = ["01-latex-bmatrix-200dpi", "03-docx-above-200dpi", "21-latex-frac-200dpi",
+               "23-numpy-repr-200dpi"]
 
 
 def _by_id(docs, ids):
@@ -175,13 +176,13 @@ def test_typed_reports_read_99_percent_none_misread_none_spurious():
 
 
 def test_scans_at_200_dpi_none_misread():
-    """Scans: nothing misread, and about as many items read as today (29 of this subset's 40,
-    72 %, after the specks, a printout's marks and the lost points; tesseract's reads vary by
-    an item or two with the image: 65 % is the floor; the issue's bar of 85 % is not met yet:
-    benchmarks/bench_reports.py prints it and fails)."""
+    """Scans: nothing misread, and about as many items read as today (66 of this subset's 80,
+    82 %: a LaTeX and a Word report, fractions, a numpy printout read by its cells; tesseract's
+    reads vary by an item or two with the image: 75 % is the floor; the issue's bar, 85 % of
+    all 200 dpi scans, is benchmarks/bench_reports.py's to print)."""
     s = _round_trip(_by_id(SCANS, SCAN_SUBSET))
     assert s.misread == 0, s.details["misread"]
-    assert s.read_rate >= 0.65, s.details["missed"]
+    assert s.read_rate >= 0.75, s.details["missed"]
 
 
 @pytest.mark.parametrize("shuffled", [d for d in DOCS if d.kind == "shuffled"],
