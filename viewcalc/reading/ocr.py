@@ -76,6 +76,9 @@ from .ocr_monospace import read_by_cells
 OCR_DPI = 300
 #: No image is OCR'd bigger than this (an A4 page at 300 dpi is 8.7 million pixels).
 MAX_PIXELS = 12_000_000
+#: Grey levels below this are ink where a glyph's pixels are looked at (a digit's box, unread
+#: ink beside a number, a minus's bar).
+INK = 128
 #: Grey levels above this are paper (a scan's background is 230–245, speckles darker).
 PAPER = 200
 #: Largest skew looked for, in degrees (a copier's is under 2°, a careless photo's more).
@@ -455,7 +458,7 @@ def _tesseract_many(images: list[Path], page: int, scale: float, what: str, psm:
     inks = []
     for path in images:
         with Image.open(path) as img:
-            inks.append(np.asarray(img.convert("L")) < 128)
+            inks.append(np.asarray(img.convert("L")) < INK)
     return [words_from_hocr(part, page, scale, labels_from if k == 0 else float("inf"), ink)
             for k, (part, ink) in enumerate(zip(parts, inks))]
 
@@ -1150,7 +1153,7 @@ def doubt_unread_ink(words: list[Word], img: Image.Image, scale: float) -> list[
     character), from its middle down to its baseline, outside every word's box,
     makes it doubtful.
     """
-    ink = np.asarray(img) < 128
+    ink = np.asarray(img) < INK
     covered = np.zeros_like(ink)
     for w in words:
         top, bottom = int(w.box.top / scale), int(w.box.bottom / scale)
@@ -1214,7 +1217,7 @@ def minus_by_ink(words: list[Word], img: Image.Image, scale: float) -> list[Word
         m = _MINUS_LIKE.fullmatch(w.text)
         if m:
             box = grey[int(w.box.top / scale):int(w.box.bottom / scale) + 1,
-                       int(w.box.x0 / scale):int(w.box.x1 / scale) + 1] < 128
+                       int(w.box.x0 / scale):int(w.box.x1 / scale) + 1] < INK
             if box.size and _flat_bar(box, len(m.group(1))):
                 w = Word(w.box, f"{m.group(1)}\u2212{m.group(2)}", MIN_CONFIDENCE, w.source)
         out.append(w)
