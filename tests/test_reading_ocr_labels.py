@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from PIL import Image, ImageDraw
 
 from reading_support import bmatrix, typeset
@@ -494,3 +496,52 @@ def test_the_next_numbers_blurred_edge_is_not_unread_ink():
     assert ocr.doubt_unread_ink([first, second], img, 1.0)[0].confidence == 0.99
     draw.rectangle((210, 40, 218, 70), fill=0)    # a digit tesseract left out
     assert ocr.doubt_unread_ink([first, second], img, 1.0)[0].confidence == 0.0
+
+
+def _pieces_by_flood_fill(mask: np.ndarray) -> list[list[tuple[int, int, int]]]:
+    """An independent reference for ``glyph_runs``: 8-connected pieces by flood fill from each
+    unlabelled ink pixel in reading order, then each piece's runs row by row."""
+    seen = np.zeros(mask.shape, bool)
+    pieces = []
+    for y0, x0 in zip(*np.nonzero(mask)):
+        if seen[y0, x0]:
+            continue
+        todo, pixels = [(y0, x0)], set()
+        seen[y0, x0] = True
+        while todo:
+            y, x = todo.pop()
+            pixels.add((y, x))
+            for dy in (-1, 0, 1):
+                for dx in (-1, 0, 1):
+                    v, u = y + dy, x + dx
+                    if 0 <= v < mask.shape[0] and 0 <= u < mask.shape[1] and mask[v, u] \
+                            and not seen[v, u]:
+                        seen[v, u] = True
+                        todo.append((v, u))
+        runs = []
+        for y, x in sorted(pixels):
+            if runs and runs[-1][0] == y and runs[-1][2] == x:
+                runs[-1] = (y, runs[-1][1], x + 1)
+            else:
+                runs.append((int(y), int(x), int(x) + 1))
+        pieces.append(runs)
+    return pieces
+
+
+@settings(max_examples=200, deadline=None)
+@given(st.integers(1, 24), st.integers(1, 24), st.floats(0.05, 0.95), st.integers(0, 2 ** 32 - 1))
+def test_glyph_runs_are_the_8_connected_pieces(height, width, density, seed):
+    """Any mask: the pieces a flood fill finds, in the order of their first pixel, each piece's
+    runs in reading order (empty rows inside a piece's span, a piece joined only diagonally)."""
+    mask = np.random.default_rng(seed).random((height, width)) < density
+    assert ocr_labels.glyph_runs(mask) == _pieces_by_flood_fill(mask)
+
+
+def test_glyph_runs_join_diagonally_and_across_an_empty_row():
+    mask = np.array([[1, 0, 0, 1],
+                     [0, 1, 0, 0],
+                     [0, 0, 0, 0],
+                     [1, 1, 0, 1]], bool)
+    assert ocr_labels.glyph_runs(mask) == [[(0, 0, 1), (1, 1, 2)], [(0, 3, 4)], [(3, 0, 2)],
+                                           [(3, 3, 4)]]
+    assert ocr_labels.glyph_runs(np.zeros((3, 3), bool)) == []

@@ -149,3 +149,23 @@ def test_a_worker_killed_with_its_page_is_an_error_not_a_hang(pile):
     finally:
         killer.join()
     assert killed and not [w for w in children(os.getpid()) if alive(w)]
+
+
+@pytest.mark.parametrize("pages, workers, most_at_once", [
+    (1, 2, 1), (2, 2, 2), (3, 2, 3), (4, 2, 3), (5, 2, 3), (16, 2, 3), (4, 4, 4), (5, 4, 5), (3, 1, 1)])
+def test_the_last_pages_share_the_cores_rather_than_one_running_alone(pages, workers,
+                                                                      most_at_once):
+    """``ocr_pages``' schedule, the pages taking equal time: at most ``workers`` at a time,
+    and the last ones all at once when they are one more than the cores; every page runs,
+    and never more than ``workers`` + 1 at a time (a 200-page PDF: not 200 processes)."""
+    from viewcalc.reading.document import may_start
+
+    waiting, running, peak, started = pages, [], 0, 0
+    while waiting or running:
+        while waiting and may_start(len(running), waiting, workers):
+            waiting -= 1
+            started += 1
+            running.append(started)
+        peak = max(peak, len(running))
+        running.pop(0)  # the oldest page ends first
+    assert started == pages and peak == most_at_once

@@ -10,8 +10,11 @@ words that tesseract was unsure of is withheld (``ocr.withhold_doubtful``).
 A PDF's scanned pages are OCR'd side by side (:func:`ocr_pages`): a forked
 process per page, as many at once as there are cores (``os.sched_getaffinity``),
 each page's tesseract still on one thread, so on 2 idle cores a page's wall time
-is about halved while its CPU time stays.  A stop signal (Ctrl-C) ends the workers: each one's page unwinds (its
-tesseract killed, its temporary directory removed) before the run exits.
+is about halved while its CPU time stays.  The last pages all start at once when
+they are one more than the cores (:func:`may_start`): 3 pages on 2 cores take 1.5
+pages' time instead of 2, no core idle beside the last page.  A stop signal
+(Ctrl-C) ends the workers: each one's page unwinds (its tesseract killed, its
+temporary directory removed) before the run exits.
 """
 from __future__ import annotations
 
@@ -72,7 +75,7 @@ def ocr_pages(path, page_numbers, workers: int | None = None) -> list:
     todo, running, done = list(page_numbers), {}, {}  # running: pipe's end → (process, page)
     try:
         while todo or running:
-            while todo and len(running) < workers:
+            while todo and may_start(len(running), len(todo), workers):
                 receive, send = ctx.Pipe(duplex=False)
                 worker = ctx.Process(target=_ocr_page, args=(str(path), todo[0], send),
                                      daemon=True)
@@ -98,6 +101,16 @@ def ocr_pages(path, page_numbers, workers: int | None = None) -> list:
             worker.join()
             receive.close()
     return [done[n] for n in page_numbers]
+
+
+def may_start(running: int, waiting: int, workers: int) -> bool:
+    """Whether one more page may start beside ``running`` ones, ``waiting`` pages not started.
+
+    Up to ``workers`` (the cores) at a time; and all of them once the pages left are one
+    more than the cores: they share the cores to the end instead of one page running alone
+    after the others (2 cores: the last 3 pages of a PDF run together).  One core is never
+    shared: it would not end sooner."""
+    return running < workers or (workers > 1 and running + waiting <= workers + 1)
 
 
 def _ocr_page(path: str, number: int, send) -> None:
