@@ -58,10 +58,11 @@ def cores() -> int:
 
 
 def ocr_pages(path, page_numbers, workers: int | None = None) -> list:
-    """``ocr.ocr_pdf_pages(path, page_numbers)``, the pages OCR'd ``workers`` at a time (default:
-    :func:`cores`), each in a forked process of its own (nothing shared between them: no
-    queue or lock a killed worker could leave held); the pages in the order asked.  The first
-    ``OcrError``/``OcrMissing`` of a page ends the other workers and is raised."""
+    """``ocr.ocr_pdf_pages(path, page_numbers)``, the pages OCR'd ``workers`` at a time
+    (default: :func:`cores`; the last ones together, :func:`may_start`), each in a forked
+    process of its own (nothing shared between them: no queue or lock a killed worker could
+    leave held); the pages in the order asked.  The first ``OcrError``/``OcrMissing`` of a
+    page ends the other workers and is raised."""
     from .ocr import OcrError, ocr_pdf_pages
 
     page_numbers = list(page_numbers)
