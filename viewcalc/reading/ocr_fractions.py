@@ -280,8 +280,7 @@ def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
     left = [p for p in pieces if p[3] <= sign[2]]
     if sign[0] != 0 or not under or len(under) + len(left) + 1 != len(pieces):
         return None
-    radicand = (min(p[2] for p in under), min(p[0] for p in under),
-                max(p[3] for p in under), max(p[1] for p in under))  # (x0, top, x1, bottom)
+    radicand = _around(under)
     high = radicand[3] - radicand[1]
     tick = np.nonzero(window[:, sign[2]:sign[2] + max(1, int(0.3 * high))].any(axis=1))[0]
     if radicand[1] <= sign[0] or sign[1] < radicand[3] or \
@@ -291,8 +290,7 @@ def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
         return None
     coefficient = None
     if left:
-        coefficient = (min(p[2] for p in left), min(p[0] for p in left),
-                       max(p[3] for p in left), max(p[1] for p in left))
+        coefficient = _around(left)
         if not high / LEVEL <= coefficient[3] - coefficient[1] <= LEVEL * high:
             return None
     if any(p[3] - p[2] > DIGIT_WIDTH * high for p in under + left) or \
@@ -301,6 +299,12 @@ def _radical_parts(dark: np.ndarray, num: tuple | None, den: tuple | None
         return None  # a digit may have run into the sign's bar, or hide between others
     return tuple(None if b is None else (b[0] + x0, b[1] + top, b[2] + x0, b[3] + top)
                  for b in (coefficient, radicand))
+
+
+def _around(pieces: list[tuple]) -> tuple[int, int, int, int]:
+    """The box (x0, top, x1, bottom) round pieces (top, bottom, x0, x1)."""
+    return (min(p[2] for p in pieces), min(p[0] for p in pieces),
+            max(p[3] for p in pieces), max(p[1] for p in pieces))
 
 
 def _gaps(pieces: list[tuple], widest: float) -> bool:

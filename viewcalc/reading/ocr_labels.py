@@ -62,7 +62,13 @@ class _Glyph:
 
 def glyph_runs(mask: np.ndarray) -> list[list[tuple[int, int, int]]]:
     """The 8-connected pieces of ``mask``, each as its runs (row, first column, end column)."""
-    parent: list[int] = []
+    padded = np.zeros((mask.shape[0], mask.shape[1] + 2), np.int8)
+    padded[:, 1:-1] = mask
+    edges = np.diff(padded, axis=1)
+    # one nonzero for the whole mask, not one a row (a page reads some 700 small crops)
+    rows, starts = np.nonzero(edges == 1)  # row-major: the runs in reading order
+    runs = list(zip(rows.tolist(), starts.tolist(), np.nonzero(edges == -1)[1].tolist()))
+    parent = list(range(len(runs)))
 
     def find(i: int) -> int:
         while parent[i] != i:
@@ -70,27 +76,19 @@ def glyph_runs(mask: np.ndarray) -> list[list[tuple[int, int, int]]]:
             i = parent[i]
         return i
 
-    padded = np.zeros((mask.shape[0], mask.shape[1] + 2), np.int8)
-    padded[:, 1:-1] = mask
-    edges = np.diff(padded, axis=1)
-    # one nonzero for the whole mask, not one a row (a page reads some 700 small crops)
-    rows, starts = np.nonzero(edges == 1)  # row-major: the runs in reading order
-    ends = np.nonzero(edges == -1)[1]
-    runs, previous, current, row = [], [], [], -1
-    for k, (y, start, end) in enumerate(zip(rows.tolist(), starts.tolist(), ends.tolist())):
+    previous, current, row = [], [], -1
+    for k, (y, start, end) in enumerate(runs):
         if y != row:
             previous, current, row = (current if y == row + 1 else []), [], y
-        parent.append(k)
         for p_start, p_end, p in previous:  # 8-connected: touching diagonally joins
             if p_start <= end and p_end >= start:
                 a, b = find(k), find(p)
                 if a != b:
                     parent[a] = b
         current.append((start, end, k))
-        runs.append((y, start, end, k))
     pieces: dict[int, list] = {}
-    for y, start, end, k in runs:
-        pieces.setdefault(find(k), []).append((y, start, end))
+    for k, run in enumerate(runs):
+        pieces.setdefault(find(k), []).append(run)
     return list(pieces.values())
 
 
